@@ -1,0 +1,163 @@
+# Makefile.am for shellbd: one non-recursive Makefile for the library, the
+# program and the tests.  Each group of files is one variable; to add a file,
+# add it to its variable.
+
+ACLOCAL_AMFLAGS = -I m4
+
+AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) \
+	-D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE \
+	$(GSL_CFLAGS) $(SUNDIALS_CPPFLAGS) $(CHECK_CFLAGS)
+AM_CFLAGS = -std=c11 -Wall -Wextra
+
+# ---------------------------------------------------------------- library
+LIB_SOURCES = \
+	src/status.c \
+	src/meta.c \
+	src/parse.c \
+	src/output.c \
+	src/rng.c \
+	src/network.c \
+	src/network_io.c \
+	src/neighbours.c \
+	src/forces.c \
+	src/preset.c \
+	src/build.c \
+	src/bd.c \
+	src/observe.c \
+	src/stats.c \
+	src/version.c
+
+# Headers of the library's sources that are not installed.
+LIB_PRIVATE_HEADER_FILES =
+
+# Installed as $(includedir)/shellbd/NAME.h.
+PUBLIC_HEADER_FILES = \
+	src/shellbd/status.h \
+	src/shellbd/meta.h \
+	src/shellbd/parse.h \
+	src/shellbd/output.h \
+	src/shellbd/rng.h \
+	src/shellbd/network.h \
+	src/shellbd/neighbours.h \
+	src/shellbd/forces.h \
+	src/shellbd/preset.h \
+	src/shellbd/build.h \
+	src/shellbd/bd.h \
+	src/shellbd/observe.h \
+	src/shellbd/stats.h \
+	src/shellbd/version.h
+
+lib_LTLIBRARIES = libshellbd.la
+libshellbd_la_SOURCES = $(LIB_SOURCES) $(LIB_PRIVATE_HEADER_FILES)
+libshellbd_la_LIBADD = $(GSL_LIBS) $(SUNDIALS_LDFLAGS) $(SUNDIALS_LIBS) $(LIBM)
+libshellbd_la_LDFLAGS = -version-info 0:0:0 -no-undefined $(SUNDIALS_RPATH)
+
+include_HEADERS = src/shellbd.h
+shellbdincludedir = $(includedir)/shellbd
+shellbdinclude_HEADERS = $(PUBLIC_HEADER_FILES)
+
+pkgconfigdir = $(libdir)/pkgconfig
+pkgconfig_DATA = shellbd.pc
+
+# ---------------------------------------------------------------- program
+CLI_SOURCES = \
+	src/cli/main.c \
+	src/cli/common.c \
+	src/cli/common.h \
+	src/cli/cmd_build.c \
+	src/cli/cmd_info.c \
+	src/cli/cmd_run.c \
+	src/cli/cmd_demo.c
+
+bin_PROGRAMS = shellbd
+shellbd_SOURCES = $(CLI_SOURCES)
+shellbd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+
+# ---------------------------------------------------------------- tests
+# Check unit tests: tests/NAME.c is the one source of the program tests/NAME.
+CHECK_TESTS = \
+	tests/check_util \
+	tests/check_network \
+	tests/check_forces \
+	tests/check_build \
+	tests/check_observe \
+	tests/check_bd
+
+# Shell tests, run with $(SHELL) against the built ./shellbd.
+SHELL_TESTS = \
+	tests/cli_errors.sh
+
+TEST_HEADER_FILES = tests/testutil.h
+
+check_PROGRAMS = $(CHECK_TESTS)
+noinst_HEADERS = $(TEST_HEADER_FILES)
+# The default for every program without its own _LDADD: the Check tests.
+LDADD = libshellbd.la $(CHECK_LIBS) $(GSL_LIBS) $(LIBM)
+
+TESTS = $(CHECK_TESTS) $(SHELL_TESTS)
+TEST_EXTENSIONS = .sh
+SH_LOG_COMPILER = $(SHELL)
+AM_TESTS_ENVIRONMENT = \
+	SHELLBD='$(abs_top_builddir)/shellbd'; export SHELLBD; \
+	srcdir='$(srcdir)'; export srcdir; \
+	abs_top_srcdir='$(abs_top_srcdir)'; export abs_top_srcdir; \
+	abs_top_builddir='$(abs_top_builddir)'; export abs_top_builddir;
+
+# After the test harness: echo each Check binary's summary line from its log,
+# and each shell test's closing "N passed, M failed" line (a shell test
+# without one counts as one case), then the total over all of them.
+check-local: check-TESTS
+	@echo "Check summaries:"; \
+	passed=0; failed=0; \
+	for t in $(CHECK_TESTS); do \
+	  line=`grep -E '[0-9]+%: Checks: [0-9]+' "$$t.log" 2>/dev/null | tail -n 1`; \
+	  if test -z "$$line"; then \
+	    echo "  $$t: no Check summary in $$t.log"; failed=`expr $$failed + 1`; \
+	    continue; \
+	  fi; \
+	  echo "  $$t: $$line"; \
+	  set `echo "$$line" | $(AWK) '{ for (i = 1; i < NF; i++) { \
+	    if ($$i == "Checks:") c = $$(i + 1); \
+	    if ($$i == "Failures:") f = $$(i + 1); \
+	    if ($$i == "Errors:") e = $$(i + 1) } \
+	    gsub(/,/, "", c); gsub(/,/, "", f); gsub(/,/, "", e); \
+	    print c - f - e, f + e }'`; \
+	  passed=`expr $$passed + $$1`; failed=`expr $$failed + $$2`; \
+	done; \
+	for t in $(SHELL_TESTS); do \
+	  b=`echo "$$t" | sed 's/\.sh$$//'`; \
+	  line=`grep -E '^[0-9]+ passed, [0-9]+ failed' "$$b.log" 2>/dev/null | tail -n 1`; \
+	  if test -n "$$line"; then \
+	    echo "  $$t: $$line"; \
+	    set `echo "$$line" | $(AWK) '{ print $$1 + 0, $$3 + 0 }'`; \
+	    passed=`expr $$passed + $$1`; failed=`expr $$failed + $$2`; \
+	  elif grep -q '^:test-result: PASS' "$$b.trs" 2>/dev/null; then \
+	    passed=`expr $$passed + 1`; \
+	  else \
+	    failed=`expr $$failed + 1`; \
+	  fi; \
+	done; \
+	echo "total: $$passed passed, $$failed failed"; \
+	test $$failed -eq 0
+
+# ---------------------------------------------------------------- dist
+EXTRA_DIST = \
+	README.md \
+	LICENSE \
+	quickstart \
+	.ci/run \
+	m4/shellbd_sundials.m4 \
+	$(SHELL_TESTS)
+
+# Whole directories of documents and scripts, when present in the tree.
+DIST_DIRS = docs bench verify
+dist-hook:
+	@for d in $(DIST_DIRS); do \
+	  if test -d "$(srcdir)/$$d"; then \
+	    cp -R "$(srcdir)/$$d" "$(distdir)/" || exit 1; \
+	    chmod -R u+w "$(distdir)/$$d" || exit 1; \
+	    find "$(distdir)/$$d" \( -name '*.o' -o -name '*.pyc' \
+	      -o -name '__pycache__' -o -name '.deps' -o -name '.libs' \) \
+	      -prune -exec rm -rf {} + ; \
+	  fi; \
+	done

@@ -1,0 +1,55 @@
+# configure.ac for shellbd: Brownian dynamics of biopolymeric shells.
+AC_PREREQ([2.69])
+AC_INIT([shellbd], [0.1.0], [], [shellbd])
+AC_CONFIG_SRCDIR([src/shellbd.h])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIRS([m4])
+AC_CONFIG_HEADERS([config.h])
+AM_INIT_AUTOMAKE([-Wall -Werror foreign subdir-objects])
+AM_SILENT_RULES([yes])
+
+AC_PROG_CC
+AS_IF([test "x$ac_cv_prog_cc_c11" = xno],
+  [AC_MSG_ERROR([a C11 compiler is required: install build-essential])])
+AM_PROG_AR
+LT_INIT
+
+# pkg.m4 comes with pkg-config (pkgconf); without it PKG_CHECK_MODULES would
+# be left unexpanded in configure.
+m4_ifndef([PKG_CHECK_MODULES],
+  [m4_fatal([pkg.m4 (PKG_CHECK_MODULES) not found: install pkg-config, then run autoreconf -fi])])
+PKG_PROG_PKG_CONFIG
+AS_IF([test -z "$PKG_CONFIG"],
+  [AC_MSG_ERROR([pkg-config not found: install pkg-config (Debian: apt-get install pkg-config)])])
+
+# The maths library.
+LT_LIB_M
+
+# GSL (generators, distributions, linear algebra).
+PKG_CHECK_MODULES([GSL], [gsl >= 2.0], [],
+  [AC_MSG_ERROR([GSL >= 2.0 not found: install libgsl-dev (Debian: apt-get install libgsl-dev)
+
+$GSL_PKG_ERRORS])])
+AC_DEFINE([SHELLBD_HAVE_GSL], [1], [Define to 1 when GSL is available.])
+
+# SUNDIALS (CVODE, KINSOL, KLU) and SuiteSparse KLU: m4/shellbd_sundials.m4.
+SHELLBD_CHECK_SUNDIALS
+
+# Check, the unit-test framework of `make check'.
+PKG_CHECK_MODULES([CHECK], [check >= 0.10], [],
+  [AC_MSG_ERROR([Check >= 0.10 not found: install check (Debian: apt-get install check)
+
+$CHECK_PKG_ERRORS])])
+AC_DEFINE([SHELLBD_HAVE_CHECK], [1], [Define to 1 when the Check framework is available.])
+
+AC_CONFIG_FILES([Makefile shellbd.pc])
+AC_OUTPUT
+
+AC_MSG_NOTICE([
+  shellbd $PACKAGE_VERSION configured
+    prefix:    $prefix
+    compiler:  $CC $CFLAGS
+    GSL:       $GSL_CFLAGS $GSL_LIBS
+    SUNDIALS:  $shellbd_cv_sundials_major.x: $SUNDIALS_CPPFLAGS $SUNDIALS_LDFLAGS $SUNDIALS_LIBS
+    Check:     $CHECK_CFLAGS $CHECK_LIBS
+])

@@ -1,0 +1,146 @@
+/* bd.c: Euler-Maruyama integration of Eq. 2 (shellbd/bd.h),
+ *   r(t + dt) = r(t) + (f(r) / zeta) dt + sqrt(2 kT dt / zeta) xi,
+ * xi drawn coordinate by coordinate (x of every bead, then y, then z) with
+ * gsl_ran_gaussian_ziggurat from the workspace's generator.  The new state is
+ * written to a scratch array and copied back only when every coordinate is
+ * finite and no bead moved farther than SHELLBD_BD_MAX_DISPLACEMENT, so a
+ * failed step leaves r untouched. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_randist.h>
+
+#include "shellbd/bd.h"
+#include "shellbd/rng.h"
+
+struct shellbd_bd {
+  size_t n;
+  gsl_rng *rng;
+  shellbd_neighbours *nl;
+  double *force;   /* 3n */
+  double *trial;   /* 3n */
+  shellbd_energy energy;
+  unsigned long long steps;
+};
+
+shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
+                             unsigned long seed, double skin,
+                             shellbd_error *err)
+{
+  if (!(skin >= 0) || !isfinite(skin)) {
+    shellbd_error_set(err, SHELLBD_EINVAL, "skin: must be >= 0");
+    return NULL;
+  }
+  shellbd_bd *bd = calloc(1, sizeof *bd);
+  if (bd == NULL) {
+    shellbd_error_set(err, SHELLBD_ENOMEM, "BD workspace: out of memory");
+    return NULL;
+  }
+  bd->n = net->n_beads;
+  bd->rng = shellbd_rng_alloc(rng_name, seed, err);
+  if (bd->rng == NULL) {
+    free(bd);
+    return NULL;
+  }
+  bd->nl = shellbd_forces_neighbours_alloc(net, skin);
+  bd->force = malloc(3 * bd->n * sizeof *bd->force);
+  bd->trial = malloc(3 * bd->n * sizeof *bd->trial);
+  if (bd->nl == NULL || bd->force == NULL || bd->trial == NULL) {
+    shellbd_bd_free(bd);
+    shellbd_error_set(err, SHELLBD_ENOMEM, "BD workspace: out of memory");
+    return NULL;
+  }
+  return bd;
+}
+
+void shellbd_bd_free(shellbd_bd *bd)
+{
+  if (bd == NULL)
+    return;
+  if (bd->rng != NULL)
+    gsl_rng_free(bd->rng);
+  shellbd_neighbours_free(bd->nl);
+  free(bd->force);
+  free(bd->trial);
+  free(bd);
+}
+
+int shellbd_bd_params_check(const shellbd_bd_params *p, shellbd_error *err)
+{
+  if (!(p->dt > 0) || !isfinite(p->dt))
+    return shellbd_error_set(err, SHELLBD_EINVAL, "dt: must be > 0, got %g",
+                             p->dt);
+  if (!(p->drag > 0) || !isfinite(p->drag))
+    return shellbd_error_set(err, SHELLBD_EINVAL, "drag: must be > 0, got %g",
+                             p->drag);
+  if (!(p->kT >= 0) || !isfinite(p->kT))
+    return shellbd_error_set(err, SHELLBD_EINVAL, "kT: must be >= 0, got %g",
+                             p->kT);
+  if (!isfinite(p->tension))
+    return shellbd_error_set(err, SHELLBD_EINVAL, "tension: must be finite");
+  return SHELLBD_OK;
+}
+
+int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
+                    const shellbd_bd_params *p, shellbd_error *err)
+{
+  size_t n = bd->n;
+  int status = shellbd_forces_compute(net, r, p->tension, bd->nl, bd->force,
+                                      &bd->energy);
+  if (status != SHELLBD_OK)
+    return shellbd_error_set(err, status, "step %llu: %s", bd->steps + 1,
+                             status == SHELLBD_EBLOWUP
+                                 ? "non-finite coordinate"
+                                 : shellbd_strerror(status));
+  double mobility_dt = p->dt / p->drag;
+  double noise = sqrt(2 * p->kT * p->dt / p->drag);
+  double *trial = bd->trial;
+  const double *force = bd->force;
+  if (noise > 0) {
+    for (size_t k = 0; k < 3 * n; k++)
+      trial[k] = r[k] + force[k] * mobility_dt
+                 + noise * gsl_ran_gaussian_ziggurat(bd->rng, 1.0);
+  } else {
+    for (size_t k = 0; k < 3 * n; k++)
+      trial[k] = r[k] + force[k] * mobility_dt;
+  }
+  const double limit2 = SHELLBD_BD_MAX_DISPLACEMENT * SHELLBD_BD_MAX_DISPLACEMENT;
+  for (size_t i = 0; i < n; i++) {
+    double dx = trial[i] - r[i], dy = trial[n + i] - r[n + i],
+           dz = trial[2 * n + i] - r[2 * n + i];
+    double d2 = dx * dx + dy * dy + dz * dz;
+    if (!(d2 <= limit2)) /* NaN fails too */
+      return shellbd_error_set(
+          err, SHELLBD_EBLOWUP,
+          "step %llu: bead %zu %s (|f| = %g f0, dt = %g): unstable; reduce dt or the forces",
+          bd->steps + 1, i,
+          isfinite(d2) ? "moved farther than 0.5 a" : "has a non-finite coordinate",
+          sqrt(force[i] * force[i] + force[n + i] * force[n + i]
+               + force[2 * n + i] * force[2 * n + i]),
+          p->dt);
+  }
+  memcpy(r, trial, 3 * n * sizeof *r);
+  bd->steps++;
+  return SHELLBD_OK;
+}
+
+unsigned long long shellbd_bd_steps(const shellbd_bd *bd)
+{
+  return bd->steps;
+}
+
+gsl_rng *shellbd_bd_rng(shellbd_bd *bd)
+{
+  return bd->rng;
+}
+
+const double *shellbd_bd_forces(const shellbd_bd *bd)
+{
+  return bd->force;
+}
+
+const shellbd_energy *shellbd_bd_energy(const shellbd_bd *bd)
+{
+  return &bd->energy;
+}

@@ -1,0 +1,330 @@
+/* build.c: shell construction (shellbd/build.h; Methods of the paper and the
+ * annulus bonding of the authors' code, documented in docs/model.md). */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_randist.h>
+
+#include "shellbd/build.h"
+#include "shellbd/forces.h"
+#include "shellbd/rng.h"
+#include "shellbd/version.h"
+
+void shellbd_build_params_default(shellbd_build_params *p)
+{
+  p->beads = 250;
+  p->radius = sqrt(250.0 / 20.0); /* sigma = N / R^2 = 20, as in Fig. 1 */
+  p->z = 6;
+  p->z_max = 8;
+  p->k_bond = 100;
+  p->k_exc = 100;
+  p->tau_build = 100;
+  p->dt = 5e-4;
+  p->annulus_start = 0.75;
+  p->annulus_step = 0.075;
+  p->seed = 1;
+  p->rng = SHELLBD_RNG_DEFAULT;
+  p->mixing = SHELLBD_MIXING_PAPER;
+}
+
+int shellbd_build_params_check(const shellbd_build_params *p,
+                               shellbd_error *err)
+{
+  if (p->z < 1)
+    return shellbd_error_set(err, SHELLBD_EINVAL, "z: must be >= 1, got %d",
+                             p->z);
+  if (p->z > p->z_max)
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "z: must not exceed zmax (%d), got %d", p->z_max,
+                             p->z);
+  if (p->beads < (size_t) p->z + 1)
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "beads: need at least z + 1 = %d beads, got %zu",
+                             p->z + 1, p->beads);
+  if (!(p->radius > 0) || !isfinite(p->radius))
+    return shellbd_error_set(err, SHELLBD_EINVAL, "radius: must be > 0, got %g",
+                             p->radius);
+  if (!(p->k_bond > 0) || !isfinite(p->k_bond))
+    return shellbd_error_set(err, SHELLBD_EINVAL, "kbond: must be > 0, got %g",
+                             p->k_bond);
+  if (!(p->k_exc > 0) || !isfinite(p->k_exc))
+    return shellbd_error_set(err, SHELLBD_EINVAL, "kexc: must be > 0, got %g",
+                             p->k_exc);
+  if (!(p->dt > 0) || !isfinite(p->dt))
+    return shellbd_error_set(err, SHELLBD_EINVAL, "dt: must be > 0, got %g",
+                             p->dt);
+  if (!(p->tau_build > 0) || !isfinite(p->tau_build))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "tau-build: must be > 0, got %g", p->tau_build);
+  if (!(p->annulus_start > 0) || !(p->annulus_step > 0)
+      || !isfinite(p->annulus_start) || !isfinite(p->annulus_step))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "annulus: start and step must be > 0");
+  if (p->mixing != SHELLBD_MIXING_CODE && p->mixing != SHELLBD_MIXING_PAPER)
+    return shellbd_error_set(err, SHELLBD_EINVAL, "mixing: unknown rule");
+  return SHELLBD_OK;
+}
+
+void shellbd_build_place(size_t n_beads, double radius, gsl_rng *rng,
+                         double *r)
+{
+  for (size_t i = 0; i < n_beads; i++) {
+    double x, y, z;
+    gsl_ran_dir_3d(rng, &x, &y, &z);
+    r[i] = radius * x;
+    r[n_beads + i] = radius * y;
+    r[2 * n_beads + i] = radius * z;
+  }
+}
+
+static void project(size_t n, double *r, double radius)
+{
+  for (size_t i = 0; i < n; i++) {
+    double d = sqrt(r[i] * r[i] + r[n + i] * r[n + i]
+                    + r[2 * n + i] * r[2 * n + i]);
+    if (d > 0) {
+      double s = radius / d;
+      r[i] *= s;
+      r[n + i] *= s;
+      r[2 * n + i] *= s;
+    }
+  }
+}
+
+int shellbd_build_relax(shellbd_network *net, double radius, double tau,
+                        double dt, shellbd_error *err)
+{
+  size_t n = net->n_beads;
+  double *f = malloc(3 * n * sizeof *f);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  if (f == NULL || nl == NULL) {
+    free(f);
+    shellbd_neighbours_free(nl);
+    return shellbd_error_set(err, SHELLBD_ENOMEM, "relaxation: out of memory");
+  }
+  unsigned long steps = (unsigned long) llround(tau / dt);
+  double half = 0.5 * tau;
+  int status = SHELLBD_OK;
+  for (unsigned long s = 1; s <= steps; s++) {
+    status = shellbd_forces_compute(net, net->r, 0.0, nl, f, NULL);
+    if (status != SHELLBD_OK) {
+      shellbd_error_set(err, status, "relaxation step %lu: %s", s,
+                        shellbd_strerror(status));
+      break;
+    }
+    for (size_t k = 0; k < 3 * n; k++)
+      net->r[k] += f[k] * dt; /* zero temperature, drag 1 */
+    double t = (double) s * dt;
+    double target = t < half ? radius * (2.0 - t / half) : radius;
+    project(n, net->r, target);
+  }
+  free(f);
+  shellbd_neighbours_free(nl);
+  return status;
+}
+
+/* adjacency of the annulus phase: at most z_max partners per bead */
+typedef struct {
+  size_t *partner;  /* n * width */
+  size_t *degree;   /* n */
+  size_t width;
+} adjacency;
+
+static int bonded(const adjacency *a, size_t i, size_t j)
+{
+  for (size_t k = 0; k < a->degree[i]; k++)
+    if (a->partner[i * a->width + k] == j)
+      return 1;
+  return 0;
+}
+
+int shellbd_build_bond(shellbd_network *net, double radius, int z, int z_max,
+                       double k_bond, double annulus_start,
+                       double annulus_step, shellbd_error *err)
+{
+  size_t n = net->n_beads;
+  const double *x = net->r, *y = net->r + n, *zc = net->r + 2 * n;
+  adjacency a = { calloc(n * (size_t) z_max, sizeof(size_t)),
+                  calloc(n, sizeof(size_t)), (size_t) z_max };
+  double *dist = malloc(n * sizeof *dist);
+  size_t *near = malloc(n * sizeof *near);
+  if (a.partner == NULL || a.degree == NULL || dist == NULL || near == NULL) {
+    free(a.partner);
+    free(a.degree);
+    free(dist);
+    free(near);
+    return shellbd_error_set(err, SHELLBD_ENOMEM, "bonding: out of memory");
+  }
+  double spacing = sqrt(4 * M_PI * radius * radius / (double) n);
+  double farthest = 0;
+  for (size_t i = 0; i < n; i++) {
+    double d = sqrt(x[i] * x[i] + y[i] * y[i] + zc[i] * zc[i]);
+    if (d > farthest)
+      farthest = d;
+  }
+  /* No two beads are farther apart than 2 * farthest: past that radius the
+   * annuli are empty and the search for bead i ends unsatisfied. */
+  double search_end = 2 * farthest + annulus_step * spacing;
+  double local = 3 * spacing;
+  int status = SHELLBD_OK;
+  for (size_t i = 0; i < n && status == SHELLBD_OK; i++) {
+    size_t count = 0;
+    for (size_t j = 0; j < n; j++) {
+      double dx = x[i] - x[j], dy = y[i] - y[j], dz = zc[i] - zc[j];
+      dist[j] = sqrt(dx * dx + dy * dy + dz * dz);
+      if (j != i && dist[j] <= local)
+        near[count++] = j;
+    }
+    int widened = 0;
+    double inner = 0, outer = annulus_start * spacing;
+    while (a.degree[i] < (size_t) z && inner < search_end) {
+      if (outer > local && !widened) {
+        count = 0; /* rare: fall back to every bead, still in index order */
+        for (size_t j = 0; j < n; j++)
+          if (j != i)
+            near[count++] = j;
+        widened = 1;
+      }
+      for (size_t k = 0; k < count; k++) {
+        size_t j = near[k];
+        if (dist[j] > inner && dist[j] <= outer && !bonded(&a, i, j)
+            && a.degree[i] < (size_t) z_max && a.degree[j] < (size_t) z_max) {
+          status = shellbd_network_add_bond(net, i, j, dist[j], k_bond,
+                                            SHELLBD_BOND_HARMONIC,
+                                            SHELLBD_ORIGIN_SHELL);
+          if (status != SHELLBD_OK)
+            break;
+          a.partner[i * a.width + a.degree[i]++] = j;
+          a.partner[j * a.width + a.degree[j]++] = i;
+        }
+      }
+      inner = outer;
+      outer += annulus_step * spacing;
+    }
+  }
+  free(a.partner);
+  free(a.degree);
+  free(dist);
+  free(near);
+  if (status != SHELLBD_OK)
+    return shellbd_error_set(err, status, "bonding: %s",
+                             shellbd_strerror(status));
+  return SHELLBD_OK;
+}
+
+int shellbd_build_connect(shellbd_network *net, double k_bond, size_t *added,
+                          shellbd_error *err)
+{
+  size_t n = net->n_beads;
+  const double *x = net->r, *y = net->r + n, *z = net->r + 2 * n;
+  size_t *component = malloc(n * sizeof *component);
+  if (component == NULL)
+    return shellbd_error_set(err, SHELLBD_ENOMEM, "connect: out of memory");
+  size_t extra = 0;
+  for (;;) {
+    size_t count = shellbd_network_components(net, component);
+    if (count == 0) {
+      free(component);
+      return shellbd_error_set(err, SHELLBD_ENOMEM, "connect: out of memory");
+    }
+    if (count == 1)
+      break;
+    /* closest pair between the component of bead 0 and the rest */
+    double best = INFINITY;
+    size_t best_i = 0, best_j = 0;
+    for (size_t i = 0; i < n; i++) {
+      if (component[i] != component[0])
+        continue;
+      for (size_t j = 0; j < n; j++) {
+        if (component[j] == component[0])
+          continue;
+        double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+        double d = sqrt(dx * dx + dy * dy + dz * dz);
+        if (d < best) {
+          best = d;
+          best_i = i;
+          best_j = j;
+        }
+      }
+    }
+    int status = shellbd_network_add_bond(net, best_i, best_j, best, k_bond,
+                                          SHELLBD_BOND_HARMONIC,
+                                          SHELLBD_ORIGIN_CONNECT);
+    if (status != SHELLBD_OK) {
+      free(component);
+      return shellbd_error_set(err, status, "connect: %s",
+                               shellbd_strerror(status));
+    }
+    extra++;
+  }
+  free(component);
+  if (added != NULL)
+    *added = extra;
+  return SHELLBD_OK;
+}
+
+static int record(shellbd_network *net, const shellbd_build_params *p)
+{
+  shellbd_meta *m = net->meta;
+  int status = SHELLBD_OK;
+  status |= shellbd_meta_setf(m, "library", "shellbd %s", shellbd_version());
+  status |= shellbd_meta_set(m, "model", "shell");
+  status |= shellbd_meta_setf(m, "build.beads", "%zu", p->beads);
+  status |= shellbd_meta_set_double(m, "radius", p->radius);
+  status |= shellbd_meta_setf(m, "build.z", "%d", p->z);
+  status |= shellbd_meta_setf(m, "build.zmax", "%d", p->z_max);
+  status |= shellbd_meta_set_double(m, "build.kbond", p->k_bond);
+  status |= shellbd_meta_set_double(m, "build.kexc", p->k_exc);
+  status |= shellbd_meta_set_double(m, "build.tau_build", p->tau_build);
+  status |= shellbd_meta_set_double(m, "build.dt", p->dt);
+  status |= shellbd_meta_set_double(m, "build.annulus_start", p->annulus_start);
+  status |= shellbd_meta_set_double(m, "build.annulus_step", p->annulus_step);
+  status |= shellbd_meta_setf(m, "seed", "%lu", p->seed);
+  status |= shellbd_meta_set(m, "rng", p->rng ? p->rng : SHELLBD_RNG_DEFAULT);
+  return status == SHELLBD_OK ? SHELLBD_OK : SHELLBD_ENOMEM;
+}
+
+int shellbd_build_shell(const shellbd_build_params *p, shellbd_network **out,
+                        shellbd_error *err)
+{
+  int status = shellbd_build_params_check(p, err);
+  if (status != SHELLBD_OK)
+    return status;
+  shellbd_network *net = shellbd_network_alloc(p->beads);
+  if (net == NULL)
+    return shellbd_error_set(err, SHELLBD_ENOMEM,
+                             "beads = %zu: out of memory", p->beads);
+  net->species_table[0].k_exc = p->k_exc;
+  net->mixing = p->mixing;
+  gsl_rng *rng = shellbd_rng_alloc(p->rng, p->seed, err);
+  if (rng == NULL) {
+    shellbd_network_free(net);
+    return err ? err->status : SHELLBD_EINVAL;
+  }
+  shellbd_build_place(p->beads, 2 * p->radius, rng, net->r);
+  gsl_rng_free(rng);
+  status = shellbd_build_relax(net, p->radius, p->tau_build, p->dt, err);
+  if (status == SHELLBD_OK)
+    status = shellbd_build_bond(net, p->radius, p->z, p->z_max, p->k_bond,
+                                p->annulus_start, p->annulus_step, err);
+  size_t added = 0;
+  if (status == SHELLBD_OK)
+    status = shellbd_build_connect(net, p->k_bond, &added, err);
+  if (status == SHELLBD_OK) {
+    shellbd_network_find_poles(net, net->r, &net->pole_min, &net->pole_max);
+    status = record(net, p);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_setf(net->meta, "build.connectivity_bonds", "%zu",
+                                 added);
+    if (status != SHELLBD_OK)
+      shellbd_error_set(err, status, "build: out of memory");
+  }
+  if (status != SHELLBD_OK) {
+    shellbd_network_free(net);
+    return status;
+  }
+  *out = net;
+  return SHELLBD_OK;
+}

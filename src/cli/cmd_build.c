@@ -1,0 +1,196 @@
+/* cli/cmd_build.c: `shellbd build`, the shell construction of the Methods
+ * (place N beads on a sphere of radius 2R, relax under Eq. 1 while the
+ * radius shrinks to R, bond each bead to z..z_max neighbours, connect the
+ * components; shellbd/build.h) written to a network file with its
+ * provenance. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "common.h"
+
+static const char cmd[] = "build";
+
+typedef struct {
+  shellbd_build_params build;
+  int preset;
+  const char *output;
+} build_options;
+
+enum {
+  OPT_BEADS = 256, OPT_RADIUS, OPT_Z, OPT_ZMAX, OPT_KBOND, OPT_KEXC,
+  OPT_SEED, OPT_PRESET, OPT_TAU, OPT_DT, OPT_RNG, OPT_ANNULUS_START,
+  OPT_ANNULUS_STEP
+};
+
+static const struct option long_options[] = {
+  { "beads", required_argument, NULL, OPT_BEADS },
+  { "radius", required_argument, NULL, OPT_RADIUS },
+  { "z", required_argument, NULL, OPT_Z },
+  { "zmax", required_argument, NULL, OPT_ZMAX },
+  { "kbond", required_argument, NULL, OPT_KBOND },
+  { "kexc", required_argument, NULL, OPT_KEXC },
+  { "seed", required_argument, NULL, OPT_SEED },
+  { "preset", required_argument, NULL, OPT_PRESET },
+  { "tau-build", required_argument, NULL, OPT_TAU },
+  { "dt", required_argument, NULL, OPT_DT },
+  { "rng", required_argument, NULL, OPT_RNG },
+  { "annulus-start", required_argument, NULL, OPT_ANNULUS_START },
+  { "annulus-step", required_argument, NULL, OPT_ANNULUS_STEP },
+  { "output", required_argument, NULL, 'o' },
+  { "help", no_argument, NULL, 'h' },
+  { NULL, 0, NULL, 0 }
+};
+
+static void print_help(void)
+{
+  shellbd_build_params d;
+  shellbd_build_params_default(&d);
+  printf("usage: shellbd build --beads N --radius R [options] -o shell.net\n"
+         "\n"
+         "Builds a shell as in the Methods: N beads placed at random on a\n"
+         "sphere of radius 2R, relaxed under the soft repulsion (Eq. 1) while\n"
+         "the radius shrinks to R, each bead bonded to z..zmax neighbours,\n"
+         "components connected.  Lengths in a, stiffnesses in f0/a, time in "
+         "tau.\n"
+         "\n"
+         "  --beads N          number of beads (required)\n"
+         "  --radius R         shell radius, a (required)\n"
+         "  --z Z              minimum bonds per bead (default %d)\n"
+         "  --zmax Z           maximum bonds per bead (default %d)\n"
+         "  --kbond K          bond stiffness, f0/a (default %g)\n"
+         "  --kexc K           excluded-volume stiffness, f0/a (default %g)\n"
+         "  --seed S           seed of the placement, > 0 (default %lu)\n"
+         "  --preset P         paper | authors-code: the mixing rule "
+         "(default paper)\n"
+         "  --tau-build T      relaxation time tau_1 (default %g)\n"
+         "  --dt DT            relaxation time step (default %g)\n"
+         "  --rng NAME         GSL generator (default %s)\n"
+         "  --annulus-start A  first annulus radius / spacing (default %g)\n"
+         "  --annulus-step A   annulus width / spacing (default %g)\n"
+         "  -o, --output FILE  network file to write (required)\n"
+         "  -h, --help         this help\n",
+         d.z, d.z_max, d.k_bond, d.k_exc, d.seed, d.tau_build, d.dt, d.rng,
+         d.annulus_start, d.annulus_step);
+}
+
+static int parse_option(int c, build_options *o)
+{
+  shellbd_build_params *b = &o->build;
+  switch (c) {
+  case OPT_BEADS: return cli_positive_size(cmd, "--beads", optarg, &b->beads);
+  case OPT_RADIUS:
+    return cli_positive_double(cmd, "--radius", optarg, &b->radius);
+  case OPT_Z: return cli_positive_int(cmd, "--z", optarg, &b->z);
+  case OPT_ZMAX: return cli_positive_int(cmd, "--zmax", optarg, &b->z_max);
+  case OPT_KBOND:
+    return cli_positive_double(cmd, "--kbond", optarg, &b->k_bond);
+  case OPT_KEXC: return cli_positive_double(cmd, "--kexc", optarg, &b->k_exc);
+  case OPT_SEED: return cli_positive_ulong(cmd, "--seed", optarg, &b->seed);
+  case OPT_PRESET: return cli_preset(cmd, "--preset", optarg, &o->preset);
+  case OPT_TAU:
+    return cli_positive_double(cmd, "--tau-build", optarg, &b->tau_build);
+  case OPT_DT: return cli_positive_double(cmd, "--dt", optarg, &b->dt);
+  case OPT_RNG: b->rng = optarg; return CLI_EXIT_OK;
+  case OPT_ANNULUS_START:
+    return cli_positive_double(cmd, "--annulus-start", optarg,
+                               &b->annulus_start);
+  case OPT_ANNULUS_STEP:
+    return cli_positive_double(cmd, "--annulus-step", optarg,
+                               &b->annulus_step);
+  case 'o': o->output = optarg; return CLI_EXIT_OK;
+  default: return CLI_EXIT_USAGE;
+  }
+}
+
+/* Returns -1 after --help, else an exit status. */
+static int parse_options(int argc, char **argv, build_options *o)
+{
+  shellbd_build_params_default(&o->build);
+  o->build.beads = 0;   /* required: no default */
+  o->build.radius = 0.0;
+  o->preset = SHELLBD_PRESET_PAPER;
+  o->output = NULL;
+  optind = 1;
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
+    if (c == 'h') {
+      print_help();
+      return -1;
+    }
+    if (c == '?' || c == ':')
+      return cli_getopt_error(cmd, c, argv);
+    int rc = parse_option(c, o);
+    if (rc != CLI_EXIT_OK)
+      return rc;
+  }
+  return cli_no_extra_arguments(cmd, argc, argv, optind, 0);
+}
+
+/* The checks the user can act on, naming options; the library's own check
+ * stays as the last word. */
+static int validate(const build_options *o)
+{
+  const shellbd_build_params *b = &o->build;
+  if (b->beads == 0)
+    return cli_missing(cmd, "--beads");
+  if (b->radius == 0.0)
+    return cli_missing(cmd, "--radius");
+  if (o->output == NULL)
+    return cli_missing(cmd, "-o");
+  if (b->z > b->z_max)
+    return cli_usage_error(cmd, "--z: %d exceeds --zmax %d", b->z, b->z_max);
+  if (b->beads < (size_t) b->z + 1)
+    return cli_usage_error(cmd, "--beads: %zu beads are too few for --z %d "
+                           "(at least %d needed)", b->beads, b->z, b->z + 1);
+  int rc = cli_rng_name(cmd, "--rng", b->rng);
+  if (rc != CLI_EXIT_OK)
+    return rc;
+  shellbd_error err = { 0 };
+  int status = shellbd_build_params_check(b, &err);
+  if (status != SHELLBD_OK)
+    return cli_library_error(cmd, status, &err);
+  return cli_check_output(cmd, "-o", o->output);
+}
+
+static int save(const build_options *o, const shellbd_network *net)
+{
+  shellbd_error err = { 0 };
+  int status = shellbd_network_save(o->output, net, &err);
+  if (status != SHELLBD_OK)
+    return cli_runtime_error(cmd, "-o: %s", err.message);
+  return CLI_EXIT_OK;
+}
+
+/* Write errors on stdout are caught once, by main's final ferror check. */
+static int report(const build_options *o, const shellbd_network *net)
+{
+  printf("%s: ", o->output);
+  int status = cli_print_network_summary(stdout, net);
+  putchar('\n');
+  if (status == SHELLBD_ENOMEM)
+    return cli_runtime_error(cmd, "summary: out of memory");
+  return CLI_EXIT_OK;
+}
+
+int shellbd_cli_build(int argc, char **argv)
+{
+  char *command = cli_command_line(argc, argv);
+  if (command == NULL)
+    return cli_runtime_error(cmd, "out of memory");
+  build_options o;
+  int rc = parse_options(argc, argv, &o);
+  if (rc == CLI_EXIT_OK)
+    rc = validate(&o);
+  shellbd_network *net = NULL;
+  if (rc == CLI_EXIT_OK)
+    rc = cli_build_network(cmd, &o.build, o.preset, command, &net);
+  if (rc == CLI_EXIT_OK)
+    rc = save(&o, net);
+  if (rc == CLI_EXIT_OK)
+    rc = report(&o, net);
+  shellbd_network_free(net);
+  free(command);
+  return rc < 0 ? CLI_EXIT_OK : rc;
+}

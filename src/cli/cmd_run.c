@@ -1,0 +1,479 @@
+/* cli/cmd_run.c: `shellbd run`, Brownian dynamics of a shell held at
+ * tension F (Eq. 2 with the pole load of the Methods),
+ *   r <- r + (f(r) / zeta) dt + sqrt(2 kT_eff dt / zeta) xi,
+ * integrated by shellbd_bd_step with the textbook (zeta, kT_eff) of the
+ * chosen preset's finite-temperature stage (shellbd/preset.h), sampled with
+ * shellbd_observe into a CSV time series with a provenance header, and
+ * optionally the final state (a network file) and an extended-XYZ
+ * trajectory.  Every output is atomic: after any failure none is left. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "common.h"
+
+static const char cmd[] = "run";
+
+/* Defaults of the options that have one. */
+static const double default_sample_every = 1.0;  /* tau */
+static const double default_skin = 0.3;          /* a */
+static const unsigned long default_seed = 1;
+
+typedef struct {
+  const char *network;
+  /* NAN marks an option not given: the parsers never return NaN. */
+  double tension, kT, drag, time;
+  double dt, sample_every, skin;
+  unsigned long seed;
+  int preset;
+  const char *rng;
+  const char *output, *final, *xyz;
+} run_options;
+
+enum {
+  OPT_FORCE = 256, OPT_KT, OPT_DRAG, OPT_TIME, OPT_DT, OPT_SEED,
+  OPT_SAMPLE_EVERY, OPT_PRESET, OPT_RNG, OPT_SKIN, OPT_FINAL, OPT_XYZ
+};
+
+static const struct option long_options[] = {
+  { "force", required_argument, NULL, OPT_FORCE },
+  { "kT", required_argument, NULL, OPT_KT },
+  { "drag", required_argument, NULL, OPT_DRAG },
+  { "time", required_argument, NULL, OPT_TIME },
+  { "dt", required_argument, NULL, OPT_DT },
+  { "seed", required_argument, NULL, OPT_SEED },
+  { "sample-every", required_argument, NULL, OPT_SAMPLE_EVERY },
+  { "preset", required_argument, NULL, OPT_PRESET },
+  { "rng", required_argument, NULL, OPT_RNG },
+  { "skin", required_argument, NULL, OPT_SKIN },
+  { "output", required_argument, NULL, 'o' },
+  { "final", required_argument, NULL, OPT_FINAL },
+  { "xyz", required_argument, NULL, OPT_XYZ },
+  { "help", no_argument, NULL, 'h' },
+  { NULL, 0, NULL, 0 }
+};
+
+static const char columns[] =
+    "time,extension,pole_distance,transverse_y,transverse_z,"
+    "f0,f1,f2,f3,f4,f5,f6,f7,f8,energy";
+
+static void print_help(void)
+{
+  printf("usage: shellbd run shell.net --force F --kT T --time t "
+         "-o series.csv [options]\n"
+         "\n"
+         "Brownian dynamics (Euler-Maruyama, Eq. 2) of the shell with "
+         "tension F on\nits two poles, sampled every --sample-every.  "
+         "Lengths in a, forces in f0,\ntime in tau, energies in f0 a.\n"
+         "\n"
+         "  --force F           tension on each pole, f0 (required)\n"
+         "  --kT T              temperature, f0 a (required; > 0 for "
+         "authors-code)\n"
+         "  --drag Z            drag zeta, overrides the preset's "
+         "(default: preset)\n"
+         "  --time t            duration, tau (required)\n"
+         "  --dt DT             time step, tau (default %g)\n"
+         "  --seed S            seed of the noise, > 0 (default %lu)\n"
+         "  --sample-every t    sampling interval, tau, rounded to whole "
+         "steps\n"
+         "                      (default %g)\n"
+         "  --preset P          paper (drag 1, kT) | authors-code (drag 1/kT,"
+         "\n"
+         "                      kT_eff 1) (default paper)\n"
+         "  --rng NAME          GSL generator (default %s)\n"
+         "  --skin S            neighbour-list skin, a (default %g)\n"
+         "  -o, --output FILE   CSV time series to write (required)\n"
+         "  --final FILE        also write the final state as a network "
+         "(default: none)\n"
+         "  --xyz FILE          also write an extended-XYZ trajectory "
+         "(default: none)\n"
+         "  -h, --help          this help\n"
+         "\n"
+         "columns: %s\n",
+         SHELLBD_DT_DEFAULT, default_seed, default_sample_every,
+         SHELLBD_RNG_DEFAULT, default_skin, columns);
+}
+
+static int parse_option(int c, run_options *o)
+{
+  switch (c) {
+  case OPT_FORCE: return cli_finite_double(cmd, "--force", optarg, &o->tension);
+  case OPT_KT: return cli_nonnegative_double(cmd, "--kT", optarg, &o->kT);
+  case OPT_DRAG: return cli_positive_double(cmd, "--drag", optarg, &o->drag);
+  case OPT_TIME: return cli_positive_double(cmd, "--time", optarg, &o->time);
+  case OPT_DT: return cli_positive_double(cmd, "--dt", optarg, &o->dt);
+  case OPT_SEED: return cli_positive_ulong(cmd, "--seed", optarg, &o->seed);
+  case OPT_SAMPLE_EVERY:
+    return cli_positive_double(cmd, "--sample-every", optarg,
+                               &o->sample_every);
+  case OPT_PRESET: return cli_preset(cmd, "--preset", optarg, &o->preset);
+  case OPT_RNG: o->rng = optarg; return CLI_EXIT_OK;
+  case OPT_SKIN: return cli_nonnegative_double(cmd, "--skin", optarg, &o->skin);
+  case 'o': o->output = optarg; return CLI_EXIT_OK;
+  case OPT_FINAL: o->final = optarg; return CLI_EXIT_OK;
+  case OPT_XYZ: o->xyz = optarg; return CLI_EXIT_OK;
+  default: return CLI_EXIT_USAGE;
+  }
+}
+
+/* Returns -1 after --help, else an exit status. */
+static int parse_options(int argc, char **argv, run_options *o)
+{
+  *o = (run_options) {
+    .network = NULL, .tension = NAN, .kT = NAN, .drag = NAN, .time = NAN,
+    .dt = SHELLBD_DT_DEFAULT, .sample_every = default_sample_every,
+    .skin = default_skin, .seed = default_seed,
+    .preset = SHELLBD_PRESET_PAPER, .rng = SHELLBD_RNG_DEFAULT,
+    .output = NULL, .final = NULL, .xyz = NULL
+  };
+  optind = 1;
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
+    if (c == 'h') {
+      print_help();
+      return -1;
+    }
+    if (c == '?' || c == ':')
+      return cli_getopt_error(cmd, c, argv);
+    int rc = parse_option(c, o);
+    if (rc != CLI_EXIT_OK)
+      return rc;
+  }
+  if (optind >= argc)
+    return cli_usage_error(cmd, "missing the network file (see 'shellbd run "
+                           "--help')");
+  o->network = argv[optind];
+  return cli_no_extra_arguments(cmd, argc, argv, optind, 1);
+}
+
+/* What the options imply: the textbook stage and the step counts. */
+typedef struct {
+  shellbd_stage stage;            /* the preset's, before --drag */
+  cli_trajectory_params traj;
+} run_plan;
+
+static int check_required(const run_options *o)
+{
+  if (isnan(o->tension))
+    return cli_missing(cmd, "--force");
+  if (isnan(o->kT))
+    return cli_missing(cmd, "--kT");
+  if (isnan(o->time))
+    return cli_missing(cmd, "--time");
+  if (o->output == NULL)
+    return cli_missing(cmd, "-o");
+  return CLI_EXIT_OK;
+}
+
+static int check_distinct_outputs(const run_options *o)
+{
+  if (o->final != NULL && strcmp(o->final, o->output) == 0)
+    return cli_usage_error(cmd, "--final: '%s' is also the -o file",
+                           o->final);
+  if (o->xyz != NULL && strcmp(o->xyz, o->output) == 0)
+    return cli_usage_error(cmd, "--xyz: '%s' is also the -o file", o->xyz);
+  if (o->xyz != NULL && o->final != NULL && strcmp(o->xyz, o->final) == 0)
+    return cli_usage_error(cmd, "--xyz: '%s' is also the --final file",
+                           o->xyz);
+  return CLI_EXIT_OK;
+}
+
+static int plan_run(const run_options *o, run_plan *plan)
+{
+  int rc = check_required(o);
+  if (rc != CLI_EXIT_OK || (rc = check_distinct_outputs(o)) != CLI_EXIT_OK)
+    return rc;
+  if (o->preset == SHELLBD_PRESET_AUTHORS_CODE && !(o->kT > 0.0))
+    return cli_usage_error(cmd, "--kT: the authors-code preset needs kT > 0 "
+                           "(its drag is 1/kT), got %g", o->kT);
+  if ((rc = cli_rng_name(cmd, "--rng", o->rng)) != CLI_EXIT_OK)
+    return rc;
+  plan->stage = shellbd_preset_sim_stage(o->preset, o->kT);
+  cli_trajectory_params *t = &plan->traj;
+  t->bd.dt = o->dt;
+  t->bd.drag = isnan(o->drag) ? plan->stage.drag : o->drag;
+  t->bd.kT = plan->stage.kT;
+  t->bd.tension = o->tension;
+  t->rng = o->rng;
+  t->seed = o->seed;
+  t->skin = o->skin;
+  shellbd_error err = { 0 };
+  int status = shellbd_bd_params_check(&t->bd, &err);
+  if (status != SHELLBD_OK)
+    return cli_library_error(cmd, status, &err);
+  if ((rc = cli_step_count(cmd, "--time", o->time, o->dt, 0, &t->steps)))
+    return rc;
+  return cli_step_count(cmd, "--sample-every", o->sample_every, o->dt, 1,
+                        &t->sample_steps);
+}
+
+/* Every parameter of the run, in the order a reader wants them. */
+static int describe_run(const run_options *o, const run_plan *plan,
+                        const char *command, shellbd_meta *m)
+{
+  const cli_trajectory_params *t = &plan->traj;
+  int s = cli_meta_provenance(m, command);
+  if (!s) s = shellbd_meta_set(m, "network", o->network);
+  if (!s) s = shellbd_meta_set(m, "preset", shellbd_preset_name(o->preset));
+  if (!s) s = shellbd_meta_set_double(m, "tension", t->bd.tension);
+  if (!s) s = shellbd_meta_set_double(m, "kT", o->kT);
+  if (!s) s = shellbd_meta_set_double(m, "drag", t->bd.drag);
+  if (!s) s = shellbd_meta_set(m, "drag_from",
+                               isnan(o->drag) ? "preset" : "--drag");
+  if (!s) s = shellbd_meta_set_double(m, "kT_eff", t->bd.kT);
+  if (!s) s = shellbd_meta_set_double(m, "time", o->time);
+  if (!s) s = shellbd_meta_set_double(m, "dt", t->bd.dt);
+  if (!s) s = shellbd_meta_setf(m, "steps", "%llu", t->steps);
+  if (!s) s = shellbd_meta_set_double(m, "sample_every", o->sample_every);
+  if (!s) s = shellbd_meta_setf(m, "sample_steps", "%llu", t->sample_steps);
+  if (!s) s = shellbd_meta_setf(m, "samples", "%llu", cli_sample_count(t));
+  if (!s) s = shellbd_meta_set(m, "rng", t->rng);
+  if (!s) s = shellbd_meta_setf(m, "seed", "%lu", t->seed);
+  if (!s) s = shellbd_meta_set_double(m, "skin", t->skin);
+  if (!s) s = shellbd_meta_set(m, "units", "length a, force f0, time tau, "
+                               "energy f0 a");
+  if (!s) s = shellbd_meta_set(m, "energy", "total U incl. the load "
+                               "-F (x_pole_max - x_pole_min)");
+  return s;
+}
+
+typedef struct {
+  shellbd_output *series, *final, *xyz;
+} run_outputs;
+
+static void abort_outputs(run_outputs *out)
+{
+  shellbd_output_abort(out->series);
+  shellbd_output_abort(out->final);
+  shellbd_output_abort(out->xyz);
+  *out = (run_outputs) { NULL, NULL, NULL };
+}
+
+static int open_outputs(const run_options *o, run_outputs *out)
+{
+  *out = (run_outputs) { NULL, NULL, NULL };
+  int rc = cli_open_output(cmd, "-o", o->output, &out->series);
+  if (rc == CLI_EXIT_OK && o->final != NULL)
+    rc = cli_open_output(cmd, "--final", o->final, &out->final);
+  if (rc == CLI_EXIT_OK && o->xyz != NULL)
+    rc = cli_open_output(cmd, "--xyz", o->xyz, &out->xyz);
+  if (rc != CLI_EXIT_OK)
+    abort_outputs(out);
+  return rc;
+}
+
+/* Commits the outputs in turn.  Should a later one fail, the ones already
+ * renamed into place are removed, so that a run leaves all its files or
+ * none. */
+static int commit_outputs(const run_options *o, run_outputs *out)
+{
+  shellbd_output *pending[3] = { out->series, out->final, out->xyz };
+  const char *paths[3] = { o->output, o->final, o->xyz };
+  *out = (run_outputs) { NULL, NULL, NULL };
+  shellbd_error err = { 0 };
+  for (int k = 0; k < 3; k++) {
+    if (pending[k] == NULL)
+      continue;
+    if (shellbd_output_commit(pending[k], &err) != SHELLBD_OK) {
+      /* Best effort: the run has failed already and says so. */
+      for (int j = 0; j < k; j++)
+        if (pending[j] != NULL)
+          (void) remove(paths[j]);
+      for (int j = k + 1; j < 3; j++)
+        shellbd_output_abort(pending[j]);
+      return cli_runtime_error(cmd, "%s", err.message);
+    }
+  }
+  return CLI_EXIT_OK;
+}
+
+/* The per-sample writer and the running mean of the second half. */
+typedef struct {
+  FILE *series, *xyz;
+  const char *series_path, *xyz_path;
+  unsigned long long index, first_averaged;
+  double extension_sum;
+  unsigned long long averaged;
+} run_recorder;
+
+static int write_row(FILE *f, const cli_sample *s)
+{
+  const shellbd_observables *obs = &s->obs;
+  if (fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g", s->time, obs->extension,
+              obs->pole_distance, obs->transverse_y, obs->transverse_z) < 0)
+    return SHELLBD_EIO;
+  for (int n = 0; n < SHELLBD_N_MODES; n++)
+    if (fprintf(f, ",%.17g", obs->f[n]) < 0)
+      return SHELLBD_EIO;
+  return fprintf(f, ",%.17g\n", s->energy.total) < 0 ? SHELLBD_EIO
+                                                     : SHELLBD_OK;
+}
+
+static int write_frame(FILE *f, const shellbd_network *net,
+                       const cli_sample *s)
+{
+  const size_t n = net->n_beads;
+  const double *r = s->r;
+  if (fprintf(f, "%zu\nProperties=species:S:1:pos:R:3 Time=%.17g\n", n,
+              s->time) < 0)
+    return SHELLBD_EIO;
+  for (size_t i = 0; i < n; i++)
+    if (fprintf(f, "%s %.17g %.17g %.17g\n",
+                net->species_table[net->species[i]].name, r[i], r[n + i],
+                r[2 * n + i]) < 0)
+      return SHELLBD_EIO;
+  return SHELLBD_OK;
+}
+
+static int record_sample(void *context, const shellbd_network *net,
+                         const cli_sample *s, shellbd_error *err)
+{
+  run_recorder *rec = context;
+  if (write_row(rec->series, s) != SHELLBD_OK)
+    return shellbd_error_set(err, SHELLBD_EIO, "%s: write failed",
+                             rec->series_path);
+  if (rec->xyz != NULL && write_frame(rec->xyz, net, s) != SHELLBD_OK)
+    return shellbd_error_set(err, SHELLBD_EIO, "%s: write failed",
+                             rec->xyz_path);
+  if (rec->index >= rec->first_averaged) {
+    rec->extension_sum += s->obs.extension;
+    rec->averaged++;
+  }
+  rec->index++;
+  return SHELLBD_OK;
+}
+
+/* The final state: the input's topology at the new positions, with the
+ * run's parameters added to its metadata as run.<key>. */
+static int write_final(FILE *f, const shellbd_network *net, const double *r,
+                       const shellbd_meta *run_meta)
+{
+  shellbd_network *final = shellbd_network_clone(net);
+  if (final == NULL)
+    return SHELLBD_ENOMEM;
+  memcpy(final->r, r, 3 * net->n_beads * sizeof *r);
+  int status = SHELLBD_OK;
+  for (size_t k = 0; k < shellbd_meta_count(run_meta) && !status; k++) {
+    char key[128];
+    int n = snprintf(key, sizeof key, "run.%s", shellbd_meta_key(run_meta, k));
+    status = n < 0 || (size_t) n >= sizeof key
+                 ? SHELLBD_EINVAL
+                 : shellbd_meta_set(final->meta, key,
+                                    shellbd_meta_value(run_meta, k));
+  }
+  if (status == SHELLBD_OK)
+    status = shellbd_network_write(f, final);
+  shellbd_network_free(final);
+  return status;
+}
+
+static int print_result(const cli_trajectory_params *t,
+                        const run_recorder *rec, const shellbd_network *net,
+                        const double *r)
+{
+  shellbd_observables final;
+  if (shellbd_observe(net, r, &final) != SHELLBD_OK)
+    return cli_runtime_error(cmd, "final state: no shell bead to observe");
+  printf("steps: %llu\nsamples: %llu\n", t->steps, rec->index);
+  printf("mean_extension: %.17g\naveraged_samples: %llu\n",
+         rec->extension_sum / (double) rec->averaged, rec->averaged);
+  printf("final_extension: %.17g\n", final.extension);
+  /* Write errors on stdout are caught by main's final ferror check. */
+  return CLI_EXIT_OK;
+}
+
+/* Reads the network; a file the run cannot observe is bad input too. */
+static int load_network(const char *path, shellbd_network **net)
+{
+  shellbd_error err = { 0 };
+  int status = shellbd_network_read(path, net, &err);
+  if (status != SHELLBD_OK)
+    return status == SHELLBD_ENOMEM ? cli_runtime_error(cmd, "%s", err.message)
+                                    : cli_usage_error(cmd, "%s", err.message);
+  shellbd_observables obs;
+  if (shellbd_observe(*net, (*net)->r, &obs) != SHELLBD_OK) {
+    shellbd_network_free(*net);
+    *net = NULL;
+    return cli_usage_error(cmd, "%s: no shell bead (species 0) to observe",
+                           path);
+  }
+  return CLI_EXIT_OK;
+}
+
+/* The run proper, outputs open; leaves them ready to commit or aborts. */
+static int simulate(const run_options *o, const run_plan *plan,
+                    const shellbd_network *net, const shellbd_meta *run_meta,
+                    run_outputs *out, double *r)
+{
+  FILE *series = shellbd_output_stream(out->series);
+  run_recorder rec = {
+    .series = series, .series_path = o->output,
+    .xyz = out->xyz != NULL ? shellbd_output_stream(out->xyz) : NULL,
+    .xyz_path = o->xyz, .index = 0,
+    .first_averaged = cli_sample_count(&plan->traj) / 2,
+    .extension_sum = 0.0, .averaged = 0
+  };
+  if (cli_write_header(series, run_meta, net) != SHELLBD_OK
+      || fprintf(series, "%s\n", columns) < 0)
+    return cli_runtime_error(cmd, "%s: write failed", o->output);
+  memcpy(r, net->r, 3 * net->n_beads * sizeof *r);
+  shellbd_error err = { 0 };
+  int status = cli_trajectory(net, r, &plan->traj, record_sample, &rec, &err);
+  /* The input was checked: whatever stops the run now (a blow-up, a
+   * write error) is a runtime failure. */
+  if (status != SHELLBD_OK)
+    return cli_runtime_error(cmd, "%s", err.message);
+  if (out->final != NULL) {
+    status = write_final(shellbd_output_stream(out->final), net, r, run_meta);
+    if (status != SHELLBD_OK)
+      return cli_runtime_error(cmd, "--final: %s: %s", o->final,
+                               shellbd_strerror(status));
+  }
+  int rc = commit_outputs(o, out);
+  if (rc == CLI_EXIT_OK)
+    rc = print_result(&plan->traj, &rec, net, r);
+  return rc;
+}
+
+static int execute(const run_options *o, const run_plan *plan,
+                   const char *command)
+{
+  shellbd_network *net = NULL;
+  int rc = load_network(o->network, &net);
+  if (rc != CLI_EXIT_OK)
+    return rc;
+  shellbd_meta *run_meta = shellbd_meta_alloc();
+  double *r = malloc(3 * net->n_beads * sizeof *r);
+  if (run_meta == NULL || r == NULL
+      || describe_run(o, plan, command, run_meta) != SHELLBD_OK)
+    rc = cli_runtime_error(cmd, "out of memory");
+  run_outputs out = { NULL, NULL, NULL };
+  if (rc == CLI_EXIT_OK)
+    rc = open_outputs(o, &out);
+  if (rc == CLI_EXIT_OK)
+    rc = simulate(o, plan, net, run_meta, &out, r);
+  abort_outputs(&out);
+  free(r);
+  shellbd_meta_free(run_meta);
+  shellbd_network_free(net);
+  return rc;
+}
+
+int shellbd_cli_run(int argc, char **argv)
+{
+  char *command = cli_command_line(argc, argv);
+  if (command == NULL)
+    return cli_runtime_error(cmd, "out of memory");
+  run_options o;
+  run_plan plan;
+  int rc = parse_options(argc, argv, &o);
+  if (rc == CLI_EXIT_OK)
+    rc = plan_run(&o, &plan);
+  if (rc == CLI_EXIT_OK)
+    rc = execute(&o, &plan, command);
+  free(command);
+  return rc < 0 ? CLI_EXIT_OK : rc;
+}

@@ -1,0 +1,172 @@
+/* cli/common.h: what the shellbd subcommands share: their entry points, the
+ * exit statuses, one-line error reporting, strict option parsing with range
+ * checks, provenance metadata, and the sampled Brownian-dynamics loop that
+ * both `run` and `demo` drive.
+ *
+ * Conventions of every cli_* function that can fail on user input: it prints
+ * exactly one line "shellbd <command>: <option or file:line>: <problem>" on
+ * stderr and returns CLI_EXIT_USAGE; on success it returns CLI_EXIT_OK.  The
+ * callers therefore only propagate the status. */
+#ifndef SHELLBD_CLI_COMMON_H
+#define SHELLBD_CLI_COMMON_H
+
+#include <stdio.h>
+
+#include "shellbd.h"
+
+/* Exit statuses of the program. */
+enum {
+  CLI_EXIT_OK = 0,
+  CLI_EXIT_RUNTIME = 1, /* blow-up, write failure, out of memory */
+  CLI_EXIT_USAGE = 2    /* any bad input: options, numbers, input files */
+};
+
+/* The subcommands.  argv[0] is the subcommand's name ("build", ...). */
+int shellbd_cli_build(int argc, char **argv);
+int shellbd_cli_info(int argc, char **argv);
+int shellbd_cli_run(int argc, char **argv);
+int shellbd_cli_demo(int argc, char **argv);
+
+/* ---- error reporting ---------------------------------------------------- */
+
+/* "shellbd <cmd>: <message>\n" on stderr; returns CLI_EXIT_USAGE. */
+int cli_usage_error(const char *cmd, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+/* The same line; returns CLI_EXIT_RUNTIME. */
+int cli_runtime_error(const char *cmd, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+/* The library's message for status; the exit status it maps to (EINVAL and
+ * EFORMAT are the user's input, everything else is a runtime failure). */
+int cli_library_error(const char *cmd, int status, const shellbd_error *err);
+
+/* The message for getopt_long's '?' (unknown option) or ':' (missing
+ * value), given the option character c it returned.  Returns
+ * CLI_EXIT_USAGE. */
+int cli_getopt_error(const char *cmd, int c, char **argv);
+
+/* Refuses positional arguments beyond `allowed`, starting at argv[first]. */
+int cli_no_extra_arguments(const char *cmd, int argc, char **argv, int first,
+                           int allowed);
+
+/* ---- strict option values ----------------------------------------------- */
+
+/* Each parses text as the value of option opt with full consumption (the
+ * shellbd_parse_* functions) and checks the range in its name. */
+int cli_positive_size(const char *cmd, const char *opt, const char *text,
+                      size_t *out);
+int cli_positive_int(const char *cmd, const char *opt, const char *text,
+                     int *out);
+int cli_positive_ulong(const char *cmd, const char *opt, const char *text,
+                       unsigned long *out);
+int cli_positive_double(const char *cmd, const char *opt, const char *text,
+                        double *out);
+int cli_nonnegative_double(const char *cmd, const char *opt,
+                           const char *text, double *out);
+int cli_finite_double(const char *cmd, const char *opt, const char *text,
+                      double *out);
+/* A preset name -> SHELLBD_PRESET_*. */
+int cli_preset(const char *cmd, const char *opt, const char *text,
+               int *preset);
+/* The generator name must be one GSL knows (checked by allocating it). */
+int cli_rng_name(const char *cmd, const char *opt, const char *name);
+/* The message for a required option that was not given. */
+int cli_missing(const char *cmd, const char *opt);
+
+/* A whole number of steps of dt closest to duration, at least `minimum`;
+ * refuses counts too large to represent exactly. */
+int cli_step_count(const char *cmd, const char *opt, double duration,
+                   double dt, unsigned long long minimum,
+                   unsigned long long *steps);
+
+/* Probes that path can be written (a temporary is created and removed),
+ * before any work is done. */
+int cli_check_output(const char *cmd, const char *opt, const char *path);
+/* Opens an atomic output; on failure prints and returns CLI_EXIT_USAGE (the
+ * path is the user's input: missing directory, a directory, no write
+ * permission). */
+int cli_open_output(const char *cmd, const char *opt, const char *path,
+                    shellbd_output **out);
+
+/* ---- provenance ---------------------------------------------------------- */
+
+/* "shellbd <argv[0]> <argv[1]> ...": the command line as typed after the
+ * program name.  Must be called before getopt_long permutes argv.  Returns
+ * NULL when out of memory; the caller frees. */
+char *cli_command_line(int argc, char **argv);
+
+/* Sets "program" = "shellbd <version>" and "command" in meta. */
+int cli_meta_provenance(shellbd_meta *meta, const char *command);
+
+/* Writes the "# key = value" header: meta with prefix "# ", then the
+ * network's meta with prefix "# network." (network may be NULL). */
+int cli_write_header(FILE *stream, const shellbd_meta *meta,
+                     const shellbd_network *network);
+
+/* ---- network summaries --------------------------------------------------- */
+
+typedef struct {
+  size_t shell_beads;         /* beads of species 0 */
+  double mean_degree;         /* over shell beads, shell + connect bonds */
+  size_t min_degree, max_degree;
+  size_t connectivity_bonds;  /* bonds of origin CONNECT */
+  size_t components;          /* over all bonds */
+} cli_network_stats;
+
+/* Degree statistics of net; degree (N entries, caller-allocated) receives
+ * each bead's shell + connect degree.  SHELLBD_ENOMEM when the component
+ * count runs out of memory. */
+int cli_network_stats_compute(const shellbd_network *net, size_t *degree,
+                              cli_network_stats *stats);
+
+/* "<N> beads, <M> bonds (<k> connectivity), mean degree <z>, degree
+ * <min>..<max>, <c> component(s)" without a newline.  Returns a status
+ * as cli_network_stats_compute (or SHELLBD_EIO for a failed write). */
+int cli_print_network_summary(FILE *stream, const shellbd_network *net);
+
+/* Builds the shell of p (p->mixing set from preset here) and records
+ * "program", "command" and "preset" in its meta.  Prints the one-line
+ * message on failure; returns an exit status. */
+int cli_build_network(const char *cmd, const shellbd_build_params *p,
+                      int preset, const char *command,
+                      shellbd_network **out);
+
+/* The library's name for a mixing rule ("code", "paper"). */
+const char *cli_mixing_name(int mixing);
+
+/* ---- the sampled BD loop -------------------------------------------------- */
+
+/* One sample: the state after `step` steps (time = step * dt). */
+typedef struct {
+  unsigned long long step;
+  double time;                 /* tau */
+  shellbd_observables obs;
+  shellbd_energy energy;       /* at the run's tension, f0 a */
+  const double *r;             /* positions of this state (3N) */
+} cli_sample;
+
+/* Called for each sample, step 0 included; a nonzero return (a status)
+ * stops the loop and is returned. */
+typedef int (*cli_sample_fn)(void *context, const shellbd_network *net,
+                             const cli_sample *sample, shellbd_error *err);
+
+typedef struct {
+  shellbd_bd_params bd;           /* dt, textbook drag and kT, tension */
+  unsigned long long steps;       /* Euler-Maruyama steps */
+  unsigned long long sample_steps;/* steps between samples (>= 1) */
+  const char *rng;                /* GSL generator name */
+  unsigned long seed;
+  double skin;                    /* neighbour-list skin, a */
+} cli_trajectory_params;
+
+/* Integrates r (3N, updated in place; starts at the network's state or any
+ * other) for p->steps steps with shellbd_bd_step, sampling every
+ * p->sample_steps steps and at step 0.  Returns the first failing status
+ * (SHELLBD_EBLOWUP with the library's message, or the callback's). */
+int cli_trajectory(const shellbd_network *net, double *r,
+                   const cli_trajectory_params *p, cli_sample_fn on_sample,
+                   void *context, shellbd_error *err);
+
+/* Number of samples cli_trajectory produces: steps / sample_steps + 1. */
+unsigned long long cli_sample_count(const cli_trajectory_params *p);
+
+#endif

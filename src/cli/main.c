@@ -1,0 +1,100 @@
+/* cli/main.c: the shellbd program's entry point.  Dispatches
+ *   shellbd <command> [options]
+ * to the subcommands of cli/cmd_*.c, answers --version and --help, and
+ * turns a failed write to standard output into a runtime failure, so that
+ * no command reports success with a truncated answer. */
+#include <stdio.h>
+#include <string.h>
+
+#include "common.h"
+
+typedef struct {
+  const char *name;
+  int (*run)(int argc, char **argv);
+  const char *summary;
+} command_entry;
+
+static const command_entry commands[] = {
+  { "build", shellbd_cli_build, "build a bonded shell network (Methods)" },
+  { "info", shellbd_cli_info, "describe a network file" },
+  { "run", shellbd_cli_run, "Brownian dynamics of a shell under tension" },
+  { "demo", shellbd_cli_demo,
+    "tension-extension table of a small shell, nothing written" },
+};
+
+static const size_t n_commands = sizeof commands / sizeof commands[0];
+
+static void print_usage(FILE *stream)
+{
+  fprintf(stream,
+          "usage: shellbd <command> [options]\n"
+          "       shellbd <command> --help\n"
+          "       shellbd --version\n"
+          "\n"
+          "Brownian dynamics of biopolymeric shells (Banigan, Stephens and "
+          "Marko,\nBiophys. J. 2017).  Lengths in bead diameters a, forces "
+          "in f0, time in tau.\n\ncommands:\n");
+  for (size_t i = 0; i < n_commands; i++)
+    fprintf(stream, "  %-6s %s\n", commands[i].name, commands[i].summary);
+  fprintf(stream, "  %-6s %s\n", "help", "this list, or 'help <command>'");
+}
+
+static const command_entry *find_command(const char *name)
+{
+  for (size_t i = 0; i < n_commands; i++)
+    if (strcmp(commands[i].name, name) == 0)
+      return &commands[i];
+  return NULL;
+}
+
+/* "shellbd help build" is "shellbd build --help". */
+static int help(int argc, char **argv)
+{
+  if (argc < 2) {
+    print_usage(stdout);
+    return CLI_EXIT_OK;
+  }
+  const command_entry *command = find_command(argv[1]);
+  if (command == NULL)
+    return cli_usage_error("help", "'%s': unknown command", argv[1]);
+  char option[] = "--help";
+  char *help_argv[] = { argv[1], option, NULL };
+  return command->run(2, help_argv);
+}
+
+static int dispatch(int argc, char **argv)
+{
+  if (argc < 2) {
+    fprintf(stderr, "shellbd: missing command (see 'shellbd --help')\n");
+    return CLI_EXIT_USAGE;
+  }
+  const char *name = argv[1];
+  if (strcmp(name, "--version") == 0 || strcmp(name, "-V") == 0) {
+    printf("shellbd %s\n", shellbd_version());
+    return CLI_EXIT_OK;
+  }
+  if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0) {
+    print_usage(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (strcmp(name, "help") == 0)
+    return help(argc - 1, argv + 1);
+  const command_entry *command = find_command(name);
+  if (command == NULL) {
+    fprintf(stderr, "shellbd: '%s': unknown command (see 'shellbd --help')\n",
+            name);
+    return CLI_EXIT_USAGE;
+  }
+  return command->run(argc - 1, argv + 1);
+}
+
+int main(int argc, char **argv)
+{
+  int rc = dispatch(argc, argv);
+  /* A failed command has already said why, in its one line. */
+  if ((fflush(stdout) != 0 || ferror(stdout)) && rc == CLI_EXIT_OK) {
+    fprintf(stderr, "shellbd: write error on standard output\n");
+    rc = CLI_EXIT_RUNTIME;
+  }
+  return rc;
+}

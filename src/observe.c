@@ -1,0 +1,69 @@
+/* observe.c: shape observables over the shell beads (shellbd/observe.h).
+ *   L = max x - min x;  L_y, L_z likewise;  pole distance |r_max - r_min|;
+ *   f_n = |sum_j r_perp,j e^{i n phi_j}| / (pi N_s)          (Eq. 9)
+ * about the shell's centre of mass in the y-z plane.  The extents update the
+ * minimum and the maximum independently (the authors' code's `else if` could
+ * miss one, see the reference facts). */
+#include <math.h>
+
+#include "shellbd/observe.h"
+
+int shellbd_observe(const shellbd_network *net, const double *r,
+                    shellbd_observables *obs)
+{
+  size_t n = net->n_beads;
+  const double *x = r, *y = r + n, *z = r + 2 * n;
+  size_t shell = 0;
+  double lo[3] = { INFINITY, INFINITY, INFINITY };
+  double hi[3] = { -INFINITY, -INFINITY, -INFINITY };
+  double cy = 0, cz = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (net->species[i] != SHELLBD_SPECIES_SHELL)
+      continue;
+    const double p[3] = { x[i], y[i], z[i] };
+    for (int c = 0; c < 3; c++) {
+      if (p[c] < lo[c])
+        lo[c] = p[c];
+      if (p[c] > hi[c])
+        hi[c] = p[c];
+    }
+    cy += y[i];
+    cz += z[i];
+    shell++;
+  }
+  if (shell == 0)
+    return SHELLBD_EINVAL;
+  cy /= (double) shell;
+  cz /= (double) shell;
+  obs->extension = hi[0] - lo[0];
+  obs->transverse_y = hi[1] - lo[1];
+  obs->transverse_z = hi[2] - lo[2];
+  size_t a = net->pole_min, b = net->pole_max;
+  obs->pole_distance = sqrt((x[b] - x[a]) * (x[b] - x[a])
+                            + (y[b] - y[a]) * (y[b] - y[a])
+                            + (z[b] - z[a]) * (z[b] - z[a]));
+
+  double re[SHELLBD_N_MODES] = { 0 }, im[SHELLBD_N_MODES] = { 0 };
+  for (size_t i = 0; i < n; i++) {
+    if (net->species[i] != SHELLBD_SPECIES_SHELL)
+      continue;
+    double dy = y[i] - cy, dz = z[i] - cz;
+    double r_perp = sqrt(dy * dy + dz * dz);
+    if (r_perp == 0)
+      continue; /* on the axis: contributes nothing to any mode */
+    /* e^{i n phi} by repeated multiplication with e^{i phi} = (dy + i dz)/r */
+    double c1 = dy / r_perp, s1 = dz / r_perp;
+    double cn = 1, sn = 0;
+    for (int m = 0; m < SHELLBD_N_MODES; m++) {
+      re[m] += r_perp * cn;
+      im[m] += r_perp * sn;
+      double next_c = cn * c1 - sn * s1;
+      sn = sn * c1 + cn * s1;
+      cn = next_c;
+    }
+  }
+  double norm = 1.0 / (M_PI * (double) shell);
+  for (int m = 0; m < SHELLBD_N_MODES; m++)
+    obs->f[m] = norm * hypot(re[m], im[m]);
+  return SHELLBD_OK;
+}

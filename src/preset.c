@@ -1,0 +1,56 @@
+/* preset.c: the paper's and the authors' code's dynamics in textbook form
+ * (shellbd/preset.h; derivation in docs/model.md, "Presets").
+ *
+ * The authors' code moves a bead by D F dt + sqrt(2 D dt) g with D = kT.
+ * Matching dr = (F/zeta) dt + sqrt(2 kT_eff dt / zeta) g term by term gives
+ * zeta = 1/kT (drift) and kT_eff / zeta = kT, i.e. kT_eff = 1 (noise).  Its
+ * zero-temperature stage uses D = 1 with the noise sqrt(2 kT dt) kept:
+ * zeta = 1, kT_eff = kT. */
+#include <string.h>
+
+#include "shellbd/network.h"
+#include "shellbd/preset.h"
+
+int shellbd_preset_from_name(const char *name)
+{
+  if (name == NULL)
+    return -1;
+  if (strcmp(name, "paper") == 0)
+    return SHELLBD_PRESET_PAPER;
+  if (strcmp(name, "authors-code") == 0)
+    return SHELLBD_PRESET_AUTHORS_CODE;
+  return -1;
+}
+
+const char *shellbd_preset_name(int preset)
+{
+  switch (preset) {
+  case SHELLBD_PRESET_PAPER: return "paper";
+  case SHELLBD_PRESET_AUTHORS_CODE: return "authors-code";
+  default: return "unknown";
+  }
+}
+
+shellbd_stage shellbd_preset_sim_stage(int preset, double kT)
+{
+  shellbd_stage stage = { 1.0, kT };
+  if (preset == SHELLBD_PRESET_AUTHORS_CODE) {
+    stage.drag = 1.0 / kT;
+    stage.kT = 1.0;
+  }
+  return stage;
+}
+
+shellbd_stage shellbd_preset_zero_stage(int preset, double kT)
+{
+  shellbd_stage stage = { 1.0, 0.0 };
+  if (preset == SHELLBD_PRESET_AUTHORS_CODE)
+    stage.kT = kT;
+  return stage;
+}
+
+int shellbd_preset_mixing(int preset)
+{
+  return preset == SHELLBD_PRESET_AUTHORS_CODE ? SHELLBD_MIXING_CODE
+                                               : SHELLBD_MIXING_PAPER;
+}

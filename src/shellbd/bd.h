@@ -1,0 +1,52 @@
+/* shellbd/bd.h: Brownian dynamics, the Euler-Maruyama integration of Eq. 2,
+ *   zeta dr/dt = -grad U + eta(t),   <eta eta> = 2 zeta kT delta(t - t'),
+ * in textbook form, one step of dt:
+ *   r <- r + (f(r) / zeta) dt + sqrt(2 kT dt / zeta) xi,   xi ~ N(0, 1)^3N.
+ * The workspace owns the generator, the force array and the neighbour list;
+ * shellbd_bd_step allocates nothing and does no I/O. */
+#ifndef SHELLBD_BD_H
+#define SHELLBD_BD_H
+
+#include <gsl/gsl_rng.h>
+#include "shellbd/forces.h"
+#include "shellbd/network.h"
+#include "shellbd/status.h"
+
+#define SHELLBD_DT_DEFAULT 5e-4
+/* A step that moves a bead farther than this (a) stops the run. */
+#define SHELLBD_BD_MAX_DISPLACEMENT 0.5
+
+typedef struct {
+  double dt;        /* time step, tau */
+  double drag;      /* zeta, f0 tau / a */
+  double kT;        /* temperature sampled, f0 a (0: no noise) */
+  double tension;   /* F on each pole, f0 */
+} shellbd_bd_params;
+
+typedef struct shellbd_bd shellbd_bd;
+
+/* A workspace for net: generator rng_name seeded with seed, neighbour list of
+ * the given skin (a).  Returns NULL and fills err on failure. */
+shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
+                             unsigned long seed, double skin,
+                             shellbd_error *err);
+void shellbd_bd_free(shellbd_bd *bd);
+
+/* SHELLBD_EINVAL for dt <= 0, drag <= 0, kT < 0 or non-finite values. */
+int shellbd_bd_params_check(const shellbd_bd_params *p, shellbd_error *err);
+
+/* One Euler-Maruyama step of r (3N, updated in place).  On a non-finite
+ * coordinate or a displacement above SHELLBD_BD_MAX_DISPLACEMENT it returns
+ * SHELLBD_EBLOWUP naming the step and the bead, and leaves r as it was
+ * before the step. */
+int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
+                    const shellbd_bd_params *p, shellbd_error *err);
+
+/* Steps taken by this workspace; the generator (for checkpoints). */
+unsigned long long shellbd_bd_steps(const shellbd_bd *bd);
+gsl_rng *shellbd_bd_rng(shellbd_bd *bd);
+/* Forces and energy of the last step's starting point. */
+const double *shellbd_bd_forces(const shellbd_bd *bd);
+const shellbd_energy *shellbd_bd_energy(const shellbd_bd *bd);
+
+#endif

@@ -1,0 +1,284 @@
+#!/bin/sh
+# tests/cli_errors.sh: the shellbd program on bad input and on a few good
+# ones.  Every bad input must give exit status 2, exactly one line on
+# stderr naming the offending option (or file:line), and leave no file
+# behind (not even a temporary).  The good cases: a build + info round
+# trip with every key info promises, a short run, --help of every command
+# and --version.
+#
+# Run by `make check` with SHELLBD (the built program) and srcdir set;
+# standalone: sh tests/cli_errors.sh from the build tree (SHELLBD defaults
+# to ./shellbd).  Exit 0 when every case passes; last line "N passed, M failed".
+
+SHELLBD=${SHELLBD:-./shellbd}
+srcdir=${srcdir:-.}
+
+passed=0
+failed=0
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/cli_errors.XXXXXX") || {
+  echo "cli_errors: cannot create a temporary directory" >&2
+  exit 1
+}
+trap 'rm -rf "$work"' EXIT
+trap 'exit 1' HUP INT TERM
+
+pass() { passed=$((passed + 1)); }
+fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+# Every case writes into its own empty directory, so "no output" is
+# checked as "the directory is still empty".
+case_number=0
+new_case_dir() {
+  case_number=$((case_number + 1))
+  dir="$work/case$case_number"
+  mkdir "$dir"
+}
+
+lines_of() { awk 'END { print NR }' "$1"; }
+
+# expect_failure STATUS NAME NEEDLE COMMAND...: run COMMAND (it may write
+# into $dir) and check the exit STATUS, one stderr line containing NEEDLE
+# (a grep pattern) and $dir left empty.
+expect_failure() {
+  expected=$1
+  name=$2
+  needle=$3
+  shift 3
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  status=$?
+  problem=""
+  if [ "$status" -ne "$expected" ]; then
+    problem="exit status $status, expected $expected"
+  elif [ "$(lines_of "$work/stderr")" -ne 1 ]; then
+    problem="$(lines_of "$work/stderr") lines on stderr, expected 1"
+  elif ! grep -q -e "$needle" "$work/stderr"; then
+    problem="stderr does not name '$needle'"
+  elif [ -n "$(ls -A "$dir")" ]; then
+    problem="left files behind: $(ls -A "$dir" | tr '\n' ' ')"
+  fi
+  if [ -z "$problem" ]; then
+    pass
+  else
+    fail "$name: $problem; stderr: $(cat "$work/stderr")"
+  fi
+}
+
+# Bad input: status 2.
+expect_usage() { expect_failure 2 "$@"; }
+
+# ---------------------------------------------------------------- build
+new_case_dir
+expect_usage "build --beads 0" "--beads" \
+  "$SHELLBD" build --beads 0 --radius 1.414 -o "$dir/s.net"
+new_case_dir
+expect_usage "build --beads -5" "--beads" \
+  "$SHELLBD" build --beads -5 --radius 1.414 -o "$dir/s.net"
+new_case_dir
+expect_usage "build --beads abc" "--beads" \
+  "$SHELLBD" build --beads abc --radius 1.414 -o "$dir/s.net"
+new_case_dir
+expect_usage "build --radius 0" "--radius" \
+  "$SHELLBD" build --beads 40 --radius 0 -o "$dir/s.net"
+new_case_dir
+expect_usage "build --radius nan" "--radius" \
+  "$SHELLBD" build --beads 40 --radius nan -o "$dir/s.net"
+new_case_dir
+expect_usage "build --kbond -1" "--kbond" \
+  "$SHELLBD" build --beads 40 --radius 1.414 --kbond -1 -o "$dir/s.net"
+new_case_dir
+expect_usage "build --dt 0" "--dt" \
+  "$SHELLBD" build --beads 40 --radius 1.414 --dt 0 -o "$dir/s.net"
+new_case_dir
+expect_usage "build --z 9 --zmax 8" "--z" \
+  "$SHELLBD" build --beads 40 --radius 1.414 --z 9 --zmax 8 -o "$dir/s.net"
+new_case_dir
+expect_usage "build --beads 5 (too few for z = 6)" "--beads" \
+  "$SHELLBD" build --beads 5 --radius 1.414 -o "$dir/s.net"
+new_case_dir
+expect_usage "build unknown option" "--bogus" \
+  "$SHELLBD" build --beads 40 --radius 1.414 --bogus 3 -o "$dir/s.net"
+new_case_dir
+expect_usage "build missing -o" "-o" \
+  "$SHELLBD" build --beads 40 --radius 1.414
+new_case_dir
+expect_usage "build --preset unknown" "--preset" \
+  "$SHELLBD" build --beads 40 --radius 1.414 --preset bogus -o "$dir/s.net"
+new_case_dir
+expect_usage "build --rng unknown" "--rng" \
+  "$SHELLBD" build --beads 40 --radius 1.414 --rng bogus -o "$dir/s.net"
+new_case_dir
+expect_usage "build -o into a missing directory" "nodir" \
+  "$SHELLBD" build --beads 40 --radius 1.414 -o "$dir/nodir/s.net"
+new_case_dir
+expect_usage "unknown command" "bogus" "$SHELLBD" bogus
+
+# ---------------------------------------------------------------- a valid network
+# N = 40, R = 1.414 (sigma = N / R^2 = 20); tau-build 1 keeps it fast.
+net="$work/shell.net"
+if "$SHELLBD" build --beads 40 --radius 1.414 --tau-build 1 -o "$net" \
+     >"$work/build.out" 2>"$work/build.err" && [ -s "$net" ] \
+   && [ ! -s "$work/build.err" ]; then
+  pass
+else
+  fail "build of the test network: $(cat "$work/build.err")"
+fi
+
+if "$SHELLBD" info "$net" >"$work/info.out" 2>"$work/info.err"; then
+  pass
+else
+  fail "info of the test network: $(cat "$work/info.err")"
+fi
+for key in beads bonds mean_degree min_degree max_degree connectivity_bonds \
+           components poles radius mean_radius energy energy_bond \
+           energy_repulsion species mixing seed degree_histogram; do
+  if grep -q "^$key: ." "$work/info.out"; then
+    pass
+  else
+    fail "info does not print '$key: <value>'"
+  fi
+done
+if grep -q '^beads: 40$' "$work/info.out" \
+   && grep -q '^components: 1$' "$work/info.out"; then
+  pass
+else
+  fail "info: expected 'beads: 40' and 'components: 1'"
+fi
+
+# corrupt NAME AWK-PROGRAM: a copy of the test network through awk; fails
+# the case when the copy came out identical (the corruption missed).
+corrupt() {
+  awk "$2" "$net" >"$work/$1" || return 1
+  if cmp -s "$net" "$work/$1"; then
+    fail "corruption '$1' did not change the file"
+    return 1
+  fi
+  return 0
+}
+
+positions_line=$(grep -n '^\[positions\]' "$net" | cut -d: -f1)
+head -n "$((positions_line + 5))" "$net" >"$work/truncated.net"
+if corrupt nan.net \
+     'after == 1 { $1 = "nan"; after = 0 }
+      /^\[positions\]/ { after = 1 }
+      { print }'; then
+  new_case_dir
+  expect_usage "info on a NaN coordinate" "nan.net:[0-9]" \
+    "$SHELLBD" info "$work/nan.net"
+fi
+if corrupt badbond.net \
+     'after == 1 { $1 = "99999"; after = 0 }
+      /^\[bonds\]/ { after = 1 }
+      { print }'; then
+  new_case_dir
+  expect_usage "info on a bad bond index" "badbond.net:[0-9]" \
+    "$SHELLBD" info "$work/badbond.net"
+fi
+if corrupt version.net \
+     '/^format *= *shellbd-network/ { sub(/[0-9]+ *$/, "99") }
+      { print }'; then
+  new_case_dir
+  expect_usage "info on a wrong format version" "version.net:[0-9]" \
+    "$SHELLBD" info "$work/version.net"
+fi
+new_case_dir
+expect_usage "info on a truncated file" "truncated.net:[0-9]" \
+  "$SHELLBD" info "$work/truncated.net"
+new_case_dir
+expect_usage "info on a missing file" "missing.net" \
+  "$SHELLBD" info "$work/missing.net"
+new_case_dir
+expect_usage "info without a file" "network file" "$SHELLBD" info
+
+# ---------------------------------------------------------------- run
+new_case_dir
+expect_usage "run --time 0" "--time" \
+  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 0 -o "$dir/s.csv"
+new_case_dir
+expect_usage "run --dt -1" "--dt" \
+  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 1 --dt -1 -o "$dir/s.csv"
+new_case_dir
+expect_usage "run --force nan" "--force" \
+  "$SHELLBD" run "$net" --force nan --kT 0.001 --time 1 -o "$dir/s.csv"
+new_case_dir
+expect_usage "run missing --kT" "--kT" \
+  "$SHELLBD" run "$net" --force 1 --time 1 -o "$dir/s.csv"
+new_case_dir
+expect_usage "run --preset authors-code --kT 0" "--kT" \
+  "$SHELLBD" run "$net" --force 1 --kT 0 --time 1 --preset authors-code \
+  -o "$dir/s.csv"
+new_case_dir
+expect_usage "run -o into a missing directory" "nodir" \
+  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 0.01 \
+  -o "$dir/nodir/s.csv"
+new_case_dir
+expect_usage "run --xyz into a missing directory" "nodir" \
+  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 0.01 \
+  -o "$dir/s.csv" --xyz "$dir/nodir/t.xyz"
+new_case_dir
+expect_usage "run on a NaN coordinate" "nan.net:[0-9]" \
+  "$SHELLBD" run "$work/nan.net" --force 1 --kT 0.001 --time 0.01 \
+  -o "$dir/s.csv"
+
+# A blow-up is a runtime failure (status 1), and leaves no output either:
+# dt = 0.05 with F = 1000 moves a pole bead by 50 a in the first step.
+new_case_dir
+expect_failure 1 "run blow-up" "step" \
+  "$SHELLBD" run "$net" --force 1000 --kT 0.001 --time 1 --dt 0.05 \
+  -o "$dir/s.csv" --final "$dir/f.net" --xyz "$dir/t.xyz"
+
+# A short good run: 100 steps sampled every 10; header, columns, rows.
+series="$work/series.csv"
+if "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 0.05 \
+     --sample-every 0.005 -o "$series" --final "$work/final.net" \
+     >"$work/run.out" 2>"$work/run.err"; then
+  pass
+else
+  fail "short run: $(cat "$work/run.err")"
+fi
+columns='time,extension,pole_distance,transverse_y,transverse_z,f0,f1,f2,f3,f4,f5,f6,f7,f8,energy'
+if grep -q "^$columns\$" "$series" 2>/dev/null \
+   && [ "$(grep -c -v '^#' "$series")" -eq 12 ] \
+   && grep -q '^# steps = 100$' "$series" \
+   && grep -q '^# network\.' "$series"; then
+  pass
+else
+  fail "short run: series.csv lacks the column line, 11 rows or the header"
+fi
+if "$SHELLBD" info "$work/final.net" 2>/dev/null | grep -q '^meta.run.steps: 100$'; then
+  pass
+else
+  fail "short run: the --final network lacks run.steps"
+fi
+
+# ---------------------------------------------------------------- help, version
+for command in build info run demo; do
+  if "$SHELLBD" "$command" --help >"$work/help.out" 2>&1 \
+     && grep -q "usage: shellbd $command" "$work/help.out"; then
+    pass
+  else
+    fail "$command --help: exit status or usage line"
+  fi
+done
+for option in --beads --radius --z --zmax --kbond --kexc --seed --preset \
+              --tau-build --dt --rng; do
+  if "$SHELLBD" build --help | grep -q -e "$option .*default\|$option .*required"; then
+    pass
+  else
+    fail "build --help does not list $option with its default"
+  fi
+done
+if "$SHELLBD" --help >"$work/help.out" 2>&1 && grep -q demo "$work/help.out" \
+   && "$SHELLBD" help >/dev/null 2>&1; then
+  pass
+else
+  fail "shellbd --help / shellbd help"
+fi
+if "$SHELLBD" --version 2>&1 | grep -q '^shellbd [0-9][0-9]*\.[0-9][0-9]*\.[0-9][0-9]*$'; then
+  pass
+else
+  fail "--version: expected 'shellbd X.Y.Z'"
+fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
