@@ -25,10 +25,16 @@ LIB_SOURCES = \
 	src/bd.c \
 	src/observe.c \
 	src/stats.c \
+	src/table.c \
+	src/hessian.c \
+	src/zerot.c \
+	src/protocol.c \
+	src/sweep.c \
 	src/version.c
 
 # Headers of the library's sources that are not installed.
-LIB_PRIVATE_HEADER_FILES =
+LIB_PRIVATE_HEADER_FILES = \
+	src/sundials_compat.h
 
 # Installed as $(includedir)/shellbd/NAME.h.
 PUBLIC_HEADER_FILES = \
@@ -45,6 +51,11 @@ PUBLIC_HEADER_FILES = \
 	src/shellbd/bd.h \
 	src/shellbd/observe.h \
 	src/shellbd/stats.h \
+	src/shellbd/table.h \
+	src/shellbd/hessian.h \
+	src/shellbd/zerot.h \
+	src/shellbd/protocol.h \
+	src/shellbd/sweep.h \
 	src/shellbd/version.h
 
 lib_LTLIBRARIES = libshellbd.la
@@ -67,6 +78,7 @@ CLI_SOURCES = \
 	src/cli/cmd_build.c \
 	src/cli/cmd_info.c \
 	src/cli/cmd_run.c \
+	src/cli/cmd_sweep.c \
 	src/cli/cmd_demo.c
 
 bin_PROGRAMS = shellbd
@@ -85,7 +97,8 @@ CHECK_TESTS = \
 
 # Shell tests, run with $(SHELL) against the built ./shellbd.
 SHELL_TESTS = \
-	tests/cli_errors.sh
+	tests/cli_errors.sh \
+	tests/sweep_invariance.sh
 
 TEST_HEADER_FILES = tests/testutil.h
 

@@ -35,6 +35,11 @@ AC_DEFINE([SHELLBD_HAVE_GSL], [1], [Define to 1 when GSL is available.])
 # SUNDIALS (CVODE, KINSOL, KLU) and SuiteSparse KLU: m4/shellbd_sundials.m4.
 SHELLBD_CHECK_SUNDIALS
 
+# LAPACK (dense symmetric eigenvalues for the T = 0 stability check; the
+# Fortran symbols, so no header).
+AC_SEARCH_LIBS([dsyevr_], [lapack], [],
+  [AC_MSG_ERROR([LAPACK not found: install liblapack-dev (Debian: apt-get install liblapack-dev)])])
+
 # Check, the unit-test framework of `make check'.
 PKG_CHECK_MODULES([CHECK], [check >= 0.10], [],
   [AC_MSG_ERROR([Check >= 0.10 not found: install check (Debian: apt-get install check)

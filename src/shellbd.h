@@ -14,5 +14,10 @@
 #include "shellbd/bd.h"
 #include "shellbd/observe.h"
 #include "shellbd/stats.h"
+#include "shellbd/table.h"
+#include "shellbd/hessian.h"
+#include "shellbd/zerot.h"
+#include "shellbd/protocol.h"
+#include "shellbd/sweep.h"
 #include "shellbd/version.h"
 #endif

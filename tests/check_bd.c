@@ -240,6 +240,8 @@ START_TEST(test_drift) {
   memcpy(r, net->r, sizeof r);
   step_ok(bd, net, r, &p);
   const double move = F * dt / zeta;
+  /* one step: x + f dt / zeta rounds by ~eps |x| (|x| <= 10), the
+   * subtraction is exact (Sterbenz) or adds as much: 4 eps |x| */
   ck_assert_close(r[1] - net->r[1], move, 4 * DBL_EPSILON * 10.0);
   ck_assert_close(r[0] - net->r[0], -move, 4 * DBL_EPSILON * 1.0);
   for (int s = 1; s < 1000; s++) step_ok(bd, net, r, &p);
@@ -331,9 +333,25 @@ START_TEST(test_determinism) {
 }
 END_TEST
 
+/* The largest single force term G: a repulsion k c (at d -> 0) or a bond's
+ * k |d - l|, plus the load (as in check_forces.c). */
+static double largest_term(const shellbd_network *net, const double *r,
+                           double tension) {
+  const size_t n = net->n_beads;
+  double k, c;
+  shellbd_network_pair(net, 0, 0, &k, &c);
+  double g = k * c;
+  for (size_t b = 0; b < net->n_bonds; b++) {
+    size_t i = net->bond_i[b], j = net->bond_j[b];
+    double dx = r[i] - r[j], dy = r[n + i] - r[n + j], dz = r[2 * n + i] - r[2 * n + j];
+    g = fmax(g, net->stiffness[b] *
+                    fabs(sqrt(dx * dx + dy * dy + dz * dz) - net->rest_length[b]));
+  }
+  return g + fabs(tension);
+}
+
 /* bd_forces / bd_energy are those of the last step's starting point
- * (cell list against all pairs: the 256 eps G bound of check_forces.c, with
- * G <= k_exc * contact + load = 100 + 2.385). */
+ * (cell list against all pairs: the 256 eps G bound of check_forces.c). */
 START_TEST(test_step_forces) {
   shellbd_network *net = small_shell();
   const size_t n3 = 3 * net->n_beads;
@@ -354,7 +372,7 @@ START_TEST(test_step_forces) {
   ck_assert_int_eq(shellbd_forces_compute(net, r0, p.tension, NULL, f, &e),
                    SHELLBD_OK);
   const double *fb = shellbd_bd_forces(bd);
-  const double tol = 256 * DBL_EPSILON * (100.0 + 2.385 + 1.0);
+  const double tol = 256 * DBL_EPSILON * largest_term(net, r0, p.tension);
   for (size_t k = 0; k < n3; k++) ck_assert_close(fb[k], f[k], tol);
   const shellbd_energy *eb = shellbd_bd_energy(bd);
   /* sums of ~1000 terms: 2 * 1000 eps relative */
@@ -491,13 +509,13 @@ START_TEST(test_preset) {
   ck_assert(s.drag == 1.0 && s.kT == 0.0);
   /* authors-code: zeta = 1/kT, kT_eff = 1; zero stage: zeta = 1, kT kept */
   s = shellbd_preset_sim_stage(SHELLBD_PRESET_AUTHORS_CODE, kT);
-  ck_assert_close(s.drag, 1.0 / kT, 2 * DBL_EPSILON / kT);
+  ck_assert_close(s.drag, 1.0 / kT, 2 * DBL_EPSILON / kT);  /* one division */
   ck_assert(s.kT == 1.0);
   s = shellbd_preset_zero_stage(SHELLBD_PRESET_AUTHORS_CODE, kT);
   ck_assert(s.drag == 1.0 && s.kT == kT);
   /* the mobility D = kT_eff / zeta of the authors' code is its kT */
   s = shellbd_preset_sim_stage(SHELLBD_PRESET_AUTHORS_CODE, 0.1);
-  ck_assert_close(s.kT / s.drag, 0.1, 2 * DBL_EPSILON);
+  ck_assert_close(s.kT / s.drag, 0.1, 2 * DBL_EPSILON);  /* two roundings of ~0.1 */
 
   ck_assert_int_eq(shellbd_preset_mixing(SHELLBD_PRESET_PAPER),
                    SHELLBD_MIXING_PAPER);

@@ -363,6 +363,7 @@ static void assert_connect_bond(const shellbd_network *net, size_t b,
                 "connect bond %zu-%zu, expected %zu-%zu", net->bond_i[b],
                 net->bond_j[b], i, j);
   double d = bead_dist(net, i, j);
+  /* the same distance up to evaluation order: 8 eps, as in assert_bonds */
   ck_assert_close(net->rest_length[b], d, 8 * DBL_EPSILON * d);
   ck_assert(net->stiffness[b] == k);
   ck_assert_int_eq(net->bond_kind[b], SHELLBD_BOND_HARMONIC);
@@ -511,7 +512,6 @@ START_TEST(test_shell) {
     ck_assert_msg(shell_deg[i] >= (size_t)p.z && shell_deg[i] <= (size_t)p.z_max,
                   "N = %zu: bead %zu has %zu shell bonds", n, i, shell_deg[i]);
     ck_assert_uint_eq(all_deg[i], shell_deg[i] + connect_deg[i]);
-    if (connect_deg[i] == 0) ck_assert_uint_le(all_deg[i], (size_t)p.z_max);
   }
   ck_assert_uint_eq(shellbd_network_components(net, NULL), 1);
   const double mean_z = 2.0 * (double)net->n_bonds / (double)n;

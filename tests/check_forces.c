@@ -118,7 +118,9 @@ START_TEST(test_energy_by_hand) {
   shellbd_energy e2;
   ck_assert_int_eq(shellbd_forces_compute(net, net->r, F, NULL, NULL, &e2),
                    SHELLBD_OK);
-  ck_assert(e2.total == e.total);
+  /* the same sum, perhaps formed in another order: 4 eps of its terms */
+  ck_assert_close(e2.total, e.total,
+                  4 * DBL_EPSILON * (e.repulsion + e.bond + fabs(e.load)));
   /* the pull bond does act once stretched past its rest length: move bead 1
    * out to d = 0.7 * 1.5 = 1.05 > 0.85 (and beyond contact with bead 0) */
   for (int c = 0; c < 3; c++) net->r[3 * c + 1] = net->r[3 * c] + 1.05 * u[c];
@@ -126,7 +128,7 @@ START_TEST(test_energy_by_hand) {
                    SHELLBD_OK);
   const double b2 = 0.5 * 2.385 * 0.5 * 0.5 + 0.5 * 50.0 * 0.2 * 0.2;
   ck_assert_close(e.bond, b2, rel * b2);
-  ck_assert_close(e.load, 0.0, 0.0);
+  ck_assert_close(e.load, 0.0, 0.0);  /* F = 0: exactly 0 */
   shellbd_network_free(net);
 }
 END_TEST
@@ -165,6 +167,7 @@ END_TEST
 START_TEST(test_max_norm) {
   /* layout of network.h: x block, y block, z block.  |f_i| = 5, 7.25, sqrt 3 */
   const double f[9] = {3.0, 0.0, 1.0, 4.0, 0.0, 1.0, 0.0, -7.25, 1.0};
+  /* |f| = sqrt of a sum of squares of exact values: a few roundings, 4 eps */
   ck_assert_close(shellbd_forces_max_norm(3, f), 7.25, 4 * DBL_EPSILON * 7.25);
   const double g[3] = {-0.0, 0.0, -2.385};
   ck_assert_close(shellbd_forces_max_norm(1, g), 2.385, 4 * DBL_EPSILON * 2.385);
@@ -311,7 +314,9 @@ START_TEST(test_gradient) {
   }
   /* The check has teeth: the finite difference resolves the forces far
    * better than any plausible error (a wrong mixing factor changes a force
-   * by ~10). */
+   * by ~10; scaling one bond force by 1 + 1e-4 is caught). */
+  printf("gradient seed %lu mixing %d: max |f + dU/dx| = %.3g\n", seed, mixing,
+         worst);
   ck_assert_double_lt(worst, 1e-5);
   shellbd_network_free(net);
 }
@@ -376,8 +381,8 @@ END_TEST
 /* A built shell for the neighbour-search tests.  The construction is
  * shortened to tau_build = 10 (instead of 100): the tests are about the
  * neighbour search on a realistic compressed shell, not about construction
- * (check_build.c tests that), and the full build of N = 2000 alone would
- * take most of this file's time budget. */
+ * (check_build.c tests that), and the full builds of the 8 cases would
+ * multiply this file's run time by ten (N = 2000: 0.8 s instead of 7 s). */
 static shellbd_network *short_shell(size_t n, unsigned long seed) {
   shellbd_build_params p;
   shellbd_build_params_default(&p);
@@ -427,6 +432,43 @@ static void assert_same_as_all_pairs(const shellbd_network *net,
 }
 
 static const size_t cell_sizes[] = {80, 250, 1000, 2000};
+
+/* Two species, the second larger than the first (diameter 1.37): the
+ * neighbour list must reach the largest contact distance, not 1.  300 beads
+ * in a box of side 6, 30 rounds of moves. */
+START_TEST(test_cells_two_species) {
+  enum { n = 300 };
+  shellbd_network *net = shellbd_network_alloc(n);
+  ck_assert_ptr_nonnull(net);
+  two_species(net, _i);
+  net->species_table[1].diameter = 1.37;
+  net->species_table[1].k_exc = 50.0;
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 31 + (unsigned long)_i);
+  for (size_t k = 0; k < 3 * n; k++) net->r[k] = 6.0 * gsl_rng_uniform(rng);
+  for (size_t i = 0; i < n; i += 3) net->species[i] = 1;
+  for (size_t i = 0; i + 1 < n; i += 2)
+    ck_assert_int_eq(shellbd_network_add_bond(net, i, i + 1, 0.9, 100.0,
+                                              i % 4 ? SHELLBD_BOND_PULL
+                                                    : SHELLBD_BOND_HARMONIC,
+                                              SHELLBD_ORIGIN_CHAIN), SHELLBD_OK);
+  shellbd_network_find_poles(net, net->r, &net->pole_min, &net->pole_max);
+  /* (1.37 + 1.37) / 2 is exact; 4 eps allows another evaluation */
+  ck_assert_close(shellbd_network_max_contact(net), 1.37, 4 * DBL_EPSILON);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.2);
+  ck_assert_ptr_nonnull(nl);
+  double *r = malloc(3 * n * sizeof *r);
+  memcpy(r, net->r, 3 * n * sizeof *r);
+  for (int s = 0; s < 30; s++) {
+    assert_same_as_all_pairs(net, r, 1.3, nl, "two species", s);
+    for (size_t k = 0; k < 3 * n; k++) r[k] += 0.03 * (gsl_rng_uniform(rng) - 0.5);
+  }
+  free(r);
+  gsl_rng_free(rng);
+  shellbd_neighbours_free(nl);
+  shellbd_network_free(net);
+}
+END_TEST
 
 /* loop index: shell size (index / 2) and skin 0 or 0.3 (index % 2) */
 START_TEST(test_cells_match_all_pairs) {
@@ -698,6 +740,7 @@ static Suite *forces_suite(void) {
   tcase_set_timeout(tc, 120);
   tcase_add_loop_test(tc, test_cells_match_all_pairs, 0,
                       2 * (int)(sizeof cell_sizes / sizeof cell_sizes[0]));
+  tcase_add_loop_test(tc, test_cells_two_species, 0, 2);
   tcase_add_test(tc, test_skin_keeps_list);
   tcase_add_test(tc, test_skin_adversarial);
   suite_add_tcase(s, tc);

@@ -19,9 +19,7 @@
 
 /* ------------------------------------------------------------- fixtures */
 
-static char tmpdir[512];
-static void dir_setup(void) { tu_mkdtemp(tmpdir, sizeof tmpdir); }
-static void dir_teardown(void) { tu_rmdir_all(tmpdir); }
+#define tmpdir tu_dir  /* a fresh directory per test (testutil.h) */
 
 enum { AWK_N = 7 };
 
@@ -276,6 +274,8 @@ START_TEST(test_pair_mixing) {
   /* The products and quotients below are single correctly rounded
    * operations, so a few ulps (8 eps relative) bound any evaluation order. */
   const double tol = 8 * DBL_EPSILON * 300;
+  /* contact (d_i + d_j) / 2: one rounded addition (the halving is exact),
+   * 4 eps for ~1 */
   double k, c;
   net->mixing = SHELLBD_MIXING_CODE;  /* 2 k_i k_j / (k_i + k_j) */
   shellbd_network_pair(net, 0, 1, &k, &c);
@@ -318,7 +318,8 @@ START_TEST(test_max_contact) {
   snprintf(net->species_table[1].name, 32, "big");
   net->species_table[1].diameter = 1.37;
   net->species_table[1].k_exc = 50.0;
-  /* species 1 in the table but on no bead: not present */
+  /* species 1 in the table but on no bead: not present.  A contact is
+   * (d_i + d_j) / 2, one rounding: 4 eps */
   ck_assert_close(shellbd_network_max_contact(net), 1.0, 4 * DBL_EPSILON);
   net->species[1] = 1;
   net->species[3] = 1;
@@ -1018,7 +1019,8 @@ static Suite *network_suite(void) {
   suite_add_tcase(s, tc);
 
   tc = tcase_create("roundtrip");
-  tcase_add_checked_fixture(tc, dir_setup, dir_teardown);
+  tcase_add_unchecked_fixture(tc, tu_root_setup, tu_root_teardown);
+  tcase_add_checked_fixture(tc, tu_dir_setup, tu_dir_teardown);
   tcase_set_timeout(tc, 30);  /* the N = 80 build takes ~1 s */
   tcase_add_test(tc, test_roundtrip_file);
   tcase_add_test(tc, test_roundtrip_stream);
@@ -1027,7 +1029,8 @@ static Suite *network_suite(void) {
   suite_add_tcase(s, tc);
 
   tc = tcase_create("malformed");
-  tcase_add_checked_fixture(tc, dir_setup, dir_teardown);
+  tcase_add_unchecked_fixture(tc, tu_root_setup, tu_root_teardown);
+  tcase_add_checked_fixture(tc, tu_dir_setup, tu_dir_teardown);
   tcase_add_loop_test(tc, test_malformed, 0,
                       (int)(sizeof cases / sizeof cases[0]));
   tcase_add_test(tc, test_malformed_control);

@@ -71,6 +71,7 @@ START_TEST(test_sphere) {
       fmax_n = fmax(fmax_n, obs.f[m]);
     }
     printf("%.3g\n", fmax_n);
+    /* R u_0 - R u_{N-1}: a few roundings of numbers <= R, 8 eps R */
     ck_assert_close(obs.extension, 2 * R * (1 - 1 / dn), 8 * DBL_EPSILON * R);
     const double ty = obs.transverse_y, tz = obs.transverse_z;
     ck_assert_msg(ty <= 2 * R * (1 + 4 * DBL_EPSILON) &&
@@ -132,7 +133,7 @@ START_TEST(test_ring) {
   ck_assert_int_eq(shellbd_observe(net, net->r, &obs), SHELLBD_OK);
   const double tol = 1e-13 * RING_R;
   assert_ring_modes(&obs, tol);
-  ck_assert_close(obs.extension, 0.0, 0.0);
+  ck_assert_close(obs.extension, 0.0, 0.0);  /* every x is 0: exactly 0 */
   /* y extent: max y = R (1 + eps) at phi = 0 (r and cos phi both maximal);
    * the minimum is not at phi = pi for eps > 1/10, so only the maximum is
    * checked in closed form, and the extent is at least R(1+eps) + R(1-eps) */
@@ -188,7 +189,7 @@ START_TEST(test_species_excluded) {
   shellbd_observables obs;
   ck_assert_int_eq(shellbd_observe(net, net->r, &obs), SHELLBD_OK);
   assert_ring_modes(&obs, 1e-13 * RING_R);
-  ck_assert_close(obs.extension, 0.0, 0.0);
+  ck_assert_close(obs.extension, 0.0, 0.0);  /* shell x are all 0: exact */
   ck_assert_double_le(obs.transverse_y, 2 * RING_R * (1 + RING_EPS));
   ck_assert_double_le(obs.transverse_z, 2 * RING_R * (1 + RING_EPS));
   /* no shell bead at all */
@@ -257,6 +258,8 @@ START_TEST(test_pole_distance) {
   net->pole_max = 3;
   shellbd_observables obs;
   ck_assert_int_eq(shellbd_observe(net, net->r, &obs), SHELLBD_OK);
+  /* exact inputs, a correctly rounded sqrt of the exact 169: 4 eps allows
+   * other evaluations */
   ck_assert_close(obs.pole_distance, 13.0, 4 * DBL_EPSILON * 13.0);
   /* positions passed in, not net->r, are observed */
   double r2[27];
@@ -267,7 +270,8 @@ START_TEST(test_pole_distance) {
 }
 END_TEST
 
-/* A single shell bead: extents 0, f_0 = 0 (r_perp = 0 about itself). */
+/* A single shell bead: extents 0, f_0 = 0 (r_perp = 0 about itself), all
+ * exactly (x - x = 0; the centre of mass of one bead is that bead). */
 START_TEST(test_single_bead) {
   shellbd_network *net = shellbd_network_alloc(1);
   ck_assert_ptr_nonnull(net);

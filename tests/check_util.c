@@ -6,6 +6,8 @@
  *    refused as trailing garbage; a leading '+' is not tested;
  *  - hexadecimal floating-point text ("0x1p3") is not part of parse.h's
  *    contract and is not tested;
+ *  - subnormal doubles are accepted (they are exact values that %.17g
+ *    writes, although strtod reports ERANGE for them);
  *  - an unsigned parser refuses "-1" (a value out of its range, i.e. an
  *    overflow), for size_t as parse.h states and for unsigned long too;
  *  - an error message about a file names that file. */
@@ -36,6 +38,10 @@ static const struct { const char *text; double value; } double_ok[] = {
     {"6.02214076e23", 6.02214076e23},
     {"0", 0.0},
     {"  5e-4", 5e-4},
+    /* subnormals are accepted (glibc sets ERANGE for them, but they are
+     * exact values %.17g writes; refusing them would break round trips) */
+    {"4.9406564584124654e-324", 4.9406564584124654e-324},
+    {"2.2250738585072009e-308", 2.2250738585072009e-308},
 };
 
 static const char *double_bad[] = {
@@ -302,10 +308,7 @@ END_TEST
 
 /* ----------------------------------------------------------------- output */
 
-static char tmpdir[512];
-
-static void output_setup(void) { tu_mkdtemp(tmpdir, sizeof tmpdir); }
-static void output_teardown(void) { tu_rmdir_all(tmpdir); }
+#define tmpdir tu_dir  /* a fresh directory per test (testutil.h) */
 
 static void write_via_output(const char *path, const char *text, int commit,
                              int expect) {
@@ -586,7 +589,8 @@ static Suite *util_suite(void) {
   suite_add_tcase(s, tc);
 
   tc = tcase_create("output");
-  tcase_add_checked_fixture(tc, output_setup, output_teardown);
+  tcase_add_unchecked_fixture(tc, tu_root_setup, tu_root_teardown);
+  tcase_add_checked_fixture(tc, tu_dir_setup, tu_dir_teardown);
   tcase_add_test(tc, test_output_commit);
   tcase_add_test(tc, test_output_abort);
   tcase_add_test(tc, test_output_open_fails);

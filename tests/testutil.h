@@ -51,7 +51,7 @@ static inline int tu_dir_entries(const char *dir) {
   return n;
 }
 
-/* Removes dir and its files (one level of subdirectories). */
+/* Removes dir and everything below it. */
 static inline void tu_rmdir_all(const char *dir) {
   DIR *d = opendir(dir);
   if (d == NULL) return;
@@ -70,6 +70,21 @@ static inline void tu_rmdir_all(const char *dir) {
   closedir(d);
   rmdir(dir);
 }
+
+/* Temporary directories of a TCase: tu_root_setup / tu_root_teardown as the
+ * unchecked fixture (run in the parent process, so the tree is removed even
+ * when a forked test fails), tu_dir_setup / tu_dir_teardown as the checked
+ * fixture: tu_dir is a fresh empty directory for each test. */
+static char tu_root[512] __attribute__((unused)), tu_dir[768] __attribute__((unused));
+
+static inline void tu_root_setup(void) { tu_mkdtemp(tu_root, sizeof tu_root); }
+static inline void tu_root_teardown(void) { tu_rmdir_all(tu_root); }
+static inline void tu_dir_setup(void) {
+  snprintf(tu_dir, sizeof tu_dir, "%s/test-XXXXXX", tu_root);
+  ck_assert_msg(mkdtemp(tu_dir) != NULL, "mkdtemp(%s): %s", tu_dir,
+                strerror(errno));
+}
+static inline void tu_dir_teardown(void) { tu_rmdir_all(tu_dir); }
 
 /* The whole file as a NUL-terminated string (malloc'ed), NULL if unreadable. */
 static inline char *tu_slurp(const char *path) {

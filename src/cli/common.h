@@ -26,6 +26,8 @@ int shellbd_cli_build(int argc, char **argv);
 int shellbd_cli_info(int argc, char **argv);
 int shellbd_cli_run(int argc, char **argv);
 int shellbd_cli_demo(int argc, char **argv);
+int shellbd_cli_sweep(int argc, char **argv);
+int shellbd_cli_merge(int argc, char **argv);
 
 /* ---- error reporting ---------------------------------------------------- */
 
@@ -168,5 +170,27 @@ int cli_trajectory(const shellbd_network *net, double *r,
 
 /* Number of samples cli_trajectory produces: steps / sample_steps + 1. */
 unsigned long long cli_sample_count(const cli_trajectory_params *p);
+
+/* ---- sweeps (cmd_sweep.c; shared with the MPI driver) --------------------- */
+
+typedef struct {
+  shellbd_sweep_plan plan;
+  const char *output, *shells_output, *workdir;
+  size_t jobs, slice, slice_count;
+  int slice_given, resume, progress, help, quiet_merge;
+  double checkpoint_seconds;
+} cli_sweep_options;
+
+/* Parses `sweep` options (help printed: o->help set, CLI_EXIT_OK). */
+int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o);
+/* The work directory (created) into buffer. */
+int cli_sweep_workdir(const cli_sweep_options *o, char *buffer, size_t size);
+/* Saves the plan, or checks the saved one (and --resume). */
+int cli_sweep_prepare(const cli_sweep_options *o, const char *workdir,
+                      const char *command);
+/* Merges the results of the work directories into o->output. */
+int cli_sweep_merge_outputs(const cli_sweep_options *o,
+                            const char *const *workdirs, size_t n_workdirs,
+                            const char *command);
 
 #endif

@@ -18,6 +18,9 @@ static const command_entry commands[] = {
   { "build", shellbd_cli_build, "build a bonded shell network (Methods)" },
   { "info", shellbd_cli_info, "describe a network file" },
   { "run", shellbd_cli_run, "Brownian dynamics of a shell under tension" },
+  { "sweep", shellbd_cli_sweep,
+    "the paper's protocol over tensions, shells and parameters" },
+  { "merge", shellbd_cli_merge, "combine the slices of a sweep" },
   { "demo", shellbd_cli_demo,
     "tension-extension table of a small shell, nothing written" },
 };
@@ -31,7 +34,6 @@ static void print_usage(FILE *stream)
           "       shellbd <command> --help\n"
           "       shellbd --version\n"
           "\n"
-          "Brownian dynamics of biopolymeric shells (Banigan, Stephens and "
           "Marko,\nBiophys. J. 2017).  Lengths in bead diameters a, forces "
           "in f0, time in tau.\n\ncommands:\n");
   for (size_t i = 0; i < n_commands; i++)

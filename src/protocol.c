@@ -1,0 +1,583 @@
+/* protocol.c: the staged protocol of the Methods for one shell at one
+ * tension (shellbd/protocol.h). */
+#include <ctype.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shellbd/bd.h"
+#include "shellbd/meta.h"
+#include "shellbd/parse.h"
+#include "shellbd/preset.h"
+#include "shellbd/protocol.h"
+#include "shellbd/rng.h"
+#include "shellbd/zerot.h"
+
+struct shellbd_protocol {
+  const shellbd_network *net;
+  shellbd_protocol_params p;
+  double tension;
+  unsigned long seed;
+  double *r;                       /* 3N, the current state */
+  shellbd_bd *bd;
+  shellbd_zerot *zerot;            /* allocated on the first solver stage */
+  unsigned long long stage_steps[SHELLBD_MAX_STAGES];
+  unsigned long long sample_steps; /* steps between samples */
+  size_t stage;                    /* current stage */
+  unsigned long long stage_step;   /* steps done in the current stage */
+  unsigned long long steps_done, steps_total;
+  size_t samples, sample_capacity;
+  double *series;                  /* SHELLBD_OBS_COUNT x sample_capacity */
+};
+
+static const char *const observable_names[SHELLBD_OBS_COUNT] = {
+  "extension", "pole_distance", "transverse_y", "transverse_z", "transverse",
+  "f0", "f1", "f2", "f3", "f4", "f5", "f6", "f7", "f8"
+};
+
+const char *shellbd_protocol_observable_name(int observable)
+{
+  return observable >= 0 && observable < SHELLBD_OBS_COUNT
+             ? observable_names[observable]
+             : "unknown";
+}
+
+void shellbd_protocol_params_init(shellbd_protocol_params *p)
+{
+  memset(p, 0, sizeof *p);
+  p->dt = 5e-4;
+  p->sample_every = 1.0;
+  p->skin = 0.3;
+  strcpy(p->rng, SHELLBD_RNG_DEFAULT);
+}
+
+void shellbd_protocol_spec_default(shellbd_protocol_spec *s)
+{
+  memset(s, 0, sizeof *s);
+  s->preset = SHELLBD_PRESET_PAPER;
+  s->kT = 1e-3;
+  s->tau_zero = 1000;
+  s->tau_sim = 7500;
+  s->window = 2500;
+  s->kT_zero = -1;
+}
+
+static void add_stage(shellbd_protocol_params *p, const char *name,
+                      double duration, shellbd_stage stage, int measure,
+                      int solver)
+{
+  shellbd_stage_spec *s = &p->stage[p->n_stages++];
+  snprintf(s->name, sizeof s->name, "%s", name);
+  s->duration = duration;
+  s->drag = stage.drag;
+  s->kT = stage.kT;
+  s->measure = measure;
+  s->solver = solver;
+}
+
+int shellbd_protocol_params_from_spec(const shellbd_protocol_spec *s,
+                                      shellbd_protocol_params *p,
+                                      shellbd_error *err)
+{
+  if (s->preset != SHELLBD_PRESET_PAPER && s->preset != SHELLBD_PRESET_AUTHORS_CODE)
+    return shellbd_error_set(err, SHELLBD_EINVAL, "preset: unknown");
+  if (!(s->kT >= 0) || (s->preset == SHELLBD_PRESET_AUTHORS_CODE && !(s->kT > 0)))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "kT: must be > 0 (>= 0 for the paper preset), got %g",
+                             s->kT);
+  if (!(s->tau_zero >= 0) || !(s->tau_sim >= 0) || !(s->window > 0)
+      || !(s->tau_transient >= 0))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "stage durations must be >= 0 and the window > 0");
+  shellbd_protocol_params_init(p);
+  if (s->zero_solver || s->tau_zero > 0) {
+    shellbd_stage zero = shellbd_preset_zero_stage(s->preset, s->kT);
+    if (s->drag_zero > 0)
+      zero.drag = s->drag_zero;
+    if (s->kT_zero >= 0)
+      zero.kT = s->kT_zero;
+    add_stage(p, "zero", s->tau_zero, zero, 0, s->zero_solver);
+  }
+  if (s->tau_transient > 0) {
+    if (s->preset == SHELLBD_PRESET_AUTHORS_CODE && !(s->kT_transient > 0))
+      return shellbd_error_set(err, SHELLBD_EINVAL,
+                               "kT-transient: must be > 0 for authors-code");
+    shellbd_stage transient = shellbd_preset_sim_stage(s->preset, s->kT_transient);
+    if (s->drag > 0)
+      transient.drag = s->drag;
+    add_stage(p, "transient", s->tau_transient, transient, 0, 0);
+  }
+  shellbd_stage sim = shellbd_preset_sim_stage(s->preset, s->kT);
+  if (s->drag > 0)
+    sim.drag = s->drag;
+  if (s->tau_sim > 0)
+    add_stage(p, "sim", s->tau_sim, sim, 0, 0);
+  add_stage(p, "window", s->window, sim, 1, 0);
+  return SHELLBD_OK;
+}
+
+int shellbd_protocol_params_check(const shellbd_protocol_params *p,
+                                  shellbd_error *err)
+{
+  if (p->n_stages < 1 || p->n_stages > SHELLBD_MAX_STAGES)
+    return shellbd_error_set(err, SHELLBD_EINVAL, "protocol: 1..%d stages",
+                             SHELLBD_MAX_STAGES);
+  if (!(p->dt > 0) || !isfinite(p->dt))
+    return shellbd_error_set(err, SHELLBD_EINVAL, "dt: must be > 0");
+  if (!(p->sample_every >= p->dt) || !isfinite(p->sample_every))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "sample-every: must be >= dt (%g)", p->dt);
+  if (!(p->skin >= 0) || !isfinite(p->skin))
+    return shellbd_error_set(err, SHELLBD_EINVAL, "skin: must be >= 0");
+  for (size_t k = 0; k < p->n_stages; k++) {
+    const shellbd_stage_spec *s = &p->stage[k];
+    if (!(s->duration >= 0) || !isfinite(s->duration) || !(s->drag > 0)
+        || !isfinite(s->drag) || !(s->kT >= 0) || !isfinite(s->kT))
+      return shellbd_error_set(err, SHELLBD_EINVAL,
+                               "stage %s: duration >= 0, drag > 0, kT >= 0 required",
+                               s->name);
+    if (s->duration / p->dt > 1e15)
+      return shellbd_error_set(err, SHELLBD_EINVAL,
+                               "stage %s: too many steps", s->name);
+  }
+  return SHELLBD_OK;
+}
+
+void shellbd_protocol_free(shellbd_protocol *run)
+{
+  if (run == NULL)
+    return;
+  free(run->r);
+  free(run->series);
+  shellbd_bd_free(run->bd);
+  shellbd_zerot_free(run->zerot);
+  free(run);
+}
+
+shellbd_protocol *shellbd_protocol_alloc(const shellbd_network *net,
+                                         const double *r0,
+                                         const shellbd_protocol_params *p,
+                                         double tension, unsigned long seed,
+                                         shellbd_error *err)
+{
+  if (shellbd_protocol_params_check(p, err) != SHELLBD_OK)
+    return NULL;
+  if (!isfinite(tension)) {
+    shellbd_error_set(err, SHELLBD_EINVAL, "tension: must be finite");
+    return NULL;
+  }
+  shellbd_protocol *run = calloc(1, sizeof *run);
+  if (run == NULL) {
+    shellbd_error_set(err, SHELLBD_ENOMEM, "protocol: out of memory");
+    return NULL;
+  }
+  run->net = net;
+  run->p = *p;
+  run->tension = tension;
+  run->seed = seed;
+  size_t n = net->n_beads;
+  run->r = malloc(3 * n * sizeof *run->r);
+  if (run->r == NULL) {
+    shellbd_error_set(err, SHELLBD_ENOMEM, "protocol: out of memory");
+    shellbd_protocol_free(run);
+    return NULL;
+  }
+  memcpy(run->r, r0 != NULL ? r0 : net->r, 3 * n * sizeof *run->r);
+  run->bd = shellbd_bd_alloc(net, p->rng, seed, p->skin, err);
+  if (run->bd == NULL) {
+    shellbd_protocol_free(run);
+    return NULL;
+  }
+  run->sample_steps = (unsigned long long) llround(p->sample_every / p->dt);
+  if (run->sample_steps < 1)
+    run->sample_steps = 1;
+  size_t capacity = 0;
+  for (size_t k = 0; k < p->n_stages; k++) {
+    const shellbd_stage_spec *s = &p->stage[k];
+    run->stage_steps[k] = s->solver ? 1 : (unsigned long long) llround(s->duration / p->dt);
+    run->steps_total += run->stage_steps[k];
+    if (s->measure && !s->solver)
+      capacity += (size_t) (run->stage_steps[k] / run->sample_steps);
+  }
+  run->sample_capacity = capacity;
+  if (capacity > 0) {
+    run->series = malloc((size_t) SHELLBD_OBS_COUNT * capacity * sizeof *run->series);
+    if (run->series == NULL) {
+      shellbd_error_set(err, SHELLBD_ENOMEM,
+                        "protocol: %zu samples: out of memory", capacity);
+      shellbd_protocol_free(run);
+      return NULL;
+    }
+  }
+  while (run->stage < p->n_stages && run->stage_steps[run->stage] == 0)
+    run->stage++;
+  return run;
+}
+
+static int take_sample(shellbd_protocol *run, shellbd_error *err)
+{
+  shellbd_observables obs;
+  if (shellbd_observe(run->net, run->r, &obs) != SHELLBD_OK)
+    return shellbd_error_set(err, SHELLBD_EINVAL, "observables: no shell bead");
+  if (run->samples >= run->sample_capacity)
+    return shellbd_error_set(err, SHELLBD_EINVAL, "protocol: sample overflow");
+  double values[SHELLBD_OBS_COUNT];
+  values[SHELLBD_OBS_EXTENSION] = obs.extension;
+  values[SHELLBD_OBS_POLE_DISTANCE] = obs.pole_distance;
+  values[SHELLBD_OBS_TRANSVERSE_Y] = obs.transverse_y;
+  values[SHELLBD_OBS_TRANSVERSE_Z] = obs.transverse_z;
+  values[SHELLBD_OBS_TRANSVERSE] = 0.5 * (obs.transverse_y + obs.transverse_z);
+  for (int m = 0; m < SHELLBD_N_MODES; m++)
+    values[SHELLBD_OBS_F0 + m] = obs.f[m];
+  for (int o = 0; o < SHELLBD_OBS_COUNT; o++)
+    run->series[(size_t) o * run->sample_capacity + run->samples] = values[o];
+  run->samples++;
+  return SHELLBD_OK;
+}
+
+static int solver_stage(shellbd_protocol *run, const shellbd_stage_spec *s,
+                        shellbd_error *err)
+{
+  if (run->zerot == NULL) {
+    shellbd_zerot_params zp;
+    shellbd_zerot_params_default(&zp);
+    zp.drag = s->drag;
+    zp.skin = run->p.skin;
+    run->zerot = shellbd_zerot_alloc(run->net, &zp, err);
+    if (run->zerot == NULL)
+      return err ? err->status : SHELLBD_ESOLVER;
+  }
+  return shellbd_zerot_steady_state(run->zerot, run->net, run->r, run->tension,
+                                    NULL, err);
+}
+
+int shellbd_protocol_advance(shellbd_protocol *run,
+                             unsigned long long max_steps, shellbd_error *err)
+{
+  const shellbd_protocol_params *p = &run->p;
+  while (max_steps > 0 && run->stage < p->n_stages) {
+    const shellbd_stage_spec *s = &p->stage[run->stage];
+    if (s->solver) {
+      int status = solver_stage(run, s, err);
+      if (status != SHELLBD_OK) {
+        shellbd_error_prefix(err, "zero-temperature solver stage");
+        return status;
+      }
+      run->stage_step = 1;
+      run->steps_done++;
+      max_steps--;
+    } else {
+      shellbd_bd_params bp = { p->dt, s->drag, s->kT, run->tension };
+      unsigned long long left = run->stage_steps[run->stage] - run->stage_step;
+      unsigned long long chunk = left < max_steps ? left : max_steps;
+      for (unsigned long long k = 0; k < chunk; k++) {
+        int status = shellbd_bd_step(run->bd, run->net, run->r, &bp, err);
+        if (status != SHELLBD_OK) {
+          char context[64];
+          snprintf(context, sizeof context, "stage %s", s->name);
+          shellbd_error_prefix(err, context);
+          return status;
+        }
+        run->stage_step++;
+        run->steps_done++;
+        if (s->measure && run->stage_step % run->sample_steps == 0) {
+          status = take_sample(run, err);
+          if (status != SHELLBD_OK)
+            return status;
+        }
+      }
+      max_steps -= chunk;
+    }
+    if (run->stage_step >= run->stage_steps[run->stage]) {
+      run->stage++;
+      run->stage_step = 0;
+      while (run->stage < p->n_stages && run->stage_steps[run->stage] == 0)
+        run->stage++;
+    }
+  }
+  return SHELLBD_OK;
+}
+
+int shellbd_protocol_done(const shellbd_protocol *run)
+{
+  return run->stage >= run->p.n_stages;
+}
+
+unsigned long long shellbd_protocol_steps_done(const shellbd_protocol *run)
+{
+  return run->steps_done;
+}
+
+unsigned long long shellbd_protocol_steps_total(const shellbd_protocol *run)
+{
+  return run->steps_total;
+}
+
+size_t shellbd_protocol_stage(const shellbd_protocol *run)
+{
+  return run->stage;
+}
+
+const double *shellbd_protocol_positions(const shellbd_protocol *run)
+{
+  return run->r;
+}
+
+size_t shellbd_protocol_samples(const shellbd_protocol *run)
+{
+  return run->samples;
+}
+
+const double *shellbd_protocol_series(const shellbd_protocol *run,
+                                      int observable)
+{
+  if (observable < 0 || observable >= SHELLBD_OBS_COUNT || run->series == NULL)
+    return NULL;
+  return run->series + (size_t) observable * run->sample_capacity;
+}
+
+int shellbd_protocol_summary(const shellbd_protocol *run,
+                             shellbd_series_stats out[SHELLBD_OBS_COUNT],
+                             shellbd_error *err)
+{
+  if (run->samples < 2)
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "protocol: %zu samples; the window needs at least 2",
+                             run->samples);
+  for (int o = 0; o < SHELLBD_OBS_COUNT; o++)
+    if (shellbd_stats_series(shellbd_protocol_series(run, o), run->samples,
+                             &out[o]) != SHELLBD_OK)
+      return shellbd_error_set(err, SHELLBD_EINVAL,
+                               "protocol: %s: non-finite sample",
+                               observable_names[o]);
+  return SHELLBD_OK;
+}
+
+/* ---- checkpoints --------------------------------------------------------- */
+
+int shellbd_protocol_checkpoint_write(const shellbd_protocol *run,
+                                      FILE *stream)
+{
+  size_t n = run->net->n_beads;
+  gsl_rng *rng = shellbd_bd_rng(run->bd);
+  const unsigned char *state = gsl_rng_state(rng);
+  size_t size = gsl_rng_size(rng);
+  int failed = 0;
+  failed |= fprintf(stream,
+                    "# shellbd checkpoint\nformat = shellbd-checkpoint 1\n"
+                    "beads = %zu\ntension = %.17g\nseed = %lu\nrng = %s\n"
+                    "stages = %zu\nstage = %zu\nstage_step = %llu\n"
+                    "steps_done = %llu\nsamples = %zu\nrng_state = ",
+                    n, run->tension, run->seed, run->p.rng, run->p.n_stages,
+                    run->stage, run->stage_step, run->steps_done,
+                    run->samples) < 0;
+  for (size_t k = 0; k < size && !failed; k++)
+    failed |= fprintf(stream, "%02x", state[k]) < 0;
+  failed |= fputs("\n[positions]\n", stream) < 0;
+  for (size_t i = 0; i < n && !failed; i++)
+    failed |= fprintf(stream, "%.17g %.17g %.17g\n", run->r[i], run->r[n + i],
+                      run->r[2 * n + i]) < 0;
+  failed |= fputs("[samples]\n", stream) < 0;
+  for (size_t s = 0; s < run->samples && !failed; s++)
+    for (int o = 0; o < SHELLBD_OBS_COUNT; o++)
+      failed |= fprintf(stream, "%.17g%c",
+                        run->series[(size_t) o * run->sample_capacity + s],
+                        o + 1 < SHELLBD_OBS_COUNT ? ' ' : '\n') < 0;
+  failed |= fputs("[end]\n", stream) < 0;
+  return failed || ferror(stream) ? SHELLBD_EIO : SHELLBD_OK;
+}
+
+typedef struct {
+  FILE *stream;
+  const char *name;
+  char *line;
+  size_t capacity, number;
+} line_reader;
+
+static int read_line(line_reader *lr)
+{
+  ssize_t length = getline(&lr->line, &lr->capacity, lr->stream);
+  if (length < 0)
+    return 0;
+  lr->number++;
+  while (length > 0 && (lr->line[length - 1] == '\n' || lr->line[length - 1] == '\r'))
+    lr->line[--length] = '\0';
+  return 1;
+}
+
+static int bad(line_reader *lr, shellbd_error *err, const char *what)
+{
+  return shellbd_error_set(err, SHELLBD_EFORMAT, "%s:%zu: checkpoint: %s",
+                           lr->name, lr->number, what);
+}
+
+static int expect_value(line_reader *lr, shellbd_meta *h, const char *key,
+                        const char *expected, shellbd_error *err)
+{
+  const char *value = shellbd_meta_get(h, key);
+  if (value == NULL || strcmp(value, expected) != 0)
+    return shellbd_error_set(err, SHELLBD_EFORMAT,
+                             "%s: checkpoint: %s: expected '%s' (this run), got '%s'",
+                             lr->name, key, expected, value ? value : "(none)");
+  return SHELLBD_OK;
+}
+
+/* Reads count numbers from the current line into out. */
+static int read_numbers(line_reader *lr, double *out, size_t count)
+{
+  char *p = lr->line;
+  for (size_t k = 0; k < count; k++) {
+    while (isspace((unsigned char) *p))
+      p++;
+    char *end = p;
+    while (*end != '\0' && !isspace((unsigned char) *end))
+      end++;
+    char saved = *end;
+    *end = '\0';
+    int status = shellbd_parse_double(p, &out[k]);
+    *end = saved;
+    if (status != SHELLBD_OK || end == p)
+      return SHELLBD_EFORMAT;
+    p = end;
+  }
+  while (isspace((unsigned char) *p))
+    p++;
+  return *p == '\0' ? SHELLBD_OK : SHELLBD_EFORMAT;
+}
+
+int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
+                                     const char *name, shellbd_error *err)
+{
+  line_reader lr = { stream, name, NULL, 0, 0 };
+  shellbd_meta *h = shellbd_meta_alloc();
+  size_t n = run->net->n_beads;
+  double *r = malloc(3 * n * sizeof *r);
+  double *series = run->sample_capacity > 0
+                       ? malloc((size_t) SHELLBD_OBS_COUNT * run->sample_capacity * sizeof *series)
+                       : NULL;
+  int status = SHELLBD_OK;
+  if (h == NULL || r == NULL || (run->sample_capacity > 0 && series == NULL)) {
+    status = shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory", name);
+    goto done;
+  }
+  if (!read_line(&lr) || strcmp(lr.line, "# shellbd checkpoint") != 0) {
+    status = bad(&lr, err, "expected '# shellbd checkpoint'");
+    goto done;
+  }
+  for (;;) {
+    if (!read_line(&lr)) {
+      status = bad(&lr, err, "unexpected end of file in the header");
+      goto done;
+    }
+    if (strcmp(lr.line, "[positions]") == 0)
+      break;
+    if (shellbd_meta_parse_line(h, lr.line) != SHELLBD_OK) {
+      status = bad(&lr, err, "expected 'key = value'");
+      goto done;
+    }
+  }
+  char buffer[64];
+  snprintf(buffer, sizeof buffer, "%zu", n);
+  if ((status = expect_value(&lr, h, "format", "shellbd-checkpoint 1", err))
+      || (status = expect_value(&lr, h, "beads", buffer, err)))
+    goto done;
+  snprintf(buffer, sizeof buffer, "%.17g", run->tension);
+  if ((status = expect_value(&lr, h, "tension", buffer, err)))
+    goto done;
+  snprintf(buffer, sizeof buffer, "%lu", run->seed);
+  if ((status = expect_value(&lr, h, "seed", buffer, err))
+      || (status = expect_value(&lr, h, "rng", run->p.rng, err)))
+    goto done;
+  snprintf(buffer, sizeof buffer, "%zu", run->p.n_stages);
+  if ((status = expect_value(&lr, h, "stages", buffer, err)))
+    goto done;
+  size_t stage, samples;
+  unsigned long stage_step, steps_done;
+  const char *state_hex = shellbd_meta_get(h, "rng_state");
+  int counters_ok =
+      shellbd_parse_size(shellbd_meta_get(h, "stage"), &stage) == SHELLBD_OK
+      && shellbd_parse_ulong(shellbd_meta_get(h, "stage_step"), &stage_step) == SHELLBD_OK
+      && shellbd_parse_ulong(shellbd_meta_get(h, "steps_done"), &steps_done) == SHELLBD_OK
+      && shellbd_parse_size(shellbd_meta_get(h, "samples"), &samples) == SHELLBD_OK;
+  if (!counters_ok || stage > run->p.n_stages || samples > run->sample_capacity
+      || steps_done > run->steps_total
+      || (stage < run->p.n_stages && stage_step > run->stage_steps[stage])) {
+    status = shellbd_error_set(err, SHELLBD_EFORMAT,
+                               "%s: checkpoint: stage, stage_step, steps_done or samples out of range",
+                               name);
+    goto done;
+  }
+  gsl_rng *rng = shellbd_bd_rng(run->bd);
+  size_t size = gsl_rng_size(rng);
+  if (state_hex == NULL || strlen(state_hex) != 2 * size) {
+    status = shellbd_error_set(err, SHELLBD_EFORMAT,
+                               "%s: checkpoint: rng_state: expected %zu hex digits",
+                               name, 2 * size);
+    goto done;
+  }
+  unsigned char *state_bytes = malloc(size);
+  if (state_bytes == NULL) {
+    status = shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory", name);
+    goto done;
+  }
+  for (size_t k = 0; k < size; k++) {
+    unsigned int byte;
+    char pair[3] = { state_hex[2 * k], state_hex[2 * k + 1], '\0' };
+    if (!isxdigit((unsigned char) pair[0]) || !isxdigit((unsigned char) pair[1])
+        || sscanf(pair, "%2x", &byte) != 1) {
+      free(state_bytes);
+      status = shellbd_error_set(err, SHELLBD_EFORMAT,
+                                 "%s: checkpoint: rng_state: not hexadecimal", name);
+      goto done;
+    }
+    state_bytes[k] = (unsigned char) byte;
+  }
+  for (size_t i = 0; i < n; i++) {
+    double xyz[3];
+    if (!read_line(&lr) || read_numbers(&lr, xyz, 3) != SHELLBD_OK) {
+      free(state_bytes);
+      status = bad(&lr, err, "positions: expected 'x y z'");
+      goto done;
+    }
+    r[i] = xyz[0];
+    r[n + i] = xyz[1];
+    r[2 * n + i] = xyz[2];
+  }
+  if (!read_line(&lr) || strcmp(lr.line, "[samples]") != 0) {
+    free(state_bytes);
+    status = bad(&lr, err, "expected '[samples]'");
+    goto done;
+  }
+  for (size_t s = 0; s < samples; s++) {
+    double values[SHELLBD_OBS_COUNT];
+    if (!read_line(&lr) || read_numbers(&lr, values, SHELLBD_OBS_COUNT) != SHELLBD_OK) {
+      free(state_bytes);
+      status = bad(&lr, err, "samples: expected 14 numbers");
+      goto done;
+    }
+    for (int o = 0; o < SHELLBD_OBS_COUNT; o++)
+      series[(size_t) o * run->sample_capacity + s] = values[o];
+  }
+  if (!read_line(&lr) || strcmp(lr.line, "[end]") != 0) {
+    free(state_bytes);
+    status = bad(&lr, err, "expected '[end]'");
+    goto done;
+  }
+  /* everything read: commit to the run */
+  memcpy(gsl_rng_state(rng), state_bytes, size);
+  free(state_bytes);
+  memcpy(run->r, r, 3 * n * sizeof *r);
+  if (samples > 0)
+    memcpy(run->series, series,
+           (size_t) SHELLBD_OBS_COUNT * run->sample_capacity * sizeof *series);
+  run->samples = samples;
+  run->stage = stage;
+  run->stage_step = stage_step;
+  run->steps_done = steps_done;
+done:
+  free(lr.line);
+  shellbd_meta_free(h);
+  free(r);
+  free(series);
+  return status;
+}

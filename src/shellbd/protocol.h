@@ -1,0 +1,130 @@
+/* shellbd/protocol.h: the paper's staged protocol for one shell at one
+ * tension (Methods): after construction, a zero-temperature stage
+ * (tau_2 = 1000, its own drag; or the SUNDIALS steady state), optionally a
+ * transient at another temperature (the hysteresis runs of Fig. 2C), the
+ * finite-temperature stage (tau_sim >= 7500 at kT and its drag), then the
+ * measurement window, over which the observables are sampled every
+ * sample_every and time-averaged with block-averaging errors (stats.h).
+ *
+ * A protocol is a list of stages, each with its own duration, textbook drag
+ * and kT (preset.h maps the paper's and the authors' code's conventions onto
+ * them), integrated by shellbd_bd_step.  The run object is advanced in
+ * chunks of steps (GSL style: alloc / advance / done), so that a driver can
+ * report progress, checkpoint and stop between chunks.  A checkpoint holds
+ * the positions, the generator state and the samples: a run restored from it
+ * continues bit for bit as if it had never stopped. */
+#ifndef SHELLBD_PROTOCOL_H
+#define SHELLBD_PROTOCOL_H
+
+#include <stdio.h>
+#include "shellbd/network.h"
+#include "shellbd/observe.h"
+#include "shellbd/stats.h"
+#include "shellbd/status.h"
+
+#define SHELLBD_MAX_STAGES 8
+
+/* A stage: `duration` of Euler-Maruyama at (drag, kT); with `solver` set the
+ * stage is the T = 0 steady state of zerot.h instead (duration ignored). */
+typedef struct {
+  char name[16];
+  double duration;  /* tau */
+  double drag;      /* zeta */
+  double kT;        /* f0 a */
+  int measure;      /* sample the observables during this stage */
+  int solver;
+} shellbd_stage_spec;
+
+typedef struct {
+  size_t n_stages;
+  shellbd_stage_spec stage[SHELLBD_MAX_STAGES];
+  double dt;            /* tau (5e-4) */
+  double sample_every;  /* tau between samples in measured stages (1.0) */
+  double skin;          /* neighbour-list skin, a (0.3) */
+  char rng[32];         /* GSL generator name (mt19937) */
+} shellbd_protocol_params;
+
+/* The observables sampled, in this order. */
+enum {
+  SHELLBD_OBS_EXTENSION = 0,
+  SHELLBD_OBS_POLE_DISTANCE,
+  SHELLBD_OBS_TRANSVERSE_Y,
+  SHELLBD_OBS_TRANSVERSE_Z,
+  SHELLBD_OBS_TRANSVERSE,     /* (L_y + L_z) / 2 */
+  SHELLBD_OBS_F0,             /* f_0 .. f_8 follow */
+  SHELLBD_OBS_COUNT = SHELLBD_OBS_F0 + SHELLBD_N_MODES
+};
+/* "extension", "pole_distance", "transverse_y", "transverse_z",
+ * "transverse", "f0".."f8". */
+const char *shellbd_protocol_observable_name(int observable);
+
+/* The standard protocol: zero stage (tau_zero at the preset's zero stage;
+ * omitted when tau_zero = 0 and solver is 0; the SUNDIALS steady state when
+ * solver is 1), optional transient (tau_transient > 0 at kT_transient with
+ * the preset's mapping), the finite-T stage (tau_sim) and the measured
+ * window (window), both at the preset's finite-T stage for kT.  drag_zero
+ * and drag override the preset's drags when > 0. */
+typedef struct {
+  int preset;
+  double kT;
+  double tau_zero, tau_sim, window;
+  double drag_zero, drag;        /* 0: from the preset */
+  double kT_zero;                /* < 0: from the preset */
+  int zero_solver;
+  double tau_transient, kT_transient;
+} shellbd_protocol_spec;
+
+/* The paper's values: tau_zero 1000, tau_sim 7500, window 2500 (the
+ * authors' production length 10^4 after the stages), kT 1e-3. */
+void shellbd_protocol_spec_default(shellbd_protocol_spec *s);
+int shellbd_protocol_params_from_spec(const shellbd_protocol_spec *s,
+                                      shellbd_protocol_params *p,
+                                      shellbd_error *err);
+void shellbd_protocol_params_init(shellbd_protocol_params *p);
+int shellbd_protocol_params_check(const shellbd_protocol_params *p,
+                                  shellbd_error *err);
+
+typedef struct shellbd_protocol shellbd_protocol;
+
+/* A run of p for net from positions r0 (3N; NULL: the network's own) at
+ * pole tension F, the generator seeded with seed.  net must outlive it. */
+shellbd_protocol *shellbd_protocol_alloc(const shellbd_network *net,
+                                         const double *r0,
+                                         const shellbd_protocol_params *p,
+                                         double tension, unsigned long seed,
+                                         shellbd_error *err);
+void shellbd_protocol_free(shellbd_protocol *run);
+
+/* Advances by at most max_steps Euler steps (a solver stage counts as one
+ * step).  SHELLBD_EBLOWUP (with step and bead), or a solver status, stops
+ * the run; the positions are then the last good state. */
+int shellbd_protocol_advance(shellbd_protocol *run,
+                             unsigned long long max_steps, shellbd_error *err);
+int shellbd_protocol_done(const shellbd_protocol *run);
+/* Steps done and in all (solver stages count one). */
+unsigned long long shellbd_protocol_steps_done(const shellbd_protocol *run);
+unsigned long long shellbd_protocol_steps_total(const shellbd_protocol *run);
+/* The current stage's index (n_stages when done). */
+size_t shellbd_protocol_stage(const shellbd_protocol *run);
+const double *shellbd_protocol_positions(const shellbd_protocol *run);
+
+/* Samples taken so far, and the series of one observable. */
+size_t shellbd_protocol_samples(const shellbd_protocol *run);
+const double *shellbd_protocol_series(const shellbd_protocol *run,
+                                      int observable);
+/* Time average of every observable over the samples (stats.h). */
+int shellbd_protocol_summary(const shellbd_protocol *run,
+                             shellbd_series_stats out[SHELLBD_OBS_COUNT],
+                             shellbd_error *err);
+
+/* The full state as text (positions and samples with %.17g, the generator
+ * state in hex): see docs/formats.md, "Checkpoints". */
+int shellbd_protocol_checkpoint_write(const shellbd_protocol *run,
+                                      FILE *stream);
+/* Restores a checkpoint into run, which must have been allocated with the
+ * same network, parameters, tension and seed (checked: a mismatch is
+ * SHELLBD_EFORMAT naming the field). */
+int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
+                                     const char *name, shellbd_error *err);
+
+#endif

@@ -1,0 +1,115 @@
+/* shellbd/sweep.h: a study as a list of independent tasks (Methods: each
+ * curve is >= 11 shells x many tensions x the staged protocol).
+ *
+ * A plan is the Cartesian product of parameter lists (beads or surface
+ * density, radius, k_bond, kT) times `shells` independent shells; for each
+ * (point, shell) the tensions are run either independently (each from the
+ * freshly built shell, as in the paper) or as a path that continues from the
+ * previous tension's final state (up, or up then down: hysteresis, Fig. 2C).
+ *
+ * Task = (point, shell, chain of tensions); independent mode has one chain
+ * per tension.  Every seed is derived from (master seed, task key) by
+ * shellbd_seed_derive, never from consecutive integers:
+ *   build seed  = derive(master, "build/<point>/shell=<s>")
+ *   run seed    = derive(master, "run/<point>/shell=<s>/force=<F>/<dir>")
+ * with <point> = "N=<N>/R=<R>/kbond=<k>/kT=<kT>/preset=<name>" (%.17g).
+ * A task's results are files in the work directory, written atomically as
+ * each tension finishes, so a rerun skips finished work and the merged result
+ * is the same bit for bit however the tasks were distributed (one process,
+ * J processes, slices on a cluster, MPI ranks) or interrupted and resumed.
+ * Layout and formats: docs/protocol.md. */
+#ifndef SHELLBD_SWEEP_H
+#define SHELLBD_SWEEP_H
+
+#include <signal.h>
+#include <stdint.h>
+#include "shellbd/build.h"
+#include "shellbd/protocol.h"
+#include "shellbd/status.h"
+
+#define SHELLBD_SWEEP_MAX_VALUES 64
+
+enum { SHELLBD_PATH_INDEPENDENT = 0, SHELLBD_PATH_UP = 1, SHELLBD_PATH_UP_DOWN = 2 };
+
+typedef struct {
+  size_t n_beads, n_radius, n_kbond, n_kT, n_forces;
+  size_t beads[SHELLBD_SWEEP_MAX_VALUES];   /* ignored when density > 0 */
+  double radius[SHELLBD_SWEEP_MAX_VALUES];
+  double kbond[SHELLBD_SWEEP_MAX_VALUES];
+  double kT[SHELLBD_SWEEP_MAX_VALUES];
+  double forces[SHELLBD_SWEEP_MAX_VALUES];  /* sorted ascending, 0 first */
+  double density;          /* > 0: N = round(density R^2) (sigma, Fig. 1) */
+  size_t shells;           /* independent shells per point (11) */
+  uint64_t master_seed;
+  int path;                /* SHELLBD_PATH_* */
+  shellbd_build_params build;   /* beads, radius, k_bond, seed overridden */
+  shellbd_protocol_spec spec;   /* kT overridden per point */
+  double dt, sample_every, skin;
+  char rng[32];
+} shellbd_sweep_plan;
+
+/* Defaults: one point (N = 250, R = sqrt(250/20), k_bond 100, kT 1e-3),
+ * forces {0}, 11 shells, master seed 1, independent tensions, the paper's
+ * protocol (protocol.h). */
+void shellbd_sweep_plan_default(shellbd_sweep_plan *plan);
+/* Sorts the forces, adds F = 0 when missing (strain needs L(0)), and checks
+ * every value; SHELLBD_EINVAL naming the field. */
+int shellbd_sweep_plan_finish(shellbd_sweep_plan *plan, shellbd_error *err);
+
+/* Writes/reads the plan as "key = value" lines (docs/protocol.md). */
+int shellbd_sweep_plan_save(const char *path, const shellbd_sweep_plan *plan,
+                            const char *command, shellbd_error *err);
+int shellbd_sweep_plan_load(const char *path, shellbd_sweep_plan *plan,
+                            shellbd_error *err);
+
+size_t shellbd_sweep_points(const shellbd_sweep_plan *plan);
+size_t shellbd_sweep_tasks(const shellbd_sweep_plan *plan);
+/* Tensions run by one task (1 when independent; n_forces, or 2 n_forces - 1
+ * for up-down). */
+size_t shellbd_sweep_task_length(const shellbd_sweep_plan *plan);
+
+/* What a task is. */
+typedef struct {
+  size_t index, point, shell;
+  size_t beads;
+  double radius, kbond, kT;
+  size_t first_force;      /* independent mode: the force's index */
+  char point_key[200];
+} shellbd_sweep_task;
+int shellbd_sweep_task_describe(const shellbd_sweep_plan *plan, size_t index,
+                                shellbd_sweep_task *task);
+
+/* Progress and stop control between chunks of steps. */
+typedef struct {
+  const volatile sig_atomic_t *stop;   /* nonzero: checkpoint and stop */
+  double checkpoint_seconds;           /* wall time between checkpoints */
+  /* called after each chunk with the steps done and in all for the task */
+  void (*progress)(void *context, size_t task, unsigned long long done,
+                   unsigned long long total);
+  void *context;
+} shellbd_sweep_control;
+
+/* SHELLBD_OK, or SHELLBD_EINTR-like SHELLBD_ESTOPPED when *stop was set
+ * (a checkpoint was written). */
+#define SHELLBD_ESTOPPED 100
+
+/* Runs task `index` of plan in workdir: builds (or reads) its shell, resumes
+ * from its checkpoint if there is one, skips the tensions whose results
+ * exist, and writes each result as it finishes. */
+int shellbd_sweep_run_task(const shellbd_sweep_plan *plan, const char *workdir,
+                           size_t index, const shellbd_sweep_control *control,
+                           shellbd_error *err);
+/* 1 when every result of the task is in workdir. */
+int shellbd_sweep_task_finished(const shellbd_sweep_plan *plan,
+                                const char *workdir, size_t index);
+
+/* Reads every task's results from the work directories (a result may be in
+ * any of them) and writes the curve (one row per point, tension and
+ * direction) and the per-shell table.  SHELLBD_EINVAL naming the first
+ * missing task when the study is incomplete. */
+int shellbd_sweep_merge(const shellbd_sweep_plan *plan, const char *const *workdirs,
+                        size_t n_workdirs, const char *curve_path,
+                        const char *shells_path, const char *command,
+                        shellbd_error *err);
+
+#endif
