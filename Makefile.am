@@ -71,8 +71,8 @@ pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = shellbd.pc
 
 # ---------------------------------------------------------------- program
+# Every CLI source but main.c (shared with the MPI driver).
 CLI_SOURCES = \
-	src/cli/main.c \
 	src/cli/common.c \
 	src/cli/common.h \
 	src/cli/cmd_build.c \
@@ -82,8 +82,17 @@ CLI_SOURCES = \
 	src/cli/cmd_demo.c
 
 bin_PROGRAMS = shellbd
-shellbd_SOURCES = $(CLI_SOURCES)
+shellbd_SOURCES = src/cli/main.c $(CLI_SOURCES)
 shellbd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+
+# The MPI sweep driver: the CLI's sweep code with its own main().
+if WITH_MPI
+bin_PROGRAMS += shellbd-mpi
+shellbd_mpi_SOURCES = src/mpi/shellbd_mpi.c $(CLI_SOURCES)
+shellbd_mpi_CFLAGS = $(AM_CFLAGS) $(MPI_CFLAGS)
+shellbd_mpi_LDADD = libshellbd.la $(MPI_LIBS) $(GSL_LIBS) $(LIBM)
+SHELLBD_MPI_PROGRAM = $(abs_top_builddir)/shellbd-mpi
+endif
 
 # ---------------------------------------------------------------- tests
 # Check unit tests: tests/NAME.c is the one source of the program tests/NAME.
@@ -112,6 +121,7 @@ TEST_EXTENSIONS = .sh
 SH_LOG_COMPILER = $(SHELL)
 AM_TESTS_ENVIRONMENT = \
 	SHELLBD='$(abs_top_builddir)/shellbd'; export SHELLBD; \
+	SHELLBD_MPI='$(SHELLBD_MPI_PROGRAM)'; export SHELLBD_MPI; \
 	srcdir='$(srcdir)'; export srcdir; \
 	abs_top_srcdir='$(abs_top_srcdir)'; export abs_top_srcdir; \
 	abs_top_builddir='$(abs_top_builddir)'; export abs_top_builddir;
@@ -155,6 +165,7 @@ check-local: check-TESTS
 
 # ---------------------------------------------------------------- dist
 EXTRA_DIST = \
+	src/mpi/shellbd_mpi.c \
 	README.md \
 	LICENSE \
 	quickstart \

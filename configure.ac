@@ -47,6 +47,18 @@ PKG_CHECK_MODULES([CHECK], [check >= 0.10], [],
 $CHECK_PKG_ERRORS])])
 AC_DEFINE([SHELLBD_HAVE_CHECK], [1], [Define to 1 when the Check framework is available.])
 
+# Optional MPI driver for sweeps (shellbd-mpi), OpenMPI from Debian.
+AC_ARG_WITH([mpi],
+  [AS_HELP_STRING([--with-mpi], [build shellbd-mpi, the MPI sweep driver (needs libopenmpi-dev)])],
+  [], [with_mpi=no])
+AS_IF([test "x$with_mpi" != xno],
+  [PKG_CHECK_MODULES([MPI], [ompi-c], [],
+     [AC_MSG_ERROR([--with-mpi: OpenMPI not found: install libopenmpi-dev and openmpi-bin (Debian: apt-get install libopenmpi-dev openmpi-bin)])])
+   AC_PATH_PROG([MPIRUN], [mpirun])
+   AS_IF([test -z "$MPIRUN"],
+     [AC_MSG_ERROR([--with-mpi: mpirun not found: install openmpi-bin])])])
+AM_CONDITIONAL([WITH_MPI], [test "x$with_mpi" != xno])
+
 AC_CONFIG_FILES([Makefile shellbd.pc])
 AC_OUTPUT
 

@@ -26,6 +26,9 @@ typedef struct {
   /* NAN marks an option not given: the parsers never return NaN. */
   double tension, kT, drag, time;
   double dt, sample_every, skin;
+  /* the zero-temperature stage before the run (Methods): 0 = none */
+  double tau_zero, drag_zero, kT_zero;
+  int zero_solver;
   unsigned long seed;
   int preset;
   const char *rng;
@@ -34,7 +37,8 @@ typedef struct {
 
 enum {
   OPT_FORCE = 256, OPT_KT, OPT_DRAG, OPT_TIME, OPT_DT, OPT_SEED,
-  OPT_SAMPLE_EVERY, OPT_PRESET, OPT_RNG, OPT_SKIN, OPT_FINAL, OPT_XYZ
+  OPT_SAMPLE_EVERY, OPT_PRESET, OPT_RNG, OPT_SKIN, OPT_FINAL, OPT_XYZ,
+  OPT_TAU_ZERO, OPT_ZERO_STAGE, OPT_DRAG_ZERO, OPT_KT_ZERO
 };
 
 static const struct option long_options[] = {
@@ -51,6 +55,10 @@ static const struct option long_options[] = {
   { "output", required_argument, NULL, 'o' },
   { "final", required_argument, NULL, OPT_FINAL },
   { "xyz", required_argument, NULL, OPT_XYZ },
+  { "tau-zero", required_argument, NULL, OPT_TAU_ZERO },
+  { "zero-t-stage", required_argument, NULL, OPT_ZERO_STAGE },
+  { "drag-zero", required_argument, NULL, OPT_DRAG_ZERO },
+  { "kT-zero", required_argument, NULL, OPT_KT_ZERO },
   { "help", no_argument, NULL, 'h' },
   { NULL, 0, NULL, 0 }
 };
@@ -89,6 +97,14 @@ static void print_help(void)
          "(default: none)\n"
          "  --xyz FILE          also write an extended-XYZ trajectory "
          "(default: none)\n"
+         "  --tau-zero T        first a zero-temperature stage of length T "
+         "(Methods;\n"
+         "                      default 0: none), at the preset's zero "
+         "stage\n"
+         "  --zero-t-stage S    euler (default) | solver: the SUNDIALS "
+         "steady state\n"
+         "                      instead of the Euler zero stage\n"
+         "  --drag-zero Z, --kT-zero T   override the preset's zero stage\n"
          "  -h, --help          this help\n"
          "\n"
          "columns: %s\n",
@@ -114,6 +130,21 @@ static int parse_option(int c, run_options *o)
   case 'o': o->output = optarg; return CLI_EXIT_OK;
   case OPT_FINAL: o->final = optarg; return CLI_EXIT_OK;
   case OPT_XYZ: o->xyz = optarg; return CLI_EXIT_OK;
+  case OPT_TAU_ZERO:
+    return cli_nonnegative_double(cmd, "--tau-zero", optarg, &o->tau_zero);
+  case OPT_DRAG_ZERO:
+    return cli_positive_double(cmd, "--drag-zero", optarg, &o->drag_zero);
+  case OPT_KT_ZERO:
+    return cli_nonnegative_double(cmd, "--kT-zero", optarg, &o->kT_zero);
+  case OPT_ZERO_STAGE:
+    if (strcmp(optarg, "euler") == 0)
+      o->zero_solver = 0;
+    else if (strcmp(optarg, "solver") == 0)
+      o->zero_solver = 1;
+    else
+      return cli_usage_error(cmd, "--zero-t-stage: expected 'euler' or "
+                             "'solver', got '%s'", optarg);
+    return CLI_EXIT_OK;
   default: return CLI_EXIT_USAGE;
   }
 }
@@ -126,7 +157,8 @@ static int parse_options(int argc, char **argv, run_options *o)
     .dt = SHELLBD_DT_DEFAULT, .sample_every = default_sample_every,
     .skin = default_skin, .seed = default_seed,
     .preset = SHELLBD_PRESET_PAPER, .rng = SHELLBD_RNG_DEFAULT,
-    .output = NULL, .final = NULL, .xyz = NULL
+    .output = NULL, .final = NULL, .xyz = NULL,
+    .tau_zero = 0, .drag_zero = 0, .kT_zero = -1, .zero_solver = 0
   };
   optind = 1;
   opterr = 0;
@@ -153,6 +185,8 @@ static int parse_options(int argc, char **argv, run_options *o)
 typedef struct {
   shellbd_stage stage;            /* the preset's, before --drag */
   cli_trajectory_params traj;
+  int has_zero_stage;
+  shellbd_protocol_params zero;   /* the zero-temperature stage alone */
 } run_plan;
 
 static int check_required(const run_options *o)
@@ -206,6 +240,29 @@ static int plan_run(const run_options *o, run_plan *plan)
     return cli_library_error(cmd, status, &err);
   if ((rc = cli_step_count(cmd, "--time", o->time, o->dt, 0, &t->steps)))
     return rc;
+  /* The zero-temperature stage shares the protocol of `sweep`
+   * (protocol.h): a one-stage protocol run before the sampled run. */
+  plan->has_zero_stage = o->tau_zero > 0 || o->zero_solver;
+  if (plan->has_zero_stage) {
+    shellbd_protocol_spec spec;
+    shellbd_protocol_spec_default(&spec);
+    spec.preset = o->preset;
+    spec.kT = o->kT;
+    spec.tau_zero = o->tau_zero;
+    spec.zero_solver = o->zero_solver;
+    spec.drag_zero = o->drag_zero;
+    spec.kT_zero = o->kT_zero;
+    status = shellbd_protocol_params_from_spec(&spec, &plan->zero, &err);
+    if (status != SHELLBD_OK)
+      return cli_library_error(cmd, status, &err);
+    plan->zero.n_stages = 1; /* the zero stage alone: drop sim and window */
+    plan->zero.dt = o->dt;
+    plan->zero.skin = o->skin;
+    snprintf(plan->zero.rng, sizeof plan->zero.rng, "%s", o->rng);
+    status = shellbd_protocol_params_check(&plan->zero, &err);
+    if (status != SHELLBD_OK)
+      return cli_library_error(cmd, status, &err);
+  }
   return cli_step_count(cmd, "--sample-every", o->sample_every, o->dt, 1,
                         &t->sample_steps);
 }
@@ -224,6 +281,14 @@ static int describe_run(const run_options *o, const run_plan *plan,
   if (!s) s = shellbd_meta_set(m, "drag_from",
                                isnan(o->drag) ? "preset" : "--drag");
   if (!s) s = shellbd_meta_set_double(m, "kT_eff", t->bd.kT);
+  if (!s) s = shellbd_meta_set(m, "zero_t_stage",
+                               !plan->has_zero_stage ? "none"
+                               : o->zero_solver ? "solver" : "euler");
+  if (!s && plan->has_zero_stage && !o->zero_solver) {
+    s = shellbd_meta_set_double(m, "tau_zero", o->tau_zero);
+    if (!s) s = shellbd_meta_set_double(m, "drag_zero", plan->zero.stage[0].drag);
+    if (!s) s = shellbd_meta_set_double(m, "kT_zero", plan->zero.stage[0].kT);
+  }
   if (!s) s = shellbd_meta_set_double(m, "time", o->time);
   if (!s) s = shellbd_meta_set_double(m, "dt", t->bd.dt);
   if (!s) s = shellbd_meta_setf(m, "steps", "%llu", t->steps);
@@ -421,6 +486,21 @@ static int simulate(const run_options *o, const run_plan *plan,
     return cli_runtime_error(cmd, "%s: write failed", o->output);
   memcpy(r, net->r, 3 * net->n_beads * sizeof *r);
   shellbd_error err = { 0 };
+  if (plan->has_zero_stage) {
+    /* its own seed stream, derived from the run's seed */
+    unsigned long seed = shellbd_seed_for_gsl(
+        shellbd_seed_derive(plan->traj.seed, "run/zero-stage"));
+    shellbd_protocol *zero = shellbd_protocol_alloc(net, r, &plan->zero,
+                                                    plan->traj.bd.tension,
+                                                    seed, &err);
+    int zs = zero == NULL ? (err.status ? err.status : SHELLBD_ENOMEM)
+                          : shellbd_protocol_advance(zero, ~0ULL, &err);
+    if (zs == SHELLBD_OK)
+      memcpy(r, shellbd_protocol_positions(zero), 3 * net->n_beads * sizeof *r);
+    shellbd_protocol_free(zero);
+    if (zs != SHELLBD_OK)
+      return cli_runtime_error(cmd, "zero-temperature stage: %s", err.message);
+  }
   int status = cli_trajectory(net, r, &plan->traj, record_sample, &rec, &err);
   /* The input was checked: whatever stops the run now (a blow-up, a
    * write error) is a runtime failure. */
