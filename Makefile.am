@@ -26,6 +26,10 @@ LIB_SOURCES = \
 	src/observe.c \
 	src/stats.c \
 	src/table.c \
+	src/units.c \
+	src/fit.c \
+	src/linescan.c \
+	src/buckling.c \
 	src/hessian.c \
 	src/zerot.c \
 	src/protocol.c \
@@ -52,6 +56,10 @@ PUBLIC_HEADER_FILES = \
 	src/shellbd/observe.h \
 	src/shellbd/stats.h \
 	src/shellbd/table.h \
+	src/shellbd/units.h \
+	src/shellbd/fit.h \
+	src/shellbd/linescan.h \
+	src/shellbd/buckling.h \
 	src/shellbd/hessian.h \
 	src/shellbd/zerot.h \
 	src/shellbd/protocol.h \
@@ -79,7 +87,15 @@ CLI_SOURCES = \
 	src/cli/cmd_info.c \
 	src/cli/cmd_run.c \
 	src/cli/cmd_sweep.c \
-	src/cli/cmd_demo.c
+	src/cli/cmd_demo.c \
+	src/cli/curves.c \
+	src/cli/curves.h \
+	src/cli/cmd_fit.c \
+	src/cli/cmd_scaling.c \
+	src/cli/cmd_units.c \
+	src/cli/cmd_linescan.c \
+	src/cli/cmd_buckling.c \
+	src/cli/cmd_plot.c
 
 bin_PROGRAMS = shellbd
 shellbd_SOURCES = src/cli/main.c $(CLI_SOURCES)
@@ -102,11 +118,16 @@ CHECK_TESTS = \
 	tests/check_forces \
 	tests/check_build \
 	tests/check_observe \
+	tests/check_fit \
+	tests/check_linescan \
+	tests/check_units \
+	tests/check_buckling \
 	tests/check_bd
 
 # Shell tests, run with $(SHELL) against the built ./shellbd.
 SHELL_TESTS = \
 	tests/cli_errors.sh \
+	tests/cli_analysis.sh \
 	tests/sweep_invariance.sh
 
 TEST_HEADER_FILES = tests/testutil.h

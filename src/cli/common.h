@@ -26,6 +26,12 @@ int shellbd_cli_build(int argc, char **argv);
 int shellbd_cli_info(int argc, char **argv);
 int shellbd_cli_run(int argc, char **argv);
 int shellbd_cli_demo(int argc, char **argv);
+int shellbd_cli_fit(int argc, char **argv);
+int shellbd_cli_scaling(int argc, char **argv);
+int shellbd_cli_units(int argc, char **argv);
+int shellbd_cli_linescan(int argc, char **argv);
+int shellbd_cli_buckling(int argc, char **argv);
+int shellbd_cli_plot(int argc, char **argv);
 int shellbd_cli_sweep(int argc, char **argv);
 int shellbd_cli_merge(int argc, char **argv);
 

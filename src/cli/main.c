@@ -23,6 +23,12 @@ static const command_entry commands[] = {
   { "merge", shellbd_cli_merge, "combine the slices of a sweep" },
   { "demo", shellbd_cli_demo,
     "tension-extension table of a small shell, nothing written" },
+  { "fit", shellbd_cli_fit, "Eq. 3 two-regime fit of a curve or an experiment" },
+  { "scaling", shellbd_cli_scaling, "power laws of k1, k2, l1, l2 with R (Fig. 1)" },
+  { "units", shellbd_cli_units, "simulation units in pN, nN/um, us" },
+  { "linescan", shellbd_cli_linescan, "count buckles in line scans (Fig. 3)" },
+  { "buckling", shellbd_cli_buckling, "strain jump and Fourier modes (Fig. 2)" },
+  { "plot", shellbd_cli_plot, "figures with gnuplot (PNG, SVG)" },
 };
 
 static const size_t n_commands = sizeof commands / sizeof commands[0];
