@@ -34,7 +34,8 @@ LIB_SOURCES = \
 	src/zerot.c \
 	src/protocol.c \
 	src/sweep.c \
-	src/version.c
+	src/version.c \
+	src/polymer.c
 
 # Headers of the library's sources that are not installed.
 LIB_PRIVATE_HEADER_FILES = \
@@ -64,7 +65,8 @@ PUBLIC_HEADER_FILES = \
 	src/shellbd/zerot.h \
 	src/shellbd/protocol.h \
 	src/shellbd/sweep.h \
-	src/shellbd/version.h
+	src/shellbd/version.h \
+	src/shellbd/polymer.h
 
 lib_LTLIBRARIES = libshellbd.la
 libshellbd_la_SOURCES = $(LIB_SOURCES) $(LIB_PRIVATE_HEADER_FILES)
@@ -122,7 +124,9 @@ CHECK_TESTS = \
 	tests/check_linescan \
 	tests/check_units \
 	tests/check_buckling \
-	tests/check_bd
+	tests/check_bd \
+	tests/check_polymer \
+	tests/check_neighbours
 
 # Shell tests, run with $(SHELL) against the built ./shellbd.
 SHELL_TESTS = \
@@ -168,7 +172,7 @@ check-local: check-TESTS
 	    print c - f - e, f + e }'`; \
 	  passed=`expr $$passed + $$1`; failed=`expr $$failed + $$2`; \
 	done; \
-	for t in $(SHELL_TESTS); do \
+	for t in $(SHELL_TESTS) $(VERIFY_TESTS); do \
 	  b=`echo "$$t" | sed 's/\.sh$$//'`; \
 	  line=`grep -E '^[0-9]+ passed, [0-9]+ failed' "$$b.log" 2>/dev/null | tail -n 1`; \
 	  if test -n "$$line"; then \
@@ -206,3 +210,96 @@ dist-hook:
 	      -prune -exec rm -rf {} + ; \
 	  fi; \
 	done
+
+# ---------------------------------------------------------------- bench
+# Benchmarks (issue 9, docs/performance.md), built and run only by
+# `make bench`, never by `make check`.  Add a program to BENCHMARKS (and
+# its _SOURCES); `make bench` runs each in turn with $(BENCH_FLAGS), in the
+# build directory, where each writes its CSV.
+BENCHMARKS = bench/bench_bd
+EXTRA_PROGRAMS = $(BENCHMARKS)
+bench_bench_bd_SOURCES = bench/bench_bd.c
+bench_bench_bd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+BENCH_FLAGS =
+
+bench: $(BENCHMARKS)
+	@for b in $(BENCHMARKS); do \
+	  echo "== $$b"; \
+	  ./$$b $(BENCH_FLAGS) || exit 1; \
+	done
+.PHONY: bench
+
+# ---------------------------------------------------------------- robustness
+# Memory limits, the Euler stability bound, fuzzing, sanitizers, valgrind
+# and fault injection: docs/robustness.md.
+LIB_SOURCES += src/resources.c src/stability.c
+PUBLIC_HEADER_FILES += src/shellbd/resources.h src/shellbd/stability.h
+
+# One libFuzzer target per parser, fuzz/fuzz_<name>.c.  `make check` replays
+# their seed corpora and every input that once crashed or hung them
+# (tests/fuzz-regressions/<name>/) with tests/check_fuzz_regressions.
+FUZZ_TARGETS = network table curves meta numbers linescan checkpoint plan
+FUZZ_CLI_SOURCES = src/cli/common.c src/cli/curves.c
+CHECK_TESTS += tests/check_stability tests/check_fuzz_regressions
+tests_check_fuzz_regressions_SOURCES = tests/check_fuzz_regressions.c \
+	fuzz/fuzz.h fuzz/fuzz_common.c fuzz/fuzz_network.c fuzz/fuzz_table.c \
+	fuzz/fuzz_curves.c fuzz/fuzz_meta.c fuzz/fuzz_numbers.c \
+	fuzz/fuzz_linescan.c fuzz/fuzz_checkpoint.c fuzz/fuzz_plan.c \
+	$(FUZZ_CLI_SOURCES)
+tests_check_fuzz_regressions_CPPFLAGS = $(AM_CPPFLAGS) \
+	-I$(top_srcdir)/fuzz -I$(top_srcdir)/src/cli
+SHELL_TESTS += tests/io_faults.sh tests/numeric_faults.sh
+EXTRA_DIST += fuzz/run.sh fuzz/corpus tests/fuzz-regressions \
+	tests/sanitize.sh tests/valgrind.sh
+
+# make fuzz-smoke [FUZZ_SECONDS=60] [FUZZ_CC=clang]: every target for
+# FUZZ_SECONDS on its corpus (fuzz/run.sh; not part of `make check`).
+FUZZ_CC = clang
+FUZZ_SECONDS = 60
+fuzz-smoke:
+	FUZZ_CC='$(FUZZ_CC)' FUZZ_SECONDS='$(FUZZ_SECONDS)' \
+	FUZZ_CPPFLAGS='$(DEFS) $(DEFAULT_INCLUDES) $(AM_CPPFLAGS) $(CPPFLAGS) -I$(top_srcdir)/fuzz -I$(top_srcdir)/src/cli' \
+	FUZZ_LIBS='$(GSL_LIBS) $(SUNDIALS_LDFLAGS) $(SUNDIALS_LIBS) $(LIBS) $(LIBM)' \
+	FUZZ_LIB_SOURCES='$(LIB_SOURCES)' FUZZ_CLI_SOURCES='$(FUZZ_CLI_SOURCES)' \
+	FUZZ_TARGETS='$(FUZZ_TARGETS)' srcdir='$(srcdir)' \
+	$(SHELL) $(srcdir)/fuzz/run.sh
+fuzz-clean:
+	rm -rf fuzz-out
+
+# make check-valgrind: the command-line smoke tests under memcheck
+# (tests/valgrind.sh; --leak-check=full --error-exitcode=1).
+VALGRIND = valgrind
+check-valgrind: all
+	SHELLBD='$(abs_top_builddir)/shellbd' LIBTOOL='$(LIBTOOL)' \
+	VALGRIND='$(VALGRIND)' srcdir='$(srcdir)' \
+	$(SHELL) $(srcdir)/tests/valgrind.sh
+
+.PHONY: fuzz-smoke fuzz-clean check-valgrind
+
+# ---------------------------------------------------------------- validation
+# Other implementations (issue 8, docs/validating.md): exports to LAMMPS,
+# extended XYZ and VTK, the importer, `shellbd compare`, the reference data
+# of verify/reference/ (distributed with verify/) and the LAMMPS cross-check
+# (SKIP, exit 77, without lmp).
+LIB_SOURCES += src/export.c src/compare.c
+PUBLIC_HEADER_FILES += src/shellbd/export.h src/shellbd/compare.h
+CLI_SOURCES += src/cli/validate.c src/cli/validate.h src/cli/cmd_export.c \
+	src/cli/cmd_import.c src/cli/cmd_compare.c src/cli/cmd_reference.c
+CHECK_TESTS += tests/check_export
+SHELL_TESTS += tests/reference_check.sh tests/lammps_crosscheck.sh
+
+# ---------------------------------------------------------------- zero temperature
+# The SUNDIALS force balance (issue 3, docs/zerot.md): `solve`, `relax`, the
+# Hessian and solver tests, the three-way T = 0 cross-validation and the
+# solver-versus-Euler benchmark.
+CLI_SOURCES += src/cli/cmd_solve.c src/cli/cmd_relax.c
+CHECK_TESTS += tests/check_hessian tests/check_zerot
+SHELL_TESTS += verify/zerot_curve.sh
+VERIFY_TESTS = verify/zerot_crosscheck
+check_PROGRAMS += $(VERIFY_TESTS)
+TESTS += $(VERIFY_TESTS)
+verify_zerot_crosscheck_SOURCES = verify/zerot_crosscheck.c
+verify_zerot_crosscheck_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+BENCHMARKS += bench/bench_zerot
+bench_bench_zerot_SOURCES = bench/bench_zerot.c
+bench_bench_zerot_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)

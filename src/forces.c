@@ -5,43 +5,82 @@
  *   load       U = -F (x_pole_max - x_pole_min)
  * For a pair at separation d along u = (r_i - r_j)/d with U(d), the force on
  * i is -U'(d) u and on j is +U'(d) u (Newton's third law): each bond and
- * each neighbour pair is visited once. */
+ * each neighbour pair is visited once.
+ *
+ * Order of the sums (what makes results bit-identical): f is zeroed, then
+ * every bond adds its terms in bond order, then every pair in contact in
+ * (i, j) order, then the load.  The neighbour list is sorted by (i, j), and
+ * the all-pairs reference visits i < j in the same order, so the two add the
+ * same non-zero terms in the same order and agree bit for bit, whatever the
+ * list's skin and rebuild schedule.  In the list the partners of bead i are
+ * consecutive, so the force on i is summed in registers over them and
+ * stored once: the same additions in the same order as updating f[i] pair
+ * by pair. */
 #include <math.h>
 #include <string.h>
 
 #include "shellbd/forces.h"
 
-/* Adds the central force of U'(d) = slope at separation (dx, dy, dz)/d. */
-static inline void add_central(double *f, size_t n, size_t i, size_t j,
-                               double slope_over_d, double dx, double dy,
-                               double dz)
+/* Positions or forces in the layout of network.h: x, y, z blocks of n. */
+typedef struct {
+  double *x, *y, *z;
+} coords;
+
+typedef struct {
+  const double *x, *y, *z;
+} const_coords;
+
+static const_coords split_const(const double *v, size_t n)
 {
-  double fx = -slope_over_d * dx, fy = -slope_over_d * dy,
-         fz = -slope_over_d * dz;
-  f[i] += fx;
-  f[n + i] += fy;
-  f[2 * n + i] += fz;
-  f[j] -= fx;
-  f[n + j] -= fy;
-  f[2 * n + j] -= fz;
+  return (const_coords) { v, v + n, v + 2 * n };
 }
 
+static coords split(double *v, size_t n)
+{
+  return (coords) { v, v + n, v + 2 * n };
+}
+
+/* The factor s of a central force: the force on i is s (r_i - r_j), on j
+ * -s (r_i - r_j), for U'(d) = slope at distance d > 0. */
+static inline double central_factor(double slope, double d)
+{
+  return -(slope / d);
+}
+
+/* Adds s (dx, dy, dz) to bead i and subtracts it from bead j. */
+static inline void add_central(coords f, size_t i, size_t j, double s,
+                               double dx, double dy, double dz)
+{
+  f.x[i] += s * dx;
+  f.y[i] += s * dy;
+  f.z[i] += s * dz;
+  f.x[j] -= s * dx;
+  f.y[j] -= s * dy;
+  f.z[j] -= s * dz;
+}
+
+/* Harmonic bonds (PULL: only stretched); f may be NULL.  Returns the
+ * energy. */
 static double bond_terms(const shellbd_network *net, const double *r, double *f)
 {
-  size_t n = net->n_beads;
-  const double *x = r, *y = r + n, *z = r + 2 * n;
+  const size_t n = net->n_beads, n_bonds = net->n_bonds;
+  const size_t *bond_i = net->bond_i, *bond_j = net->bond_j;
+  const double *rest = net->rest_length, *stiffness = net->stiffness;
+  const int *kind = net->bond_kind;
+  const const_coords p = split_const(r, n);
   double energy = 0;
-  for (size_t b = 0; b < net->n_bonds; b++) {
-    size_t i = net->bond_i[b], j = net->bond_j[b];
-    double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+  for (size_t b = 0; b < n_bonds; b++) {
+    size_t i = bond_i[b], j = bond_j[b];
+    double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
     double d = sqrt(dx * dx + dy * dy + dz * dz);
-    double stretch = d - net->rest_length[b];
-    if (net->bond_kind[b] == SHELLBD_BOND_PULL && stretch <= 0)
+    double stretch = d - rest[b];
+    if (kind[b] == SHELLBD_BOND_PULL && stretch <= 0)
       continue;
-    double k = net->stiffness[b];
+    double k = stiffness[b];
     energy += 0.5 * k * stretch * stretch;
     if (f != NULL && d > 0) /* coincident beads: no direction, no force */
-      add_central(f, n, i, j, k * stretch / d, dx, dy, dz);
+      add_central(split(f, n), i, j, central_factor(k * stretch, d), dx, dy,
+                  dz);
   }
   return energy;
 }
@@ -59,25 +98,92 @@ static void fill_pair_table(const shellbd_network *net, pair_table *t)
                            &t->contact[a][b]);
 }
 
-/* Eq. 1 for one pair; returns its energy. */
+/* Eq. 1 for one pair at squared distance d2 < c^2: its energy, and the
+ * central factor in *s (0 for coincident beads: no direction, no force). */
+static inline double repulsion_term(double k, double c, double d2, double *s)
+{
+  double d = sqrt(d2);
+  double overlap = d - c; /* < 0 */
+  *s = d > 0 ? central_factor(k * overlap, d) : 0;
+  return 0.5 * k * overlap * overlap;
+}
+
+/* Eq. 1 for the pair (i, j) as a term of the all-pairs sum; f may be NULL.
+ * Returns its energy. */
 static inline double repulsion_pair(const shellbd_network *net,
                                     const pair_table *t, const double *r,
                                     size_t i, size_t j, double *f)
 {
   size_t n = net->n_beads;
+  const const_coords p = split_const(r, n);
   int si = net->species[i], sj = net->species[j];
   double c = t->contact[si][sj];
-  double dx = r[i] - r[j], dy = r[n + i] - r[n + j],
-         dz = r[2 * n + i] - r[2 * n + j];
+  double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
   double d2 = dx * dx + dy * dy + dz * dz;
   if (d2 >= c * c)
     return 0;
-  double d = sqrt(d2);
-  double k = t->k[si][sj];
-  double overlap = d - c; /* < 0 */
-  if (f != NULL && d > 0) /* coincident beads: no direction, no force */
-    add_central(f, n, i, j, k * overlap / d, dx, dy, dz);
-  return 0.5 * k * overlap * overlap;
+  double s;
+  double energy = repulsion_term(t->k[si][sj], c, d2, &s);
+  if (f != NULL && s != 0)
+    add_central(split(f, n), i, j, s, dx, dy, dz);
+  return energy;
+}
+
+/* Eq. 1 over the neighbour list, bead by bead: for bead i, the run of its
+ * partners j > i.  With one species every pair has the same (k, c), taken
+ * once instead of per pair (a branch on the data, not on options).  f may
+ * be NULL.  Returns the energy. */
+static double repulsion_list(const shellbd_network *net, const pair_table *t,
+                             const double *r, const shellbd_neighbours *nl,
+                             double *f)
+{
+  const size_t n = net->n_beads, count = shellbd_neighbours_count(nl);
+  const size_t *first = shellbd_neighbours_first(nl);
+  const size_t *second = shellbd_neighbours_second(nl);
+  const int *species = net->species;
+  const int one_species = net->n_species == 1;
+  const const_coords p = split_const(r, n);
+  coords force = { NULL, NULL, NULL };
+  if (f != NULL)
+    force = split(f, n);
+  double energy = 0;
+  for (size_t k = 0; k < count;) {
+    const size_t i = first[k];
+    const int si = species[i];
+    const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
+    double fxi = 0, fyi = 0, fzi = 0;
+    if (f != NULL) {
+      fxi = force.x[i];
+      fyi = force.y[i];
+      fzi = force.z[i];
+    }
+    for (; k < count && first[k] == i; k++) {
+      const size_t j = second[k];
+      const int sj = one_species ? 0 : species[j];
+      const double c = one_species ? t->contact[0][0] : t->contact[si][sj];
+      double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+      double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 >= c * c)
+        continue;
+      double s;
+      energy += repulsion_term(one_species ? t->k[0][0] : t->k[si][sj], c, d2,
+                               &s);
+      if (f != NULL && s != 0) {
+        fxi += s * dx;
+        fyi += s * dy;
+        fzi += s * dz;
+        force.x[j] -= s * dx;
+        force.y[j] -= s * dy;
+        force.z[j] -= s * dz;
+      }
+    }
+    if (f != NULL) {
+      force.x[i] = fxi;
+      force.y[i] = fyi;
+      force.z[i] = fzi;
+    }
+  }
+  return energy;
 }
 
 static double repulsion_terms(const shellbd_network *net, const double *r,
@@ -85,18 +191,12 @@ static double repulsion_terms(const shellbd_network *net, const double *r,
 {
   pair_table table;
   fill_pair_table(net, &table);
+  if (nl != NULL)
+    return repulsion_list(net, &table, r, nl, f);
   double energy = 0;
-  if (nl == NULL) {
-    for (size_t i = 0; i < net->n_beads; i++)
-      for (size_t j = i + 1; j < net->n_beads; j++)
-        energy += repulsion_pair(net, &table, r, i, j, f);
-    return energy;
-  }
-  size_t count = shellbd_neighbours_count(nl);
-  const size_t *first = shellbd_neighbours_first(nl);
-  const size_t *second = shellbd_neighbours_second(nl);
-  for (size_t k = 0; k < count; k++)
-    energy += repulsion_pair(net, &table, r, first[k], second[k], f);
+  for (size_t i = 0; i < net->n_beads; i++)
+    for (size_t j = i + 1; j < net->n_beads; j++)
+      energy += repulsion_pair(net, &table, r, i, j, f);
   return energy;
 }
 

@@ -265,7 +265,7 @@ static int build_adjacency(shellbd_hessian *h)
     h->adj_ptr[b] = 0;
   for (size_t p = 0; p < h->n_pairs; p++) {
     const pair_block *q = &h->pairs[p];
-    for (int s = 0; s < 6; s++) {
+    for (size_t s = 0; s < 6; s++) {
       h->diag[6 * q->i + s] += q->k[s];
       h->diag[6 * q->j + s] += q->k[s];
     }
@@ -325,7 +325,7 @@ static int expand_csr(shellbd_hessian *h)
     for (size_t i = 0; i < n; i++) {
       size_t e = h->row_ptr[a * n + i];
       for (size_t b = 0; b < 3; b++) {
-        int s = sym[a][b];
+        size_t s = (size_t) sym[a][b];
         for (size_t c = h->adj_ptr[i]; c < h->adj_ptr[i + 1]; c++) {
           size_t p = h->adj_pair[c];
           h->col[e] = b * n + h->adj_bead[c];
@@ -436,7 +436,7 @@ size_t shellbd_hessian_rigid_modes(const shellbd_network *net, const double *r,
     memset(v, 0, dim * sizeof *v);
     if (mode < 3) {
       for (size_t i = 0; i < n; i++)
-        v[mode * n + i] = 1;
+        v[(size_t) mode * n + i] = 1;
     } else {
       /* omega x (r_i - c) for omega along axis p; q, s the other two axes
        * in cyclic order: component q gets -(r_s - c_s), s gets r_q - c_q. */

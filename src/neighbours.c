@@ -2,12 +2,23 @@
  * (shellbd/neighbours.h).
  *
  * Rebuild: bin beads into a grid of cubic cells of side >= cutoff + skin over
- * their bounding box (counting sort), then for each bead i in index order
- * collect the j > i of the 27 surrounding cells closer than cutoff + skin and
- * sort them, so the list is ordered by (i, j).  The grid never has more than
- * 2N + 64 cells (the side grows for sparse configurations such as the 2R
- * sphere at the start of construction), so all storage but the pair list is
- * allocated once. */
+ * their bounding box (a counting sort, which also copies the positions in
+ * cell order), then for each bead i in index order collect the j > i of the
+ * 27 surrounding cells closer than cutoff + skin and sort them, so the list
+ * is ordered by (i, j).  In cell order the three cells of a row of the
+ * 3 x 3 x 3 block are consecutive, so each bead scans nine contiguous runs of
+ * positions; the test "j > i and closer than cutoff + skin" is taken without
+ * a branch (a pair slot is always written, and kept only when the test
+ * holds), since j > i is a coin toss for the branch predictor.
+ *
+ * The grid never has more than 8N + 64 cells (the side grows for sparse
+ * configurations such as the 2R sphere at the start of construction), so all
+ * storage but the pair list is allocated once; the pair list grows
+ * geometrically when a rebuild finds more pairs than it ever held.
+ *
+ * Update: the list is kept while every bead is within skin/2 of where it was
+ * at the last rebuild (one pass over the positions, stopping at the first
+ * bead that is not). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,11 +31,14 @@ struct shellbd_neighbours {
   double *reference;       /* 3n positions at the last rebuild */
   int valid;
   size_t max_cells;
-  size_t *cell_of;         /* n */
-  size_t *cell_start;      /* max_cells + 1 */
-  size_t *cell_beads;      /* n, beads sorted by cell */
+  size_t *cell_of;         /* n: cell of each bead */
+  size_t *cell_start;      /* max_cells + 1: first entry of each cell */
+  size_t *cell_beads;      /* n: beads in cell order (index order within) */
+  double *cell_r;          /* 3n: their positions, x block, y block, z block */
+  size_t *run_start;       /* n: where each bead's partners are in scratch */
   size_t count, capacity;
-  size_t *first, *second;
+  size_t *first, *second;  /* capacity */
+  size_t *scratch;         /* capacity + 1: partners in cell order */
   size_t rebuilds;
 };
 
@@ -40,16 +54,20 @@ shellbd_neighbours *shellbd_neighbours_alloc(size_t n_beads, double cutoff,
   nl->n = n_beads;
   nl->cutoff = cutoff;
   nl->skin = skin;
-  nl->max_cells = 2 * n_beads + 64;
+  nl->max_cells = 8 * n_beads + 64;
   nl->capacity = 8 * n_beads + 16;
   nl->reference = malloc(3 * n_beads * sizeof *nl->reference);
   nl->cell_of = malloc(n_beads * sizeof *nl->cell_of);
   nl->cell_start = malloc((nl->max_cells + 1) * sizeof *nl->cell_start);
   nl->cell_beads = malloc(n_beads * sizeof *nl->cell_beads);
+  nl->cell_r = malloc(3 * n_beads * sizeof *nl->cell_r);
+  nl->run_start = malloc(n_beads * sizeof *nl->run_start);
   nl->first = malloc(nl->capacity * sizeof *nl->first);
   nl->second = malloc(nl->capacity * sizeof *nl->second);
+  nl->scratch = malloc((nl->capacity + 1) * sizeof *nl->scratch);
   if (nl->reference == NULL || nl->cell_of == NULL || nl->cell_start == NULL
-      || nl->cell_beads == NULL || nl->first == NULL || nl->second == NULL) {
+      || nl->cell_beads == NULL || nl->cell_r == NULL || nl->run_start == NULL
+      || nl->first == NULL || nl->second == NULL || nl->scratch == NULL) {
     shellbd_neighbours_free(nl);
     return NULL;
   }
@@ -64,8 +82,11 @@ void shellbd_neighbours_free(shellbd_neighbours *nl)
   free(nl->cell_of);
   free(nl->cell_start);
   free(nl->cell_beads);
+  free(nl->cell_r);
+  free(nl->run_start);
   free(nl->first);
   free(nl->second);
+  free(nl->scratch);
   free(nl);
 }
 
@@ -74,29 +95,61 @@ void shellbd_neighbours_invalidate(shellbd_neighbours *nl)
   nl->valid = 0;
 }
 
-static int append_pair(shellbd_neighbours *nl, size_t i, size_t j)
+/* Doubles the pair storage (scratch keeps its slot beyond the count). */
+static int grow(shellbd_neighbours *nl)
 {
-  if (nl->count == nl->capacity) {
-    size_t capacity = 2 * nl->capacity;
-    size_t *first = realloc(nl->first, capacity * sizeof *first);
-    if (first == NULL)
-      return SHELLBD_ENOMEM;
-    nl->first = first;
-    size_t *second = realloc(nl->second, capacity * sizeof *second);
-    if (second == NULL)
-      return SHELLBD_ENOMEM;
-    nl->second = second;
-    nl->capacity = capacity;
-  }
-  nl->first[nl->count] = i;
-  nl->second[nl->count] = j;
-  nl->count++;
+  size_t capacity = 2 * nl->capacity;
+  size_t *scratch = realloc(nl->scratch, (capacity + 1) * sizeof *scratch);
+  if (scratch == NULL)
+    return SHELLBD_ENOMEM;
+  nl->scratch = scratch;
+  size_t *first = realloc(nl->first, capacity * sizeof *first);
+  if (first == NULL)
+    return SHELLBD_ENOMEM;
+  nl->first = first;
+  size_t *second = realloc(nl->second, capacity * sizeof *second);
+  if (second == NULL)
+    return SHELLBD_ENOMEM;
+  nl->second = second;
+  nl->capacity = capacity;
   return SHELLBD_OK;
+}
+
+/* The grid over the bounding box [lo, hi]: dims[c] cells of width[c] >=
+ * side along each axis, at most max_cells in all; returns the cell count. */
+static size_t grid(const double lo[3], const double hi[3], double side,
+                   size_t max_cells, size_t dims[3], double width[3])
+{
+  size_t cells;
+  for (;;) {
+    cells = 1;
+    for (int c = 0; c < 3; c++) {
+      double span = (hi[c] - lo[c]) / side;
+      /* capped before the conversion: (size_t) of a double beyond
+       * SIZE_MAX is undefined (it gave 0 cells and a division by zero) */
+      dims[c] = span < 1 ? 1
+                : span < (double) max_cells ? (size_t) span
+                                            : max_cells;
+      /* floor(span) cells are each at least `side` wide, unless span was
+       * rounded up to an integer */
+      while (dims[c] > 1 && (hi[c] - lo[c]) / (double) dims[c] < side)
+        dims[c]--;
+      cells *= dims[c];
+      if (cells > max_cells)
+        break;
+    }
+    if (cells <= max_cells)
+      break;
+    side *= 1.26; /* about 2^(1/3): halves the cell count per round */
+  }
+  for (int c = 0; c < 3; c++)
+    width[c] = dims[c] > 1 ? (hi[c] - lo[c]) / (double) dims[c] : 1.0;
+  return cells;
 }
 
 static int rebuild(shellbd_neighbours *nl, const double *r)
 {
-  size_t n = nl->n;
+  const size_t n = nl->n;
   const double *x = r, *y = r + n, *z = r + 2 * n;
   double lo[3] = { x[0], y[0], z[0] }, hi[3] = { x[0], y[0], z[0] };
   for (size_t i = 0; i < n; i++) {
@@ -110,29 +163,22 @@ static int rebuild(shellbd_neighbours *nl, const double *r)
         hi[c] = p[c];
     }
   }
-  double range = nl->cutoff + nl->skin;
-  double side = range;
-  size_t dims[3], cells;
-  for (;;) {
-    cells = 1;
-    for (int c = 0; c < 3; c++) {
-      double span = (hi[c] - lo[c]) / side;
-      dims[c] = span < 1 ? 1 : (size_t) span;
-      if (dims[c] > nl->max_cells)
-        dims[c] = nl->max_cells;
-      cells *= dims[c];
-      if (cells > nl->max_cells)
-        break;
-    }
-    if (cells <= nl->max_cells)
-      break;
-    side *= 1.26; /* about 2^(1/3): halves the cell count per round */
-  }
-  /* dims[c] = floor(span / side) makes every cell at least `side` wide. */
-  double width[3];
   for (int c = 0; c < 3; c++)
-    width[c] = dims[c] > 1 ? (hi[c] - lo[c]) / (double) dims[c] : 1.0;
-  memset(nl->cell_start, 0, (cells + 1) * sizeof *nl->cell_start);
+    if (!isfinite(hi[c] - lo[c])) /* an extent beyond DBL_MAX */
+      return SHELLBD_EBLOWUP;
+  nl->valid = 0; /* until this rebuild completes */
+  const double range = nl->cutoff + nl->skin;
+  /* cells a little wider than the range: two beads closer than the range
+   * are in the same or in adjacent cells despite the rounding of the cell
+   * indices */
+  size_t dims[3];
+  double width[3];
+  const size_t cells = grid(lo, hi, range * (1 + 1e-9), nl->max_cells, dims,
+                            width);
+
+  /* counting sort of the beads by cell, in index order within a cell */
+  size_t *start = nl->cell_start;
+  memset(start, 0, (cells + 1) * sizeof *start);
   for (size_t i = 0; i < n; i++) {
     const double p[3] = { x[i], y[i], z[i] };
     size_t index[3];
@@ -142,55 +188,88 @@ static int rebuild(shellbd_neighbours *nl, const double *r)
     }
     size_t cell = (index[2] * dims[1] + index[1]) * dims[0] + index[0];
     nl->cell_of[i] = cell;
-    nl->cell_start[cell + 1]++;
+    start[cell + 1]++;
   }
   for (size_t c = 0; c < cells; c++)
-    nl->cell_start[c + 1] += nl->cell_start[c];
-  /* Fill in index order using cell_of as a cursor-free counting sort. */
-  for (size_t i = 0; i < n; i++)
-    nl->cell_beads[nl->cell_start[nl->cell_of[i]]++] = i;
-  for (size_t c = cells; c > 0; c--)
-    nl->cell_start[c] = nl->cell_start[c - 1];
-  nl->cell_start[0] = 0;
-
-  double range2 = range * range;
-  nl->count = 0;
+    start[c + 1] += start[c];
+  double *cx = nl->cell_r, *cy = cx + n, *cz = cx + 2 * n;
   for (size_t i = 0; i < n; i++) {
-    size_t cell = nl->cell_of[i];
-    size_t ci[3] = { cell % dims[0], (cell / dims[0]) % dims[1],
-                     cell / (dims[0] * dims[1]) };
-    size_t begin = nl->count;
+    size_t slot = start[nl->cell_of[i]]++; /* start[c] ends as start[c + 1] */
+    nl->cell_beads[slot] = i;
+    cx[slot] = x[i];
+    cy[slot] = y[i];
+    cz[slot] = z[i];
+  }
+  for (size_t c = cells; c > 0; c--)
+    start[c] = start[c - 1];
+  start[0] = 0;
+
+  /* pass 1, cell by cell (the 27-cell block is the same for every bead of
+   * a cell, so it stays in cache): each bead's run of partners j > i closer
+   * than the range, sorted, into the scratch list */
+  const double range2 = range * range;
+  const size_t *beads = nl->cell_beads;
+  size_t *run_start = nl->run_start, *run_length = nl->cell_of;
+  size_t used = 0;
+  for (size_t c = 0; c < cells; c++) {
+    if (start[c] == start[c + 1])
+      continue;
+    /* the block as nine runs of the cell order: rows of three cells in x */
+    const size_t ci[3] = { c % dims[0], (c / dims[0]) % dims[1],
+                           c / (dims[0] * dims[1]) };
+    const size_t x_lo = ci[0] > 0 ? ci[0] - 1 : 0;
+    const size_t x_hi = ci[0] + 1 < dims[0] ? ci[0] + 1 : ci[0];
+    size_t from[9], to[9];
+    int rows = 0;
     for (int dz = -1; dz <= 1; dz++)
-      for (int dy = -1; dy <= 1; dy++)
-        for (int dx = -1; dx <= 1; dx++) {
-          long cx = (long) ci[0] + dx, cy = (long) ci[1] + dy,
-               cz = (long) ci[2] + dz;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= (long) dims[0]
-              || cy >= (long) dims[1] || cz >= (long) dims[2])
-            continue;
-          size_t other = ((size_t) cz * dims[1] + (size_t) cy) * dims[0]
-                         + (size_t) cx;
-          for (size_t k = nl->cell_start[other]; k < nl->cell_start[other + 1];
-               k++) {
-            size_t j = nl->cell_beads[k];
-            if (j <= i)
-              continue;
-            double ddx = x[i] - x[j], ddy = y[i] - y[j], ddz = z[i] - z[j];
-            if (ddx * ddx + ddy * ddy + ddz * ddz < range2
-                && append_pair(nl, i, j) != SHELLBD_OK)
-              return SHELLBD_ENOMEM;
-          }
-        }
-    /* insertion sort of this bead's partners: short runs */
-    for (size_t a = begin + 1; a < nl->count; a++) {
-      size_t j = nl->second[a], b = a;
-      while (b > begin && nl->second[b - 1] > j) {
-        nl->second[b] = nl->second[b - 1];
-        b--;
+      for (int dy = -1; dy <= 1; dy++) {
+        long ry = (long) ci[1] + dy, rz = (long) ci[2] + dz;
+        if (ry < 0 || rz < 0 || ry >= (long) dims[1] || rz >= (long) dims[2])
+          continue;
+        size_t row = ((size_t) rz * dims[1] + (size_t) ry) * dims[0];
+        from[rows] = start[row + x_lo];
+        to[rows] = start[row + x_hi + 1];
+        rows++;
       }
-      nl->second[b] = j;
+    for (size_t a = start[c]; a < start[c + 1]; a++) {
+      const size_t i = beads[a];
+      const double xi = cx[a], yi = cy[a], zi = cz[a];
+      const size_t begin = used;
+      for (int w = 0; w < rows; w++)
+        for (size_t k = from[w]; k < to[w]; k++) {
+          const size_t j = beads[k];
+          double ddx = xi - cx[k], ddy = yi - cy[k], ddz = zi - cz[k];
+          int keep = (j > i) & (ddx * ddx + ddy * ddy + ddz * ddz < range2);
+          nl->scratch[used] = j;
+          used += (size_t) keep;
+          if (used == nl->capacity && grow(nl) != SHELLBD_OK)
+            return SHELLBD_ENOMEM;
+        }
+      /* insertion sort of this bead's partners: short runs */
+      size_t *run = nl->scratch;
+      for (size_t u = begin + 1; u < used; u++) {
+        size_t j = run[u], b = u;
+        while (b > begin && run[b - 1] > j) {
+          run[b] = run[b - 1];
+          b--;
+        }
+        run[b] = j;
+      }
+      run_start[i] = begin;
+      run_length[i] = used - begin;
     }
   }
+  /* pass 2: the runs in bead order, which sorts the list by (i, j) */
+  size_t count = 0;
+  for (size_t i = 0; i < n; i++) {
+    const size_t *run = nl->scratch + run_start[i];
+    for (size_t u = 0; u < run_length[i]; u++) {
+      nl->first[count] = i;
+      nl->second[count] = run[u];
+      count++;
+    }
+  }
+  nl->count = count;
   memcpy(nl->reference, r, 3 * n * sizeof *r);
   nl->valid = 1;
   nl->rebuilds++;

@@ -27,6 +27,7 @@
 #include "shellbd/network.h"
 #include "shellbd/output.h"
 #include "shellbd/parse.h"
+#include "shellbd/resources.h"
 
 static const char *const kind_names[] = { "harmonic", "pull" };
 static const char *const origin_names[] = { "shell", "connect", "chain",
@@ -95,8 +96,10 @@ int shellbd_network_save(const char *path, const shellbd_network *net,
   if (out == NULL)
     return err ? err->status : SHELLBD_EIO;
   if (shellbd_network_write(shellbd_output_stream(out), net) != SHELLBD_OK) {
+    int saved = errno; /* of the failed write: ENOSPC for a full disk */
     shellbd_output_abort(out);
-    return shellbd_error_set(err, SHELLBD_EIO, "%s: write failed", path);
+    return shellbd_error_set(err, SHELLBD_EIO, "%s: write failed: %s", path,
+                             strerror(saved));
   }
   return shellbd_output_commit(out, err);
 }
@@ -229,6 +232,9 @@ static int read_header(reader *rd, shellbd_meta *header)
   int first = next_line(rd);
   if (first == 0)
     return fail_eof(rd, "expected '# shellbd network'");
+  if (first == -1) /* not readable at all: a directory, an I/O error */
+    return shellbd_error_set(rd->err, SHELLBD_EIO, "%s: cannot read: %s",
+                             rd->name, strerror(errno));
   if (first < 0 || strcmp(rd->line, "# shellbd network") != 0)
     return fail(rd, "expected the first line '# shellbd network'%s%s", "", "");
   for (;;) {
@@ -279,7 +285,6 @@ static int parse_header(reader *rd, const shellbd_meta *header,
                              "%s:%zu: format: expected '%s', got '%s'", rd->name, rd->number,
                              expected, format ? format : "(none)");
   size_t beads, bonds, species, pole_min, pole_max;
-  (void) bonds; /* read again by the caller; checked here */
   int status;
   if ((status = header_size(rd, header, "beads", &beads)) != SHELLBD_OK
       || (status = header_size(rd, header, "bonds", &bonds)) != SHELLBD_OK
@@ -304,6 +309,18 @@ static int parse_header(reader *rd, const shellbd_meta *header,
     return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
                              "%s:%zu: mixing: expected 'code' or 'paper', got '%s'",
                              rd->name, rd->number, mixing ? mixing : "(none)");
+  /* A header can claim any count: refuse what cannot fit before allocating
+   * (shellbd/resources.h), naming the claim and the estimate. */
+  char claim[64], where[300];
+  snprintf(claim, sizeof claim, "beads = %zu", beads);
+  snprintf(where, sizeof where, "%s:%zu", rd->name, rd->number);
+  status = shellbd_resources_check(
+      shellbd_resources_network_bytes((double) beads, (double) bonds), claim,
+      rd->err);
+  if (status != SHELLBD_OK) {
+    shellbd_error_prefix(rd->err, where);
+    return status;
+  }
   shellbd_network *net = shellbd_network_alloc(beads);
   if (net == NULL)
     return shellbd_error_set(rd->err, SHELLBD_ENOMEM,

@@ -15,6 +15,30 @@ struct shellbd_output {
   char *temporary;
 };
 
+/* A destination that is not a regular file (/dev/null, /dev/stdout, a FIFO)
+ * is written in place: renaming a temporary over it would replace the
+ * device node (as root) or fail, and atomicity means nothing for it.
+ * temporary stays NULL. */
+static shellbd_output *open_direct(const char *path, shellbd_error *err)
+{
+  shellbd_output *out = calloc(1, sizeof *out);
+  size_t n = strlen(path);
+  if (out == NULL || (out->path = malloc(n + 1)) == NULL) {
+    free(out);
+    shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory", path);
+    return NULL;
+  }
+  memcpy(out->path, path, n + 1);
+  if ((out->stream = fopen(path, "w")) == NULL) {
+    shellbd_error_set(err, SHELLBD_EIO, "%s: cannot open: %s", path,
+                      strerror(errno));
+    free(out->path);
+    free(out);
+    return NULL;
+  }
+  return out;
+}
+
 shellbd_output *shellbd_output_open(const char *path, shellbd_error *err)
 {
   struct stat st;
@@ -22,10 +46,19 @@ shellbd_output *shellbd_output_open(const char *path, shellbd_error *err)
     shellbd_error_set(err, SHELLBD_EINVAL, "empty output path");
     return NULL;
   }
-  if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+  int exists = stat(path, &st) == 0;
+  if (exists && S_ISDIR(st.st_mode)) {
     shellbd_error_set(err, SHELLBD_EIO, "%s: is a directory", path);
     return NULL;
   }
+  if (exists && !S_ISREG(st.st_mode))
+    return open_direct(path, err);
+  /* A symbolic link to a file: replace the file it names, keep the link. */
+  char *resolved = NULL;
+  struct stat lst;
+  if (exists && lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode)
+      && (resolved = realpath(path, NULL)) != NULL)
+    path = resolved;
   shellbd_output *out = calloc(1, sizeof *out);
   size_t n = strlen(path);
   if (out == NULL || (out->path = malloc(n + 1)) == NULL
@@ -34,10 +67,13 @@ shellbd_output *shellbd_output_open(const char *path, shellbd_error *err)
       free(out->path);
     free(out);
     shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory", path);
+    free(resolved);
     return NULL;
   }
   memcpy(out->path, path, n + 1);
   snprintf(out->temporary, n + 16, "%s.tmp.XXXXXX", path);
+  free(resolved);
+  path = out->path;
   int fd = mkstemp(out->temporary);
   if (fd < 0) {
     shellbd_error_set(err, SHELLBD_EIO, "%s: cannot create: %s", path,
@@ -89,12 +125,14 @@ int shellbd_output_commit(shellbd_output *out, shellbd_error *err)
     failed = 1;
     saved_errno = errno;
   }
-  if (!failed && rename(out->temporary, out->path) != 0) {
+  if (!failed && out->temporary != NULL
+      && rename(out->temporary, out->path) != 0) {
     failed = 1;
     saved_errno = errno;
   }
   if (failed) {
-    unlink(out->temporary);
+    if (out->temporary != NULL)
+      unlink(out->temporary);
     shellbd_error_set(err, SHELLBD_EIO, "%s: write failed: %s", out->path,
                       strerror(saved_errno));
     release(out);
@@ -109,6 +147,7 @@ void shellbd_output_abort(shellbd_output *out)
   if (out == NULL)
     return;
   fclose(out->stream);
-  unlink(out->temporary);
+  if (out->temporary != NULL)
+    unlink(out->temporary);
   release(out);
 }

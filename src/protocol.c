@@ -355,6 +355,19 @@ int shellbd_protocol_summary(const shellbd_protocol *run,
 
 /* ---- checkpoints --------------------------------------------------------- */
 
+/* FNV-1a (64 bits) of the generator's state bytes, written beside them: GSL
+ * indexes its state without bounds checks (mt19937's mti), so a corrupted
+ * state is refused on reading instead of crashing the resumed run. */
+static unsigned long long state_check(const unsigned char *p, size_t n)
+{
+  unsigned long long h = 14695981039346656037ULL;
+  for (size_t k = 0; k < n; k++) {
+    h ^= p[k];
+    h = (h * 1099511628211ULL) & 0xffffffffffffffffULL;
+  }
+  return h;
+}
+
 int shellbd_protocol_checkpoint_write(const shellbd_protocol *run,
                                       FILE *stream)
 {
@@ -373,7 +386,8 @@ int shellbd_protocol_checkpoint_write(const shellbd_protocol *run,
                     run->samples) < 0;
   for (size_t k = 0; k < size && !failed; k++)
     failed |= fprintf(stream, "%02x", state[k]) < 0;
-  failed |= fputs("\n[positions]\n", stream) < 0;
+  failed |= fprintf(stream, "\nrng_state_check = %016llx\n[positions]\n",
+                    state_check(state, size)) < 0;
   for (size_t i = 0; i < n && !failed; i++)
     failed |= fprintf(stream, "%.17g %.17g %.17g\n", run->r[i], run->r[n + i],
                       run->r[2 * n + i]) < 0;
@@ -531,6 +545,17 @@ int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
       goto done;
     }
     state_bytes[k] = (unsigned char) byte;
+  }
+  const char *check = shellbd_meta_get(h, "rng_state_check");
+  char *check_end = NULL;
+  if (check == NULL || strlen(check) != 16
+      || strtoull(check, &check_end, 16) != state_check(state_bytes, size)
+      || *check_end != '\0') {
+    free(state_bytes);
+    status = shellbd_error_set(err, SHELLBD_EFORMAT,
+                               "%s: checkpoint: rng_state_check: missing, or "
+                               "rng_state is corrupted", name);
+    goto done;
   }
   for (size_t i = 0; i < n; i++) {
     double xyz[3];

@@ -24,4 +24,9 @@
 #include "shellbd/protocol.h"
 #include "shellbd/sweep.h"
 #include "shellbd/version.h"
+#include "shellbd/polymer.h"
+#include "shellbd/resources.h"
+#include "shellbd/stability.h"
+#include "shellbd/export.h"
+#include "shellbd/compare.h"
 #endif

@@ -15,7 +15,6 @@
 #define SHELLBD_SUNDIALS_COMPAT_H
 
 #include <stdio.h>
-#include <stdlib.h>
 
 #include <sundials/sundials_config.h>
 #include <sundials/sundials_context.h>
@@ -100,8 +99,8 @@ static inline void shellbd_sun_info_handler(const char *module,
 {
   (void) module;
   (void) function;
+  (void) msg;
   (void) data;
-  if (getenv("DEBUGKIN")) fprintf(stderr, "%s\n", msg);
 }
 
 static inline int shellbd_sun_capture_context(SUNContext ctx,

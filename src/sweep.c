@@ -892,8 +892,16 @@ int shellbd_sweep_plan_load(const char *path, shellbd_sweep_plan *plan,
                                "%s: format: expected 'shellbd-plan 1'", path);
   if (status == SHELLBD_OK)
     status = get_list(m, "beads", beads, &plan->n_beads, path, err);
-  for (size_t k = 0; status == SHELLBD_OK && k < plan->n_beads; k++)
-    plan->beads[k] = (size_t) beads[k];
+  /* whole numbers in range before the conversion ((size_t) of -3 or 1e30
+   * is undefined); 2^53: every such double is an exact integer */
+  for (size_t k = 0; status == SHELLBD_OK && k < plan->n_beads; k++) {
+    if (!(beads[k] >= 0) || beads[k] != floor(beads[k]) || beads[k] > 0x1p53)
+      status = shellbd_error_set(err, SHELLBD_EFORMAT,
+                                 "%s: beads: expected whole numbers, got %g",
+                                 path, beads[k]);
+    else
+      plan->beads[k] = (size_t) beads[k];
+  }
   if (status == SHELLBD_OK)
     status = get_list(m, "radius", plan->radius, &plan->n_radius, path, err);
   if (status == SHELLBD_OK)
@@ -904,8 +912,14 @@ int shellbd_sweep_plan_load(const char *path, shellbd_sweep_plan *plan,
     status = get_list(m, "force", plan->forces, &plan->n_forces, path, err);
   if (status == SHELLBD_OK)
     status = get_double(m, "density", &plan->density, path, err);
-  if (status == SHELLBD_OK && (status = get_double(m, "shells", &value, path, err)) == SHELLBD_OK)
-    plan->shells = (size_t) value;
+  if (status == SHELLBD_OK && (status = get_double(m, "shells", &value, path, err)) == SHELLBD_OK) {
+    if (!(value >= 0) || value != floor(value) || value > 0x1p53)
+      status = shellbd_error_set(err, SHELLBD_EFORMAT,
+                                 "%s: shells: expected a whole number, got %g",
+                                 path, value);
+    else
+      plan->shells = (size_t) value;
+  }
   const char *seed = shellbd_meta_get(m, "master_seed");
   unsigned long master;
   if (status == SHELLBD_OK && (seed == NULL || shellbd_parse_ulong(seed, &master) != SHELLBD_OK))

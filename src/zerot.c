@@ -42,6 +42,8 @@
 #include "shellbd/zerot.h"
 
 #define N_BORDER SHELLBD_MAX_RIGID_MODES
+/* relax: CVODE steps between two stall checks. */
+#define STALL_WINDOW 1000
 
 /* LAPACK: eigenpairs of a symmetric tridiagonal matrix (gfortran's hidden
  * length of the character argument last). */
@@ -106,8 +108,8 @@ void shellbd_zerot_params_default(shellbd_zerot_params *p)
 {
   *p = (shellbd_zerot_params) {
     .drag = 1.0, .force_tol = 1e-9, .skin = 0.3,
-    .rtol = getenv("RTOL")?atof(getenv("RTOL")):1e-6, .atol = getenv("ATOL")?atof(getenv("ATOL")):1e-8, .t_max = 1e10, .max_steps = 200000,
-    .max_newton = getenv("MAXNEWTON")?atoi(getenv("MAXNEWTON")):12, .newton_from = getenv("NEWTONFROM")?atof(getenv("NEWTONFROM")):1e-4, .max_tension_step = 0.1,
+    .rtol = 1e-6, .atol = 1e-8, .nonlin_coef = 0.01, .t_max = 1e10, .max_steps = 200000,
+    .max_newton = 12, .newton_from = 1e-4, .max_tension_step = 0.1,
     .eigen_shift = 1.0, .eigen_tol = 1e-10,
     .eigen_max_iter = 400, .escape = 1e-3
   };
@@ -131,6 +133,10 @@ int shellbd_zerot_params_check(const shellbd_zerot_params *p,
     return shellbd_error_set(err, SHELLBD_EINVAL, fmt, "rtol", p->rtol);
   if (!positive(p->atol))
     return shellbd_error_set(err, SHELLBD_EINVAL, fmt, "atol", p->atol);
+  if (!positive(p->nonlin_coef) || p->nonlin_coef >= 1)
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "zerot: nonlin_coef must be in (0, 1), got %g",
+                             p->nonlin_coef);
   if (!positive(p->t_max))
     return shellbd_error_set(err, SHELLBD_EINVAL, fmt, "t_max", p->t_max);
   if (p->max_steps < 1 || p->max_newton < 1 || p->eigen_max_iter < 2)
@@ -620,9 +626,24 @@ static int kept_initialize(SUNLinearSolver s)
   return 0;
 }
 
+/* SUNLinSolSetup of a KLU solver; when the refactorisation fails (it
+ * keeps the pivot sequence of the last full factorisation, which a new
+ * matrix can make singular: a zero pivot), once more with a new analysis
+ * and full partial pivoting. */
+static int klu_setup(SUNLinearSolver klu, SUNMatrix a)
+{
+  int flag = SUNLinSolSetup(klu, a);
+  if (flag == 0)
+    return 0;
+  if (SUNLinSol_KLUReInit(klu, a, SUNSparseMatrix_NNZ(a),
+                          SUNKLU_REINIT_PARTIAL) != 0)
+    return flag;
+  return SUNLinSolSetup(klu, a);
+}
+
 static int kept_setup(SUNLinearSolver s, SUNMatrix a)
 {
-  return SUNLinSolSetup((SUNLinearSolver) s->content, a);
+  return klu_setup((SUNLinearSolver) s->content, a);
 }
 
 static int kept_solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b,
@@ -840,14 +861,14 @@ shellbd_zerot *shellbd_zerot_alloc(const shellbd_network *net,
     SUN_FAIL("CVodeSetJacFn");
   if (CVodeSetMaxNumSteps(z->cvode, p->max_steps) != CV_SUCCESS)
     SUN_FAIL("CVodeSetMaxNumSteps");
-  if (getenv("MAXORD") && CVodeSetMaxOrd(z->cvode, atoi(getenv("MAXORD"))) != CV_SUCCESS)
-    SUN_FAIL("x");
-  if (getenv("LSFREQ") && CVodeSetLSetupFrequency(z->cvode, atoi(getenv("LSFREQ"))) != CV_SUCCESS)
-    SUN_FAIL("x");
-  if (getenv("DGMAX") && CVodeSetDeltaGammaMaxLSetup(z->cvode, atof(getenv("DGMAX"))) != CV_SUCCESS)
-    SUN_FAIL("x");
-  if (getenv("JACFREQ") && CVodeSetJacEvalFrequency(z->cvode, atoi(getenv("JACFREQ"))) != CV_SUCCESS)
-    SUN_FAIL("x");
+  /* CVODE's Newton iteration stops when its correction is small in the
+   * WRMS norm over all 3N coordinates, which dilutes one bead's error by
+   * sqrt(3N).  Near a steady state whose pair has just come into contact
+   * (H jumps by k_exc there; the stored Jacobian does not know) the default
+   * 0.1 let steps be accepted with the state frozen at a residual force of
+   * 4e-4 f0 (N = 250, F = 29.8); 0.01 forces the iteration to converge. */
+  if (CVodeSetNonlinConvCoef(z->cvode, p->nonlin_coef) != CV_SUCCESS)
+    SUN_FAIL("CVodeSetNonlinConvCoef");
   /* t + h == t is expected when the state has converged: no warnings. */
   if (CVodeSetMaxHnilWarns(z->cvode, -1) != CV_SUCCESS)
     SUN_FAIL("CVodeSetMaxHnilWarns");
@@ -867,7 +888,7 @@ shellbd_zerot *shellbd_zerot_alloc(const shellbd_network *net,
     SUN_FAIL("KINSetJacFn");
   /* Exact Newton: a new Jacobian at every iteration (KINSOL's default
    * reuses one for ten iterations, modified Newton). */
-  if (KINSetMaxSetupCalls(z->kinsol, getenv("MSBSET")?atoi(getenv("MSBSET")):1) != KIN_SUCCESS)
+  if (KINSetMaxSetupCalls(z->kinsol, 1) != KIN_SUCCESS)
     SUN_FAIL("KINSetMaxSetupCalls");
   if (KINSetNumMaxIters(z->kinsol, p->max_newton) != KIN_SUCCESS)
     SUN_FAIL("KINSetNumMaxIters");
@@ -878,8 +899,6 @@ shellbd_zerot *shellbd_zerot_alloc(const shellbd_network *net,
     SUN_FAIL("KINSetFuncNormTol");
   if (KINSetScaledStepTol(z->kinsol, 1e-15) != KIN_SUCCESS)
     SUN_FAIL("KINSetScaledStepTol");
-  if (KINSetPrintLevel(z->kinsol, getenv("DEBUGKIN")?1:0) != KIN_SUCCESS)
-    SUN_FAIL("KINSetPrintLevel");
   return z;
 }
 
@@ -1004,7 +1023,8 @@ static int relax_to(shellbd_zerot *z, double *r, double threshold,
   if (residual > threshold) {
     if ((status = cvode_start(z, z->p.t_max, err)) != SHELLBD_OK)
       return status;
-    long steps = 0;
+    long steps = 0, restarts = 0;
+    double window_start = residual;
     for (;;) {
       int flag = CVode(z->cvode, z->p.t_max, z->yv, &t, CV_ONE_STEP);
       if (flag < 0) {
@@ -1016,6 +1036,18 @@ static int relax_to(shellbd_zerot *z, double *r, double threshold,
         break;
       if (residual <= threshold)
         break;
+      /* A stalled integration (the residual not 10% lower after
+       * STALL_WINDOW steps: a stale Jacobian at a contact kink) restarts
+       * from the current state and time with a fresh Jacobian. */
+      if (steps % STALL_WINDOW == 0) {
+        if (residual > 0.9 * window_start && restarts < 3) {
+          cvode_stats(z, s);
+          if (CVodeReInit(z->cvode, t, z->yv) != CV_SUCCESS)
+            return solver_failure(z, err, "CVodeReInit", -1);
+          restarts++;
+        }
+        window_start = residual;
+      }
       if (t >= z->p.t_max || steps >= z->p.max_steps) {
         status = shellbd_error_set(err, SHELLBD_ENOCONV,
                                    "zerot: relax: max |f| = %g > %g f0 after "
@@ -1143,7 +1175,7 @@ static int inertia(shellbd_zerot *z, const double *r, int *negative,
                              (sunindextype) shellbd_hessian_nnz(z->h),
                              SUNKLU_REINIT_PARTIAL) != 0)
     return solver_failure(z, err, "SUNLinSol_KLUReInit", -1);
-  if (SUNLinSolSetup(z->lsp, z->jp) != 0) {
+  if (klu_setup(z->lsp, z->jp) != 0) {
     /* A singular matrix (a zero pivot): exactly at a fold. */
     *negative = -1;
     return SHELLBD_OK;
@@ -1193,7 +1225,7 @@ static int factor_bordered(shellbd_zerot *z, const double *r, double shift,
       && SUNLinSol_KLUReInit(z->lse, z->je, (sunindextype) bordered_nnz(z),
                              SUNKLU_REINIT_PARTIAL) != 0)
     return solver_failure(z, err, "SUNLinSol_KLUReInit", -1);
-  int flag = SUNLinSolSetup(z->lse, z->je);
+  int flag = klu_setup(z->lse, z->je);
   if (flag != 0)
     return shellbd_error_set(err, SHELLBD_ESOLVER,
                              "zerot: KLU factorisation failed (flag %d): "
@@ -1337,10 +1369,10 @@ static int lambda_min(shellbd_zerot *z, const double *r, unsigned rotations,
                            "found");
 }
 
-int shellbd_zerot_lambda_min(shellbd_zerot *z, const shellbd_network *net,
-                             const double *r, unsigned rotations,
-                             double *lambda, double *vector,
-                             shellbd_error *err)
+int shellbd_zerot_lambda_rigid(shellbd_zerot *z, const shellbd_network *net,
+                               const double *r, unsigned rotations,
+                               double *lambda, double *vector,
+                               shellbd_error *err)
 {
   int status = check_size(z, net, err);
   if (status != SHELLBD_OK)
@@ -1351,6 +1383,18 @@ int shellbd_zerot_lambda_min(shellbd_zerot *z, const shellbd_network *net,
   if (status == SHELLBD_OK && vector != NULL)
     memcpy(vector, z->vec, z->dim * sizeof *vector);
   return status;
+}
+
+int shellbd_zerot_lambda_min(shellbd_zerot *z, const shellbd_network *net,
+                             const double *r, double tension, double *lambda,
+                             double *vector, shellbd_error *err)
+{
+  if (!isfinite(tension))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "zerot: lambda_min: tension must be finite");
+  return shellbd_zerot_lambda_rigid(z, net, r,
+                                    shellbd_hessian_symmetries(tension),
+                                    lambda, vector, err);
 }
 
 static int compliance(shellbd_zerot *z, const double *r, double *c,

@@ -220,12 +220,23 @@ expect_usage "run on a NaN coordinate" "nan.net:[0-9]" \
   "$SHELLBD" run "$work/nan.net" --force 1 --kT 0.001 --time 0.01 \
   -o "$dir/s.csv"
 
-# A blow-up is a runtime failure (status 1), and leaves no output either:
-# dt = 0.05 with F = 1000 moves a pole bead by 50 a in the first step.
+# A blow-up is a runtime failure (status 1) and leaves none of the run's
+# outputs, only the state before the failing step beside -o
+# (<output>.lastgood.net).  dt = 0.001 (below the stability bound, which
+# refuses dt = 0.05 up front: tests/numeric_faults.sh) with F = 1000 moves
+# a pole bead by 1 a in the first step.
 new_case_dir
-expect_failure 1 "run blow-up" "step" \
-  "$SHELLBD" run "$net" --force 1000 --kT 0.001 --time 1 --dt 0.05 \
-  -o "$dir/s.csv" --final "$dir/f.net" --xyz "$dir/t.xyz"
+"$SHELLBD" run "$net" --force 1000 --kT 0.001 --time 1 --dt 0.001 \
+  -o "$dir/s.csv" --final "$dir/f.net" --xyz "$dir/t.xyz" \
+  >"$work/stdout" 2>"$work/stderr"
+status=$?
+if [ "$status" -eq 1 ] && [ "$(lines_of "$work/stderr")" -eq 1 ] \
+   && grep -q "step .*last good state saved" "$work/stderr" \
+   && [ "$(ls -A "$dir")" = "s.csv.lastgood.net" ]; then
+  pass
+else
+  fail "run blow-up: exit status $status, files '$(ls -A "$dir")', stderr: $(cat "$work/stderr")"
+fi
 
 # A short good run: 100 steps sampled every 10; header, columns, rows.
 series="$work/series.csv"

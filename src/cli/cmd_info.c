@@ -1,7 +1,8 @@
 /* cli/cmd_info.c: `shellbd info`, a description of a network file as
  * "key: value" lines: size, degrees (shell and connectivity bonds),
  * components, poles, radius, the energy of Eq. 1 plus the bonds at zero
- * tension, species, mixing rule, provenance and the file's metadata. */
+ * tension, species, mixing rule, the nucleus's polymer, cross-links and
+ * tethers (shellbd/polymer.h), provenance and the file's metadata. */
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -24,8 +25,10 @@ static void print_help(void)
          "mean/min/max degree (shell + connectivity bonds of shell beads),\n"
          "connectivity_bonds, components, poles, radius, mean_radius,\n"
          "energy, energy_bond, energy_repulsion (at zero tension, f0 a),\n"
-         "species, mixing, seed, degree_histogram, then the file's metadata\n"
-         "as meta.<key>.  Lengths in a.\n"
+         "species, mixing, polymer_beads, chain_bonds, crosslinks, tethers,\n"
+         "polymer_rg (radius of gyration), polymer_max_radius (from the\n"
+         "shell's centroid), seed, degree_histogram, then the file's\n"
+         "metadata as meta.<key>.  Lengths in a.\n"
          "\n"
          "  -h, --help   this help (no other options)\n");
 }
@@ -117,6 +120,17 @@ static void print_species(const shellbd_network *net)
   printf("\nmixing: %s\n", cli_mixing_name(net->mixing));
 }
 
+/* The nucleus's interior (all zero for an empty shell). */
+static void print_polymer(const shellbd_network *net)
+{
+  shellbd_polymer_summary s;
+  shellbd_polymer_summarize(net, net->r, &s);
+  printf("polymer_beads: %zu\nchain_bonds: %zu\ncrosslinks: %zu\n"
+         "tethers: %zu\npolymer_rg: %.17g\npolymer_max_radius: %.17g\n",
+         s.polymer_beads, s.chain_bonds, s.crosslinks, s.tethers,
+         s.radius_of_gyration, s.max_radius);
+}
+
 static void print_geometry(const shellbd_network *net)
 {
   printf("poles: %zu %zu\n", net->pole_min, net->pole_max);
@@ -148,6 +162,7 @@ static int describe(const shellbd_network *net)
   if (rc != CLI_EXIT_OK)
     return rc;
   print_species(net);
+  print_polymer(net);
   print_meta(net);
   /* Write errors on stdout are caught by main's final ferror check. */
   return CLI_EXIT_OK;

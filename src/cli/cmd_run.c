@@ -6,6 +6,7 @@
  * shellbd_observe into a CSV time series with a provenance header, and
  * optionally the final state (a network file) and an extended-XYZ
  * trajectory.  Every output is atomic: after any failure none is left. */
+#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -337,6 +338,17 @@ static int commit_outputs(const run_options *o, run_outputs *out)
 {
   shellbd_output *pending[3] = { out->series, out->final, out->xyz };
   const char *paths[3] = { o->output, o->final, o->xyz };
+  /* Flush all first: a full disk then fails before any file is renamed
+   * into place, so no existing result is replaced and then removed. */
+  for (int k = 0; k < 3; k++)
+    if (pending[k] != NULL
+        && (fflush(shellbd_output_stream(pending[k])) != 0
+            || ferror(shellbd_output_stream(pending[k])))) {
+      int saved = errno;
+      abort_outputs(out);
+      return cli_runtime_error(cmd, "%s: write failed: %s", paths[k],
+                               strerror(saved));
+    }
   *out = (run_outputs) { NULL, NULL, NULL };
   shellbd_error err = { 0 };
   for (int k = 0; k < 3; k++) {
@@ -398,11 +410,11 @@ static int record_sample(void *context, const shellbd_network *net,
 {
   run_recorder *rec = context;
   if (write_row(rec->series, s) != SHELLBD_OK)
-    return shellbd_error_set(err, SHELLBD_EIO, "%s: write failed",
-                             rec->series_path);
+    return shellbd_error_set(err, SHELLBD_EIO, "%s: write failed: %s",
+                             rec->series_path, strerror(errno));
   if (rec->xyz != NULL && write_frame(rec->xyz, net, s) != SHELLBD_OK)
-    return shellbd_error_set(err, SHELLBD_EIO, "%s: write failed",
-                             rec->xyz_path);
+    return shellbd_error_set(err, SHELLBD_EIO, "%s: write failed: %s",
+                             rec->xyz_path, strerror(errno));
   if (rec->index >= rec->first_averaged) {
     rec->extension_sum += s->obs.extension;
     rec->averaged++;
@@ -468,6 +480,80 @@ static int load_network(const char *path, shellbd_network **net)
   return CLI_EXIT_OK;
 }
 
+/* After a blow-up: the state before the failing step (bd.h and protocol.h
+ * leave the positions there) as a network <output>.lastgood.net, with the
+ * run's parameters and the error in its metadata; the message says where.
+ * stage: NULL for the sampled run, else the stage's name.  Returns
+ * CLI_EXIT_RUNTIME. */
+static int blow_up(const run_options *o, const shellbd_network *net,
+                   const double *r, const shellbd_meta *run_meta,
+                   const char *stage, const char *message)
+{
+  size_t n = strlen(o->output);
+  char *path = malloc(n + sizeof ".lastgood.net");
+  shellbd_network *good = shellbd_network_clone(net);
+  shellbd_error err = { 0 };
+  int status = path != NULL && good != NULL ? SHELLBD_OK : SHELLBD_ENOMEM;
+  if (status == SHELLBD_OK) {
+    memcpy(path, o->output, n);
+    memcpy(path + n, ".lastgood.net", sizeof ".lastgood.net");
+    memcpy(good->r, r, 3 * net->n_beads * sizeof *r);
+    for (size_t k = 0; k < shellbd_meta_count(run_meta) && !status; k++) {
+      char key[128];
+      snprintf(key, sizeof key, "run.%s", shellbd_meta_key(run_meta, k));
+      status = shellbd_meta_set(good->meta, key,
+                                shellbd_meta_value(run_meta, k));
+    }
+    if (!status) status = shellbd_meta_set(good->meta, "lastgood.stage",
+                                           stage != NULL ? stage : "run");
+    if (!status) status = shellbd_meta_set(good->meta, "lastgood.error", message);
+    if (!status) status = shellbd_network_save(path, good, &err);
+  }
+  const char *colon = stage != NULL ? ": " : "";
+  if (stage == NULL)
+    stage = "";
+  int rc = status == SHELLBD_OK
+               ? cli_runtime_error(cmd, "%s%s%s; last good state saved to %s",
+                                   stage, colon, message, path)
+               : cli_runtime_error(cmd, "%s%s%s; the last good state could "
+                                   "not be saved: %s", stage, colon, message,
+                                   err.message[0] ? err.message
+                                                  : shellbd_strerror(status));
+  shellbd_network_free(good);
+  free(path);
+  return rc;
+}
+
+/* Before anything is written: the memory a run needs (resources.h) and the
+ * Euler stability bound of every Euler stage at the network's state
+ * (stability.h): dt <= 2 zeta / k_eff. */
+static int check_feasible(const run_options *o, const run_plan *plan,
+                          const shellbd_network *net)
+{
+  shellbd_error err = { 0 };
+  char what[64];
+  snprintf(what, sizeof what, "%s: %zu beads", o->network, net->n_beads);
+  int status = shellbd_resources_check(
+      shellbd_resources_run_bytes((double) net->n_beads,
+                                  (double) net->n_bonds), what, &err);
+  if (status != SHELLBD_OK)
+    return cli_runtime_error(cmd, "%s", err.message);
+  double drags[2] = { plan->traj.bd.drag, 0 };
+  const char *names[2] = { "--dt", "--dt (zero-temperature stage)" };
+  int count = 1;
+  if (plan->has_zero_stage && !o->zero_solver)
+    drags[count++] = plan->zero.stage[0].drag;
+  for (int k = 0; k < count; k++) {
+    shellbd_stability s;
+    status = shellbd_stability_bound(net, NULL, drags[k], &s, &err);
+    if (status == SHELLBD_OK)
+      status = shellbd_stability_check(&s, o->dt, drags[k], names[k], &err);
+    if (status != SHELLBD_OK)
+      return cli_library_error(cmd, status, &err);
+  }
+  return CLI_EXIT_OK;
+}
+
 /* The run proper, outputs open; leaves them ready to commit or aborts. */
 static int simulate(const run_options *o, const run_plan *plan,
                     const shellbd_network *net, const shellbd_meta *run_meta,
@@ -495,22 +581,28 @@ static int simulate(const run_options *o, const run_plan *plan,
                                                     seed, &err);
     int zs = zero == NULL ? (err.status ? err.status : SHELLBD_ENOMEM)
                           : shellbd_protocol_advance(zero, ~0ULL, &err);
-    if (zs == SHELLBD_OK)
+    if (zs == SHELLBD_OK || zs == SHELLBD_EBLOWUP)
       memcpy(r, shellbd_protocol_positions(zero), 3 * net->n_beads * sizeof *r);
     shellbd_protocol_free(zero);
+    if (zs == SHELLBD_EBLOWUP)
+      return blow_up(o, net, r, run_meta, "zero-temperature stage",
+                     err.message);
     if (zs != SHELLBD_OK)
       return cli_runtime_error(cmd, "zero-temperature stage: %s", err.message);
   }
   int status = cli_trajectory(net, r, &plan->traj, record_sample, &rec, &err);
   /* The input was checked: whatever stops the run now (a blow-up, a
    * write error) is a runtime failure. */
+  if (status == SHELLBD_EBLOWUP)
+    return blow_up(o, net, r, run_meta, NULL, err.message);
   if (status != SHELLBD_OK)
     return cli_runtime_error(cmd, "%s", err.message);
   if (out->final != NULL) {
     status = write_final(shellbd_output_stream(out->final), net, r, run_meta);
     if (status != SHELLBD_OK)
       return cli_runtime_error(cmd, "--final: %s: %s", o->final,
-                               shellbd_strerror(status));
+                               status == SHELLBD_EIO ? strerror(errno)
+                                                     : shellbd_strerror(status));
   }
   int rc = commit_outputs(o, out);
   if (rc == CLI_EXIT_OK)
@@ -523,8 +615,12 @@ static int execute(const run_options *o, const run_plan *plan,
 {
   shellbd_network *net = NULL;
   int rc = load_network(o->network, &net);
-  if (rc != CLI_EXIT_OK)
+  if (rc == CLI_EXIT_OK)
+    rc = check_feasible(o, plan, net);
+  if (rc != CLI_EXIT_OK) {
+    shellbd_network_free(net);
     return rc;
+  }
   shellbd_meta *run_meta = shellbd_meta_alloc();
   double *r = malloc(3 * net->n_beads * sizeof *r);
   if (run_meta == NULL || r == NULL

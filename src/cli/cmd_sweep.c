@@ -465,6 +465,68 @@ int cli_sweep_prepare(const cli_sweep_options *o, const char *workdir,
   return CLI_EXIT_OK;
 }
 
+/* Before any task runs: every Euler stage's step against the stability
+ * bound estimated for a built shell (stability.h: z_max bonds and z_max
+ * contacts per bead), and the memory of the largest task times the jobs
+ * plus the merge's table (resources.h).  A bad dt is the user's input
+ * (exit 2); too little memory is the machine's (exit 1). */
+static int sweep_feasible(const cli_sweep_options *o)
+{
+  const shellbd_sweep_plan *plan = &o->plan;
+  const size_t stride = plan->shells * (plan->path == SHELLBD_PATH_INDEPENDENT
+                                            ? plan->n_forces : 1);
+  size_t largest = 0;
+  double samples = 0;
+  shellbd_error err = { 0 };
+  for (size_t p = 0; p < shellbd_sweep_points(plan); p++) {
+    shellbd_sweep_task task;
+    shellbd_protocol_spec spec = plan->spec;
+    shellbd_protocol_params pp;
+    if (shellbd_sweep_task_describe(plan, p * stride, &task) != SHELLBD_OK)
+      continue; /* shellbd_sweep_plan_finish has refused such a plan */
+    spec.kT = task.kT;
+    if (shellbd_protocol_params_from_spec(&spec, &pp, &err) != SHELLBD_OK)
+      return cli_library_error(cmd, err.status, &err);
+    if (task.beads > largest)
+      largest = task.beads;
+    double measured = 0;
+    for (size_t k = 0; k < pp.n_stages; k++) {
+      const shellbd_stage_spec *st = &pp.stage[k];
+      if (st->solver)
+        continue;
+      if (st->measure)
+        measured += st->duration;
+      shellbd_stability bound;
+      shellbd_stability_estimate(plan->build.z_max, task.kbond,
+                                 plan->build.k_exc, st->drag, &bound);
+      char what[96];
+      snprintf(what, sizeof what, "--dt (stage %s, kbond %g)", st->name,
+               task.kbond);
+      if (shellbd_stability_check(&bound, plan->dt, st->drag, what, &err)
+          != SHELLBD_OK)
+        return cli_usage_error(cmd, "%s", err.message);
+    }
+    if (measured / plan->sample_every + 1 > samples)
+      samples = measured / plan->sample_every + 1;
+  }
+  /* a process builds and runs one shell at a time and holds its samples
+   * twice (the series, and a checkpoint's copy while resuming); the merge
+   * holds about 256 bytes per shell and tension (two doubles per
+   * observable and a few counters) */
+  const double n = (double) largest, z_max = plan->build.z_max;
+  double per_job = shellbd_resources_build_bytes(n, z_max)
+                   + shellbd_resources_run_bytes(n, n * (z_max / 2 + 1))
+                   + 2.0 * SHELLBD_OBS_COUNT * sizeof(double) * samples;
+  double merge = 256.0 * (double) plan->shells * 2.0 * (double) plan->n_forces;
+  char what[128];
+  snprintf(what, sizeof what, "--beads %zu, %zu job%s, %.3g samples a task",
+           largest, o->jobs, o->jobs == 1 ? "" : "s", samples);
+  if (shellbd_resources_check(per_job * (double) o->jobs + merge, what, &err)
+      != SHELLBD_OK)
+    return cli_runtime_error(cmd, "%s", err.message);
+  return CLI_EXIT_OK;
+}
+
 int shellbd_cli_sweep(int argc, char **argv)
 {
   char *command = cli_command_line(argc, argv);
@@ -476,7 +538,8 @@ int shellbd_cli_sweep(int argc, char **argv)
     free(command);
     return st;
   }
-  if ((st = cli_check_output(cmd, "-o", o.output)) != CLI_EXIT_OK) {
+  if ((st = sweep_feasible(&o)) != CLI_EXIT_OK
+      || (st = cli_check_output(cmd, "-o", o.output)) != CLI_EXIT_OK) {
     free(command);
     return st;
   }

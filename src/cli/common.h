@@ -34,6 +34,12 @@ int shellbd_cli_buckling(int argc, char **argv);
 int shellbd_cli_plot(int argc, char **argv);
 int shellbd_cli_sweep(int argc, char **argv);
 int shellbd_cli_merge(int argc, char **argv);
+int shellbd_cli_solve(int argc, char **argv);
+int shellbd_cli_relax(int argc, char **argv);
+int shellbd_cli_export(int argc, char **argv);
+int shellbd_cli_import(int argc, char **argv);
+int shellbd_cli_compare(int argc, char **argv);
+int shellbd_cli_reference(int argc, char **argv);
 
 /* ---- error reporting ---------------------------------------------------- */
 

@@ -21,6 +21,9 @@ static const command_entry commands[] = {
   { "sweep", shellbd_cli_sweep,
     "the paper's protocol over tensions, shells and parameters" },
   { "merge", shellbd_cli_merge, "combine the slices of a sweep" },
+  { "solve", shellbd_cli_solve,
+    "zero-temperature tension-strain curve (KINSOL, CVODE)" },
+  { "relax", shellbd_cli_relax, "zero-temperature steady state at one tension" },
   { "demo", shellbd_cli_demo,
     "tension-extension table of a small shell, nothing written" },
   { "fit", shellbd_cli_fit, "Eq. 3 two-regime fit of a curve or an experiment" },
@@ -29,6 +32,10 @@ static const command_entry commands[] = {
   { "linescan", shellbd_cli_linescan, "count buckles in line scans (Fig. 3)" },
   { "buckling", shellbd_cli_buckling, "strain jump and Fourier modes (Fig. 2)" },
   { "plot", shellbd_cli_plot, "figures with gnuplot (PNG, SVG)" },
+  { "export", shellbd_cli_export, "the network for LAMMPS, OVITO/ASE (XYZ), ParaView" },
+  { "import", shellbd_cli_import, "a network from an XYZ frame and a bond list" },
+  { "compare", shellbd_cli_compare, "a result against reference data (tolerance, z)" },
+  { "reference", shellbd_cli_reference, "reference energies, forces, T = 0 curves" },
 };
 
 static const size_t n_commands = sizeof commands / sizeof commands[0];
@@ -40,6 +47,7 @@ static void print_usage(FILE *stream)
           "       shellbd <command> --help\n"
           "       shellbd --version\n"
           "\n"
+          "Brownian dynamics of biopolymeric shells (Banigan, Stephens and "
           "Marko,\nBiophys. J. 2017).  Lengths in bead diameters a, forces "
           "in f0, time in tau.\n\ncommands:\n");
   for (size_t i = 0; i < n_commands; i++)

@@ -3,7 +3,10 @@
  * Every file shellbd writes goes to a temporary file in the destination's
  * directory and is renamed into place only after every write, fflush and
  * fclose succeeded.  On any failure the temporary is removed and an existing
- * file at the destination is left untouched. */
+ * file at the destination is left untouched.  A symbolic link is followed
+ * (the file it names is replaced, the link kept); a destination that exists
+ * and is not a regular file (/dev/null, a FIFO) is written in place, since
+ * a rename would replace the device node itself. */
 #ifndef SHELLBD_OUTPUT_H
 #define SHELLBD_OUTPUT_H
 

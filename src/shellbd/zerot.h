@@ -27,16 +27,18 @@
  *          determine a rigid motion uniquely), so f(r) = 0 on every
  *          coordinate: a true balance.  beta, the network's largest
  *          stiffness, puts both kinds of rows on one scale.
- *  steady_state  relax until max |f_i| <= newton_from, then newton; the
- *          Newton result is accepted only if converged, stable and not
- *          higher in energy than its start, else relax continues to
+ *  steady_state  relax until max |f_i| <= newton_from, rotate the pole
+ *          axis onto x (F > 0), then newton; the Newton result is accepted
+ *          only if converged, stable and not higher in energy than its
+ *          start (the flow only descends), else relax continues to
  *          force_tol.  The `--zero-t-stage solver` of `run`.
- *  follow  natural-parameter continuation in F along the branch of the
- *          quasi-static gradient flow: sub-steps of at most
- *          max_tension_step; each starts Newton from the previous solution
- *          (rigidly rotated so that the pole axis is along x when F > 0);
- *          accepted as above, else (a fold of the branch: a snap-through)
- *          relax from the previous solution at the new tension.
+ *  follow  natural-parameter continuation in F along the branch of
+ *          quasi-static loading: sub-steps of at most max_tension_step;
+ *          each starts Newton from the previous solution plus the tangent
+ *          dF H_g^-1 e (the first step from F = 0: rotated so that the
+ *          pole axis is along x); accepted as above, else (a fold of the
+ *          branch: a snap-through) steady_state from the previous solution
+ *          at the new tension.
  *
  * Stability.  A state is stable when H is positive definite on the
  * complement of the symmetry modes.  At an equilibrium the modes are exact
@@ -72,6 +74,9 @@ typedef struct {
   /* relax: CVODE BDF */
   double rtol;             /* relative tolerance (1e-6) */
   double atol;             /* absolute tolerance, a (1e-8) */
+  double nonlin_coef;      /* CVODE's nonlinear convergence coefficient
+                              (0.01; CVODE's default 0.1 can freeze the
+                              state next to a contact, see zerot.c) */
   double t_max;            /* give up at this time, tau (1e10) */
   long max_steps;          /* give up after this many steps (200000) */
   /* newton: KINSOL */
@@ -162,16 +167,21 @@ int shellbd_zerot_follow(shellbd_zerot *z, const shellbd_network *net,
                          shellbd_zerot_stats *stats, shellbd_error *err);
 
 /* lambda_min at r (f0/a): the smallest eigenvalue of H on the orthogonal
- * complement of the translations and the rotations in `rotations`
- * (SHELLBD_ROTATE_*, hessian.h).  shellbd_hessian_symmetries(F) gives the
- * stability of a state at tension F; SHELLBD_ROTATE_ALL the stiffness of
- * the shape with the orientation held.  vector (3N, may be NULL) receives
+ * complement of the symmetry modes at this tension (hessian.h): the
+ * stability of a state, zero at a fold.  vector (3N, may be NULL) receives
  * the unit eigenvector.  SHELLBD_ENOCONV when Lanczos does not converge
  * within eigen_max_iter vectors. */
 int shellbd_zerot_lambda_min(shellbd_zerot *z, const shellbd_network *net,
-                             const double *r, unsigned rotations,
-                             double *lambda, double *vector,
-                             shellbd_error *err);
+                             const double *r, double tension, double *lambda,
+                             double *vector, shellbd_error *err);
+
+/* The same off the translations and the rotations in `rotations`
+ * (SHELLBD_ROTATE_*): SHELLBD_ROTATE_ALL gives the stiffness of the shape
+ * with the orientation held (lambda_shape of `shellbd solve`). */
+int shellbd_zerot_lambda_rigid(shellbd_zerot *z, const shellbd_network *net,
+                               const double *r, unsigned rotations,
+                               double *lambda, double *vector,
+                               shellbd_error *err);
 
 /* The inertia test of the drivers: the number of negative eigenvalues of H
  * on the complement of the symmetry modes at this tension into *negative

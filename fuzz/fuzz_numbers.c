@@ -1,0 +1,134 @@
+/* fuzz/fuzz_numbers.c: the strict number parsers behind every numeric
+ * field and argument (shellbd_parse_double, _long, _size, _ulong), the
+ * option parsers of the commands built on them (cli_positive_size, ...,
+ * cli_step_count) and shellbd_units_parse.  Each input line is one text.
+ *
+ * Promises checked against the C library as reference: an accepted double
+ * is finite and is strtod's value; an accepted integer is strtol's or
+ * strtoull's and its text (blanks aside) is digits only, with a sign only
+ * for _long; a refused text leaves the output untouched; the cli_* range
+ * checks hold for what they accept. */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fuzz.h"
+#include "common.h"
+
+static const char cmd[] = "fuzz";
+
+/* The text without surrounding blanks is [sign] digits. */
+static int integer_text(const char *text, int sign_allowed)
+{
+  const char *p = text;
+  while (isspace((unsigned char) *p))
+    p++;
+  if (sign_allowed && (*p == '+' || *p == '-'))
+    p++;
+  if (!isdigit((unsigned char) *p))
+    return 0;
+  while (isdigit((unsigned char) *p))
+    p++;
+  while (isspace((unsigned char) *p))
+    p++;
+  return *p == '\0';
+}
+
+static void library_parsers(const char *text)
+{
+  const double sentinel = 2.385;
+  double d = sentinel;
+  if (shellbd_parse_double(text, &d) == SHELLBD_OK) {
+    if (!isfinite(d) || d != strtod(text, NULL))
+      fuzz_fail("numbers", "parse_double accepted a value strtod disagrees with");
+  } else if (memcmp(&d, &sentinel, sizeof d) != 0) {
+    fuzz_fail("numbers", "parse_double changed *out on failure");
+  }
+
+  long l = -7;
+  if (shellbd_parse_long(text, &l) == SHELLBD_OK) {
+    if (!integer_text(text, 1) || l != strtol(text, NULL, 10))
+      fuzz_fail("numbers", "parse_long accepted a non-integer");
+  } else if (l != -7) {
+    fuzz_fail("numbers", "parse_long changed *out on failure");
+  }
+
+  size_t z = 7;
+  if (shellbd_parse_size(text, &z) == SHELLBD_OK) {
+    if (!integer_text(text, 0) || z != (size_t) strtoull(text, NULL, 10))
+      fuzz_fail("numbers", "parse_size accepted a non-integer");
+  } else if (z != 7) {
+    fuzz_fail("numbers", "parse_size changed *out on failure");
+  }
+
+  unsigned long u = 7;
+  if (shellbd_parse_ulong(text, &u) == SHELLBD_OK) {
+    if (!integer_text(text, 0) || u != strtoul(text, NULL, 10))
+      fuzz_fail("numbers", "parse_ulong accepted a non-integer");
+  } else if (u != 7) {
+    fuzz_fail("numbers", "parse_ulong changed *out on failure");
+  }
+
+  for (int q = SHELLBD_UNITS_LENGTH; q <= SHELLBD_UNITS_VISCOSITY; q++) {
+    double si;
+    shellbd_error err = { 0 };
+    if (shellbd_units_parse(text, q, &si, &err) == SHELLBD_OK
+        && !(si > 0 && isfinite(si)))
+      fuzz_fail("numbers", "units_parse accepted a non-positive value");
+  }
+}
+
+static void cli_parsers(const char *text)
+{
+  size_t z;
+  if (cli_positive_size(cmd, "--n", text, &z) == CLI_EXIT_OK && z == 0)
+    fuzz_fail("numbers", "cli_positive_size accepted 0");
+  int i;
+  if (cli_positive_int(cmd, "--n", text, &i) == CLI_EXIT_OK && i <= 0)
+    fuzz_fail("numbers", "cli_positive_int accepted a value <= 0");
+  unsigned long u;
+  if (cli_positive_ulong(cmd, "--n", text, &u) == CLI_EXIT_OK && u == 0)
+    fuzz_fail("numbers", "cli_positive_ulong accepted 0");
+  double d;
+  if (cli_positive_double(cmd, "--x", text, &d) == CLI_EXIT_OK
+      && !(d > 0 && isfinite(d)))
+    fuzz_fail("numbers", "cli_positive_double accepted a value <= 0");
+  if (cli_nonnegative_double(cmd, "--x", text, &d) == CLI_EXIT_OK
+      && !(d >= 0 && isfinite(d)))
+    fuzz_fail("numbers", "cli_nonnegative_double accepted a value < 0");
+  if (cli_finite_double(cmd, "--x", text, &d) == CLI_EXIT_OK && !isfinite(d))
+    fuzz_fail("numbers", "cli_finite_double accepted a non-finite value");
+  /* a duration against the default step, as `run --time` does */
+  double t;
+  if (cli_positive_double(cmd, "--time", text, &t) == CLI_EXIT_OK) {
+    unsigned long long steps;
+    if (cli_step_count(cmd, "--time", t, SHELLBD_DT_DEFAULT, 0, &steps)
+            == CLI_EXIT_OK
+        && (steps < 1 || (double) steps > 9007199254740992.0))
+      fuzz_fail("numbers", "cli_step_count returned an impossible count");
+  }
+}
+
+static int fuzz_numbers(const uint8_t *data, size_t size)
+{
+  char *text = malloc(size + 1);
+  if (text == NULL)
+    return 0;
+  memcpy(text, data, size);
+  text[size] = '\0';
+  for (char *line = text; line <= text + size;) {
+    char *end = line;
+    while (end < text + size && *end != '\n' && *end != '\0')
+      end++;
+    *end = '\0';
+    library_parsers(line);
+    cli_parsers(line);
+    line = end + 1;
+  }
+  free(text);
+  return 0;
+}
+
+SHELLBD_FUZZ_ENTRY(numbers)

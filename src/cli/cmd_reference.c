@@ -1,0 +1,555 @@
+/* cli/cmd_reference.c: `shellbd reference`, the reference data sets of
+ * verify/reference/ (issue 8; docs/validating.md, docs/formats.md):
+ *
+ *  forces NET --state SPEC ...   energy, every bead's force and a Hessian-
+ *        vector product at given states, from the all-pairs sums of
+ *        forces.h and hessian.h (no neighbour list: the reference).  States
+ *        are deformations of the network's positions r0 (centroid c of all
+ *        beads), each at a tension F:
+ *          built@F        r = r0
+ *          stretch:S@F    x = c_x + (1 + S)(x0 - c_x),
+ *                         y = c_y + (y0 - c_y)/sqrt(1 + S), z likewise
+ *          wave:A@F       x = x0 + A sin(3.1 y0 + 1.7 z0)
+ *                         y = y0 + A sin(2.3 z0 + 1.3 x0)
+ *                         z = z0 + A sin(2.9 x0 + 1.1 y0)
+ *        and the vector of the product, for bead i (0-based),
+ *          v_i = (sin(1.1 i + 0.3), sin(0.7 i + 1.2), sin(0.37 i + 2.1)).
+ *        Both are formulas another implementation can evaluate; sin's
+ *        last-bit differences between C libraries move the results by
+ *        ~1e-16 relative, far inside the 1e-12 tolerance.
+ *  tzero NET --tensions LIST      the T = 0 tension-extension curve along a
+ *        stated path: the steady state of the gradient flow at F = 0 from
+ *        the network's positions (zerot.h relax + Newton), then
+ *        natural-parameter continuation in F (sub-steps <= 0.1 f0) through
+ *        the listed tensions in increasing order. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "common.h"
+#include "validate.h"
+
+static const char cmd[] = "reference";
+
+#define MAX_STATES 16
+#define MAX_TENSIONS 256
+
+enum { DEFORM_BUILT, DEFORM_STRETCH, DEFORM_WAVE };
+static const char *const deform_names[] = { "built", "stretch", "wave" };
+
+typedef struct {
+  int deformation;
+  double amplitude;   /* S or A; 0 for built */
+  double tension;
+  char text[64];
+} state_spec;
+
+static void print_help(void)
+{
+  printf(
+      "usage: shellbd reference forces NET --state SPEC [--state ...] -o "
+      "forces.csv\n"
+      "                         [--energy-output energy.csv]\n"
+      "       shellbd reference tzero NET --tensions LIST -o curve.csv\n"
+      "                         [--save-states PREFIX] [--step S] "
+      "[--force-tol T]\n"
+      "\n"
+      "forces: energy (f0 a), every bead's force (f0) and H v (f0/a * a) at\n"
+      "  each state SPEC = DEFORMATION@F, DEFORMATION one of\n"
+      "    built          the network's positions r0\n"
+      "    stretch:S      x -> c + (1+S)(x - c), y, z -> c + (y - c)/sqrt(1+S)\n"
+      "    wave:A         x += A sin(3.1 y + 1.7 z), y += A sin(2.3 z + 1.3 x),\n"
+      "                   z += A sin(2.9 x + 1.1 y)   (of r0)\n"
+      "  c: centroid of all beads; v_i = (sin(1.1 i + 0.3), sin(0.7 i + 1.2),\n"
+      "  sin(0.37 i + 2.1)).  Columns state,bead,fx,fy,fz,hvx,hvy,hvz; the\n"
+      "  energies (state,deformation,amplitude,tension,energy,energy_bond,\n"
+      "  energy_repulsion,energy_load) go to --energy-output (default:\n"
+      "  forces-energy.csv beside -o).\n"
+      "tzero: steady state at F = 0 from r0, then continuation in F through\n"
+      "  LIST (comma list or start:step:end, increasing, >= 0).  Columns\n"
+      "  tension,extension,pole_distance,transverse_y,transverse_z,energy,\n"
+      "  lambda_shape,unstable,residual,method.\n"
+      "  --save-states PREFIX  each equilibrium as PREFIX-<k>.net\n"
+      "  --step S              largest continuation sub-step, f0 (0.1)\n"
+      "  --force-tol T         steady state: max |f_i| <= T, f0 (1e-9)\n");
+}
+
+/* ---- states ------------------------------------------------------------- */
+
+static int parse_state(const char *text, state_spec *s)
+{
+  const char *at = strrchr(text, '@');
+  if (at == NULL || strlen(text) >= sizeof s->text)
+    return cli_usage_error(cmd, "--state: expected DEFORMATION@TENSION, got "
+                           "'%s'", text);
+  snprintf(s->text, sizeof s->text, "%s", text);
+  if (shellbd_parse_double(at + 1, &s->tension) != SHELLBD_OK)
+    return cli_usage_error(cmd, "--state: '%s': tension: expected a finite "
+                           "number", text);
+  char deformation[64];
+  snprintf(deformation, sizeof deformation, "%.*s", (int) (at - text), text);
+  char *colon = strchr(deformation, ':');
+  if (colon != NULL)
+    *colon++ = '\0';
+  s->deformation = -1;
+  for (int d = 0; d < 3; d++)
+    if (strcmp(deformation, deform_names[d]) == 0)
+      s->deformation = d;
+  if (s->deformation < 0)
+    return cli_usage_error(cmd, "--state: '%s': expected built, stretch:S or "
+                           "wave:A before '@'", text);
+  s->amplitude = 0.0;
+  if (s->deformation == DEFORM_BUILT) {
+    if (colon != NULL)
+      return cli_usage_error(cmd, "--state: '%s': built takes no amplitude",
+                             text);
+    return CLI_EXIT_OK;
+  }
+  if (colon == NULL || shellbd_parse_double(colon, &s->amplitude) != SHELLBD_OK)
+    return cli_usage_error(cmd, "--state: '%s': expected an amplitude after "
+                           "':'", text);
+  if (s->deformation == DEFORM_STRETCH && !(s->amplitude > -1.0))
+    return cli_usage_error(cmd, "--state: '%s': stretch needs S > -1", text);
+  return CLI_EXIT_OK;
+}
+
+static void deform(const shellbd_network *net, const state_spec *s,
+                   double *r)
+{
+  const size_t n = net->n_beads;
+  const double *r0 = net->r;
+  memcpy(r, r0, 3 * n * sizeof *r);
+  if (s->deformation == DEFORM_STRETCH) {
+    double c[3] = { 0.0, 0.0, 0.0 };
+    for (int a = 0; a < 3; a++) {
+      for (size_t i = 0; i < n; i++)
+        c[a] += r0[a * n + i];
+      c[a] /= (double) n;
+    }
+    double along = 1.0 + s->amplitude, across = 1.0 / sqrt(1.0 + s->amplitude);
+    for (size_t i = 0; i < n; i++) {
+      r[i] = c[0] + along * (r0[i] - c[0]);
+      r[n + i] = c[1] + across * (r0[n + i] - c[1]);
+      r[2 * n + i] = c[2] + across * (r0[2 * n + i] - c[2]);
+    }
+  } else if (s->deformation == DEFORM_WAVE) {
+    const double a = s->amplitude;
+    for (size_t i = 0; i < n; i++) {
+      double x = r0[i], y = r0[n + i], z = r0[2 * n + i];
+      r[i] = x + a * sin(3.1 * y + 1.7 * z);
+      r[n + i] = y + a * sin(2.3 * z + 1.3 * x);
+      r[2 * n + i] = z + a * sin(2.9 * x + 1.1 * y);
+    }
+  }
+}
+
+static void product_vector(size_t n, double *v)
+{
+  for (size_t i = 0; i < n; i++) {
+    double k = (double) i;
+    v[i] = sin(1.1 * k + 0.3);
+    v[n + i] = sin(0.7 * k + 1.2);
+    v[2 * n + i] = sin(0.37 * k + 2.1);
+  }
+}
+
+/* ---- output helpers ------------------------------------------------------- */
+
+typedef struct {
+  shellbd_meta *meta;
+  const char *command;
+} header_info;
+
+static int default_sibling(const char *path, const char *suffix, char *buffer,
+                           size_t size)
+{
+  size_t len = strlen(path);
+  if (len > 4 && strcmp(path + len - 4, ".csv") == 0)
+    len -= 4;
+  int n = snprintf(buffer, size, "%.*s%s", (int) len, path, suffix);
+  return n < 0 || (size_t) n >= size ? -1 : 0;
+}
+
+/* ---- forces ----------------------------------------------------------------- */
+
+typedef struct {
+  const char *network, *output, *energy_output;
+  size_t n_states;
+  state_spec states[MAX_STATES];
+} forces_options;
+
+enum { OPT_STATE = 256, OPT_ENERGY_OUTPUT, OPT_TENSIONS, OPT_SAVE_STATES,
+       OPT_STEP, OPT_FORCE_TOL };
+
+static int write_forces_meta(shellbd_meta *meta, const forces_options *o,
+                             const char *command)
+{
+  int status = cli_meta_provenance(meta, command);
+  /* Tolerances (docs/validating.md): a bead's force sums ~20 terms of at
+   * most k c ~ 100 f0, so rounding in any order is below 20 * 1.1e-16 *
+   * 2000 ~ 5e-12 f0: atol 1e-10 f0 leaves a factor 20; rtol 1e-12 for the
+   * rest (the issue's tolerance). */
+  if (status == SHELLBD_OK)
+    status = shellbd_meta_set(meta, "compare.key", "state,bead");
+  if (status == SHELLBD_OK)
+    status = shellbd_meta_set(meta, "compare.rtol", "1e-12");
+  if (status == SHELLBD_OK)
+    status = shellbd_meta_set(meta, "compare.atol", "1e-10");
+  if (status == SHELLBD_OK)
+    status = shellbd_meta_set(meta, "vector",
+                              "v_i = (sin(1.1 i + 0.3), sin(0.7 i + 1.2), "
+                              "sin(0.37 i + 2.1))");
+  for (size_t k = 0; k < o->n_states && status == SHELLBD_OK; k++) {
+    char key[32];
+    snprintf(key, sizeof key, "state.%zu", k);
+    status = shellbd_meta_set(meta, key, o->states[k].text);
+  }
+  return status;
+}
+
+static int run_forces(int argc, char **argv, const char *command)
+{
+  static const struct option options[] = {
+    { "state", required_argument, NULL, OPT_STATE },
+    { "energy-output", required_argument, NULL, OPT_ENERGY_OUTPUT },
+    { "output", required_argument, NULL, 'o' },
+    { "help", no_argument, NULL, 'h' },
+    { NULL, 0, NULL, 0 }
+  };
+  forces_options o = { 0 };
+  optind = 1;
+  opterr = 0;
+  int c, rc;
+  while ((c = getopt_long(argc, argv, ":o:h", options, NULL)) != -1) {
+    switch (c) {
+    case 'h': print_help(); return -1;
+    case 'o': o.output = optarg; break;
+    case OPT_ENERGY_OUTPUT: o.energy_output = optarg; break;
+    case OPT_STATE:
+      if (o.n_states == MAX_STATES)
+        return cli_usage_error(cmd, "--state: at most %d states", MAX_STATES);
+      rc = parse_state(optarg, &o.states[o.n_states]);
+      if (rc != CLI_EXIT_OK)
+        return rc;
+      o.n_states++;
+      break;
+    default: return cli_getopt_error(cmd, c, argv);
+    }
+  }
+  if (optind >= argc)
+    return cli_usage_error(cmd, "forces: missing the network file");
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
+  if (rc != CLI_EXIT_OK)
+    return rc;
+  o.network = argv[optind];
+  if (o.n_states == 0)
+    return cli_missing(cmd, "--state");
+  if (o.output == NULL)
+    return cli_missing(cmd, "-o");
+  char energy_path[4096];
+  if (o.energy_output == NULL) {
+    if (default_sibling(o.output, "-energy.csv", energy_path,
+                        sizeof energy_path) != 0)
+      return cli_usage_error(cmd, "-o: path too long");
+    o.energy_output = energy_path;
+  }
+  if (strcmp(o.energy_output, o.output) == 0)
+    return cli_usage_error(cmd, "--energy-output: '%s' is also the -o file",
+                           o.output);
+
+  shellbd_network *net = NULL;
+  shellbd_error err = { 0 };
+  int status = shellbd_network_read(o.network, &net, &err);
+  if (status != SHELLBD_OK)
+    return cli_input_error(cmd, status, &err);
+  const size_t n = net->n_beads;
+  double *r = malloc(3 * n * sizeof *r), *f = malloc(3 * n * sizeof *f);
+  double *v = malloc(3 * n * sizeof *v), *hv = malloc(3 * n * sizeof *hv);
+  shellbd_hessian *h = shellbd_hessian_alloc(n);
+  shellbd_meta *meta = shellbd_meta_alloc();
+  shellbd_output *out = NULL, *eout = NULL;
+  rc = CLI_EXIT_OK;
+  if (r == NULL || f == NULL || v == NULL || hv == NULL || h == NULL
+      || meta == NULL || write_forces_meta(meta, &o, command) != SHELLBD_OK)
+    rc = cli_runtime_error(cmd, "out of memory");
+  if (rc == CLI_EXIT_OK)
+    rc = cli_open_output(cmd, "-o", o.output, &out);
+  if (rc == CLI_EXIT_OK)
+    rc = cli_open_output(cmd, "--energy-output", o.energy_output, &eout);
+  FILE *fs = out != NULL ? shellbd_output_stream(out) : NULL;
+  FILE *es = eout != NULL ? shellbd_output_stream(eout) : NULL;
+  int failed = 0;
+  if (rc == CLI_EXIT_OK) {
+    failed |= cli_write_header(fs, meta, net) != SHELLBD_OK;
+    failed |= fputs("state,bead,fx,fy,fz,hvx,hvy,hvz\n", fs) < 0;
+    shellbd_meta_set(meta, "compare.key", "state");
+    failed |= cli_write_header(es, meta, net) != SHELLBD_OK;
+    failed |= fputs("state,deformation,amplitude,tension,energy,energy_bond,"
+                    "energy_repulsion,energy_load\n", es) < 0;
+    product_vector(n, v);
+  }
+  for (size_t k = 0; k < o.n_states && rc == CLI_EXIT_OK && !failed; k++) {
+    const state_spec *s = &o.states[k];
+    deform(net, s, r);
+    shellbd_energy e;
+    status = shellbd_forces_compute(net, r, s->tension, NULL, f, &e);
+    if (status == SHELLBD_OK)
+      status = shellbd_hessian_compute(h, net, r, NULL, &err);
+    if (status != SHELLBD_OK) {
+      rc = cli_runtime_error(cmd, "state %s: %s", s->text,
+                             err.message[0] ? err.message
+                                            : shellbd_strerror(status));
+      break;
+    }
+    shellbd_hessian_matvec(h, v, hv);
+    for (size_t i = 0; i < n && !failed; i++)
+      failed |= fprintf(fs, "%zu,%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                        k, i, f[i], f[n + i], f[2 * n + i], hv[i], hv[n + i],
+                        hv[2 * n + i]) < 0;
+    failed |= fprintf(es, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", k,
+                      deform_names[s->deformation], s->amplitude, s->tension,
+                      e.total, e.bond, e.repulsion, e.load) < 0;
+  }
+  if (rc == CLI_EXIT_OK && failed)
+    rc = cli_runtime_error(cmd, "%s: write failed", o.output);
+  if (rc == CLI_EXIT_OK && shellbd_output_commit(out, &err) != SHELLBD_OK) {
+    out = NULL;
+    rc = cli_runtime_error(cmd, "%s", err.message);
+  } else if (rc == CLI_EXIT_OK) {
+    out = NULL;
+  }
+  if (rc == CLI_EXIT_OK && shellbd_output_commit(eout, &err) != SHELLBD_OK) {
+    eout = NULL;
+    rc = cli_runtime_error(cmd, "%s", err.message);
+  } else if (rc == CLI_EXIT_OK) {
+    eout = NULL;
+  }
+  shellbd_output_abort(out);
+  shellbd_output_abort(eout);
+  if (rc == CLI_EXIT_OK)
+    printf("%s forces: %zu states of %zu beads -> %s, %s\n", cmd, o.n_states,
+           n, o.output, o.energy_output);
+  shellbd_meta_free(meta);
+  shellbd_hessian_free(h);
+  free(r);
+  free(f);
+  free(v);
+  free(hv);
+  shellbd_network_free(net);
+  return rc;
+}
+
+/* ---- tzero ------------------------------------------------------------------ */
+
+static int save_state(const char *prefix, size_t k, const shellbd_network *net,
+                      const double *r, double tension, const char *command)
+{
+  char path[4096];
+  if (snprintf(path, sizeof path, "%s-%zu.net", prefix, k) >= (int) sizeof path)
+    return cli_usage_error(cmd, "--save-states: path too long");
+  shellbd_network *copy = shellbd_network_clone(net);
+  if (copy == NULL)
+    return cli_runtime_error(cmd, "out of memory");
+  memcpy(copy->r, r, 3 * net->n_beads * sizeof *r);
+  shellbd_error err = { 0 };
+  int status = shellbd_meta_set_double(copy->meta, "tzero.tension", tension);
+  if (status == SHELLBD_OK)
+    status = shellbd_meta_set(copy->meta, "tzero.command", command);
+  if (status == SHELLBD_OK)
+    status = shellbd_network_save(path, copy, &err);
+  shellbd_network_free(copy);
+  if (status != SHELLBD_OK)
+    return cli_library_error(cmd, status, &err);
+  return CLI_EXIT_OK;
+}
+
+static int run_tzero(int argc, char **argv, const char *command)
+{
+  static const struct option options[] = {
+    { "tensions", required_argument, NULL, OPT_TENSIONS },
+    { "save-states", required_argument, NULL, OPT_SAVE_STATES },
+    { "step", required_argument, NULL, OPT_STEP },
+    { "force-tol", required_argument, NULL, OPT_FORCE_TOL },
+    { "output", required_argument, NULL, 'o' },
+    { "help", no_argument, NULL, 'h' },
+    { NULL, 0, NULL, 0 }
+  };
+  const char *output = NULL, *prefix = NULL;
+  double tensions[MAX_TENSIONS];
+  size_t n_tensions = 0;
+  shellbd_zerot_params zp;
+  shellbd_zerot_params_default(&zp);
+  optind = 1;
+  opterr = 0;
+  int c, rc = CLI_EXIT_OK;
+  while ((c = getopt_long(argc, argv, ":o:h", options, NULL)) != -1) {
+    switch (c) {
+    case 'h': print_help(); return -1;
+    case 'o': output = optarg; break;
+    case OPT_SAVE_STATES: prefix = optarg; break;
+    case OPT_TENSIONS:
+      rc = cli_value_list(cmd, "--tensions", optarg, tensions, MAX_TENSIONS,
+                          &n_tensions);
+      break;
+    case OPT_STEP: rc = cli_positive_double(cmd, "--step", optarg, &zp.max_tension_step); break;
+    case OPT_FORCE_TOL: rc = cli_positive_double(cmd, "--force-tol", optarg, &zp.force_tol); break;
+    default: return cli_getopt_error(cmd, c, argv);
+    }
+    if (rc != CLI_EXIT_OK)
+      return rc;
+  }
+  if (optind >= argc)
+    return cli_usage_error(cmd, "tzero: missing the network file");
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
+  if (rc != CLI_EXIT_OK)
+    return rc;
+  const char *network = argv[optind];
+  if (n_tensions == 0)
+    return cli_missing(cmd, "--tensions");
+  if (output == NULL)
+    return cli_missing(cmd, "-o");
+  for (size_t k = 0; k < n_tensions; k++)
+    if (tensions[k] < 0.0 || (k > 0 && !(tensions[k] > tensions[k - 1])))
+      return cli_usage_error(cmd, "--tensions: expected increasing values "
+                             ">= 0 (the continuation path goes up)");
+  shellbd_error err = { 0 };
+  if (shellbd_zerot_params_check(&zp, &err) != SHELLBD_OK)
+    return cli_usage_error(cmd, "%s", err.message);
+  shellbd_network *net = NULL;
+  int status = shellbd_network_read(network, &net, &err);
+  if (status != SHELLBD_OK)
+    return cli_input_error(cmd, status, &err);
+  const size_t n = net->n_beads;
+  double *r = malloc(3 * n * sizeof *r);
+  shellbd_meta *meta = shellbd_meta_alloc();
+  shellbd_zerot *z = NULL;
+  shellbd_output *out = NULL;
+  if (r == NULL || meta == NULL)
+    rc = cli_runtime_error(cmd, "out of memory");
+  if (rc == CLI_EXIT_OK) {
+    memcpy(r, net->r, 3 * n * sizeof *r);
+    z = shellbd_zerot_alloc(net, &zp, &err);
+    if (z == NULL)
+      rc = cli_library_error(cmd, err.status ? err.status : SHELLBD_ENOMEM,
+                             &err);
+  }
+  /* Tolerances (docs/validating.md): every state has max |f_i| <= force_tol
+   * = 1e-9 f0, so its positions are within |f|_2 / lambda_shape <= sqrt(3N)
+   * 1e-9 / lambda_shape ~ 1e-7 a of the exact balance for N = 250 and
+   * lambda_shape ~ 0.3 f0/a; atol = rtol = 1e-6 keeps a factor 10.  The
+   * solver's name, the residual and the rows after a snap-through (method
+   * cvode: the state reached by the gradient flow, which another minimiser
+   * may not reach) are not compared by default. */
+  if (rc == CLI_EXIT_OK) {
+    status = cli_meta_provenance(meta, command);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set(meta, "compare.key", "tension");
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set(meta, "compare.rtol", "1e-6");
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set(meta, "compare.atol", "1e-6");
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set(meta, "compare.ignore", "residual,method");
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set(meta, "path",
+                                "steady state of the gradient flow at F = 0 "
+                                "from the network's positions, then "
+                                "natural-parameter continuation in F");
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set_double(meta, "force_tol", zp.force_tol);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set_double(meta, "max_tension_step",
+                                       zp.max_tension_step);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set(meta, "sundials",
+                                shellbd_zerot_sundials_version());
+    if (status != SHELLBD_OK)
+      rc = cli_runtime_error(cmd, "out of memory");
+  }
+  if (rc == CLI_EXIT_OK)
+    rc = cli_open_output(cmd, "-o", output, &out);
+  FILE *s = out != NULL ? shellbd_output_stream(out) : NULL;
+  int failed = 0;
+  if (rc == CLI_EXIT_OK) {
+    failed |= cli_write_header(s, meta, net) != SHELLBD_OK;
+    failed |= fputs("tension,extension,pole_distance,transverse_y,"
+                    "transverse_z,energy,lambda_shape,unstable,residual,"
+                    "method\n", s) < 0;
+  }
+  double at = 0.0;
+  shellbd_zerot_stats stats;
+  if (rc == CLI_EXIT_OK) {
+    status = shellbd_zerot_steady_state(z, net, r, 0.0, &stats, &err);
+    if (status != SHELLBD_OK)
+      rc = cli_library_error(cmd, status, &err);
+  }
+  for (size_t k = 0; k < n_tensions && rc == CLI_EXIT_OK && !failed; k++) {
+    if (tensions[k] > at) {
+      status = shellbd_zerot_follow(z, net, r, at, tensions[k], &stats, &err);
+      if (status != SHELLBD_OK) {
+        rc = cli_library_error(cmd, status, &err);
+        break;
+      }
+      at = tensions[k];
+    }
+    shellbd_observables obs;
+    double lambda = NAN;
+    status = shellbd_observe(net, r, &obs);
+    if (status == SHELLBD_OK)
+      status = shellbd_zerot_lambda_rigid(z, net, r, SHELLBD_ROTATE_ALL, &lambda,
+                                        NULL, &err);
+    if (status != SHELLBD_OK) {
+      rc = cli_library_error(cmd, status, &err);
+      break;
+    }
+    failed |= fprintf(s, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,"
+                      "%s\n", tensions[k], obs.extension, obs.pole_distance,
+                      obs.transverse_y, obs.transverse_z, stats.energy, lambda,
+                      stats.unstable, stats.residual,
+                      shellbd_zerot_method_name(stats.method)) < 0;
+    if (prefix != NULL)
+      rc = save_state(prefix, k, net, r, tensions[k], command);
+  }
+  if (rc == CLI_EXIT_OK && failed)
+    rc = cli_runtime_error(cmd, "%s: write failed", output);
+  if (rc == CLI_EXIT_OK) {
+    status = shellbd_output_commit(out, &err);
+    out = NULL;
+    if (status != SHELLBD_OK)
+      rc = cli_runtime_error(cmd, "%s", err.message);
+  }
+  shellbd_output_abort(out);
+  if (rc == CLI_EXIT_OK)
+    printf("%s tzero: %zu tensions -> %s\n", cmd, n_tensions, output);
+  shellbd_zerot_free(z);
+  shellbd_meta_free(meta);
+  free(r);
+  shellbd_network_free(net);
+  return rc;
+}
+
+int shellbd_cli_reference(int argc, char **argv)
+{
+  if (argc < 2) {
+    return cli_usage_error(cmd, "expected 'forces' or 'tzero' (see 'shellbd "
+                           "reference --help')");
+  }
+  if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+    print_help();
+    return CLI_EXIT_OK;
+  }
+  char *command = cli_command_line(argc, argv);
+  if (command == NULL)
+    return cli_runtime_error(cmd, "out of memory");
+  int rc;
+  if (strcmp(argv[1], "forces") == 0)
+    rc = run_forces(argc - 1, argv + 1, command);
+  else if (strcmp(argv[1], "tzero") == 0)
+    rc = run_tzero(argc - 1, argv + 1, command);
+  else
+    rc = cli_usage_error(cmd, "'%s': expected 'forces' or 'tzero'", argv[1]);
+  free(command);
+  return rc < 0 ? CLI_EXIT_OK : rc;
+}

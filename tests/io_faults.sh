@@ -1,0 +1,201 @@
+#!/bin/sh
+# tests/io_faults.sh: shellbd under I/O faults.  Each fault must give one
+# line on stderr naming the file and the problem, exit status 2 (the
+# user's path: a directory, an unwritable place, a missing input) or 1 (the
+# machine's: a full disk), leave no partial output and no temporary, and
+# leave an existing result at the destination untouched.
+#
+#   directory     -o names a directory;
+#   unwritable    -o in a directory without write permission (skipped as
+#                 root, who has it anyway) and, for root, in /proc;
+#   /dev/full     -o /dev/full, a symbolic link to it, and --final on it
+#                 beside a good -o: ENOSPC at the flush, the device itself
+#                 left alone (a rename over it would replace the node);
+#   symlink       -o through a symbolic link to a regular file: the file is
+#                 replaced, the link kept;
+#   vanished      an input that does not exist, a directory as input, an
+#                 unreadable input (not as root);
+#   tmpfs         a 64 kB tmpfs filled up by build and run (root with
+#                 mount(8) only; otherwise SKIP lines and not counted).
+#
+# Run by `make check` with SHELLBD and srcdir set; standalone:
+# sh tests/io_faults.sh from the build tree.  Last line "N passed, M
+# failed[, K skipped]".
+
+SHELLBD=${SHELLBD:-./shellbd}
+
+passed=0
+failed=0
+skipped=0
+mounted=""
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/io_faults.XXXXXX") || {
+  echo "io_faults: cannot create a temporary directory" >&2
+  exit 1
+}
+cleanup() {
+  [ -n "$mounted" ] && umount "$mounted" 2>/dev/null
+  chmod -R u+rwx "$work" 2>/dev/null
+  rm -rf "$work"
+}
+trap cleanup EXIT
+trap 'exit 1' HUP INT TERM
+
+pass() { passed=$((passed + 1)); }
+fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
+skip() { skipped=$((skipped + 1)); echo "SKIP: $*"; }
+
+lines_of() { awk 'END { print NR }' "$1"; }
+
+# expect STATUS NAME NEEDLE COMMAND...: exit STATUS, one stderr line that
+# contains NEEDLE (a fixed string).
+expect() {
+  expected=$1 name=$2 needle=$3
+  shift 3
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  status=$?
+  if [ "$status" -ne "$expected" ]; then
+    fail "$name: exit status $status, expected $expected; stderr: $(cat "$work/stderr")"
+  elif [ "$(lines_of "$work/stderr")" -ne 1 ]; then
+    fail "$name: $(lines_of "$work/stderr") lines on stderr, expected 1: $(cat "$work/stderr")"
+  elif ! grep -q -F -e "$needle" "$work/stderr"; then
+    fail "$name: stderr does not name '$needle': $(cat "$work/stderr")"
+  else
+    pass
+  fi
+}
+
+# no_temporaries NAME DIR: nothing named *.tmp.* left in DIR.
+no_temporaries() {
+  if ls -A "$2" 2>/dev/null | grep -q '\.tmp\.'; then
+    fail "$1: temporaries left in $2: $(ls -A "$2" | grep '\.tmp\.' | tr '\n' ' ')"
+  else
+    pass
+  fi
+}
+
+# unchanged NAME FILE COPY: FILE still has the content of COPY.
+unchanged() {
+  if cmp -s "$2" "$3"; then pass; else fail "$1: $2 was changed or removed"; fi
+}
+
+# A small network, and a "previous result" to protect.
+net="$work/shell.net"
+if ! "$SHELLBD" build --beads 40 --radius 1.414 --tau-build 1 -o "$net" \
+     >/dev/null 2>"$work/build.err"; then
+  echo "io_faults: cannot build the test network: $(cat "$work/build.err")" >&2
+  exit 1
+fi
+printf 'an earlier result\n' >"$work/previous"
+run_args="--force 1 --kT 0.001 --time 0.05 --sample-every 0.01"
+
+# ---------------------------------------------------------------- directory
+mkdir "$work/adir"
+expect 2 "build -o a directory" "is a directory" \
+  "$SHELLBD" build --beads 40 --radius 1.414 --tau-build 1 -o "$work/adir"
+expect 2 "run -o a directory" "is a directory" \
+  "$SHELLBD" run "$net" $run_args -o "$work/adir"
+if [ -z "$(ls -A "$work/adir")" ]; then pass; else fail "directory case: files left in it"; fi
+
+# ---------------------------------------------------------------- unwritable
+if [ "$(id -u)" -ne 0 ]; then
+  mkdir "$work/ro"
+  cp "$work/previous" "$work/ro/s.net"
+  chmod 555 "$work/ro"
+  expect 2 "build -o in a read-only directory" "cannot create" \
+    "$SHELLBD" build --beads 40 --radius 1.414 --tau-build 1 -o "$work/ro/s.net"
+  unchanged "read-only directory" "$work/ro/s.net" "$work/previous"
+  no_temporaries "read-only directory" "$work/ro"
+  chmod 755 "$work/ro"
+else
+  skip "read-only directory: root may write anyway"
+  expect 2 "build -o in /proc (root)" "cannot create" \
+    "$SHELLBD" build --beads 40 --radius 1.414 --tau-build 1 \
+    -o /proc/shellbd-io-faults.net
+fi
+
+# ---------------------------------------------------------------- /dev/full
+if [ -c /dev/full ]; then
+  expect 1 "build -o /dev/full" "No space left on device" \
+    "$SHELLBD" build --beads 40 --radius 1.414 --tau-build 1 -o /dev/full
+  expect 1 "run -o /dev/full" "No space left on device" \
+    "$SHELLBD" run "$net" $run_args -o /dev/full
+  if [ -c /dev/full ] && ! ls /dev | grep -q '^full\.tmp\.'; then
+    pass
+  else
+    fail "/dev/full was replaced, or temporaries were left in /dev"
+  fi
+  mkdir "$work/full"
+  ln -s /dev/full "$work/full/link.csv"
+  expect 1 "run -o a symbolic link to /dev/full" "No space left on device" \
+    "$SHELLBD" run "$net" $run_args -o "$work/full/link.csv"
+  if [ -L "$work/full/link.csv" ]; then pass; else fail "the link to /dev/full was replaced"; fi
+  cp "$work/previous" "$work/full/series.csv"
+  expect 1 "run --final /dev/full beside a good -o" "No space left on device" \
+    "$SHELLBD" run "$net" $run_args -o "$work/full/series.csv" --final /dev/full
+  unchanged "--final /dev/full" "$work/full/series.csv" "$work/previous"
+  no_temporaries "/dev/full cases" "$work/full"
+else
+  skip "/dev/full: not present"
+fi
+
+# ---------------------------------------------------------------- symlink
+mkdir "$work/link"
+cp "$work/previous" "$work/link/real.net"
+ln -s real.net "$work/link/s.net"
+if "$SHELLBD" build --beads 40 --radius 1.414 --tau-build 1 -o "$work/link/s.net" \
+     >/dev/null 2>"$work/stderr" && [ -L "$work/link/s.net" ] \
+   && head -n 1 "$work/link/real.net" | grep -q '^# shellbd network$'; then
+  pass
+else
+  fail "-o through a symbolic link: the link or its file is wrong; $(cat "$work/stderr")"
+fi
+no_temporaries "symbolic link" "$work/link"
+
+# ---------------------------------------------------------------- vanished
+mkdir "$work/gone"
+expect 2 "run a missing network" "cannot open" \
+  "$SHELLBD" run "$work/gone/shell.net" $run_args -o "$work/gone/s.csv"
+expect 2 "info a missing network" "cannot open" \
+  "$SHELLBD" info "$work/gone/shell.net"
+expect 2 "info a directory" "cannot read: Is a directory" "$SHELLBD" info "$work/gone"
+expect 2 "linescan a missing file" "gone/scan.csv" \
+  "$SHELLBD" linescan "$work/gone/scan.csv"
+if [ -z "$(ls -A "$work/gone")" ]; then pass; else fail "vanished inputs: files left behind"; fi
+if [ "$(id -u)" -ne 0 ]; then
+  cp "$net" "$work/unreadable.net"
+  chmod 000 "$work/unreadable.net"
+  expect 2 "info an unreadable network" "Permission denied" \
+    "$SHELLBD" info "$work/unreadable.net"
+else
+  skip "unreadable input: root reads anyway"
+fi
+
+# ---------------------------------------------------------------- tmpfs
+tiny="$work/tiny"
+mkdir "$tiny"
+if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs "$tiny" 2>/dev/null; then
+  mounted="$tiny"
+  cp "$net" "$tiny/old.net"
+  cp "$net" "$work/old.net"
+  # 400 beads: some 100 kB of network file, more than the 64 kB there
+  expect 1 "build onto a full tmpfs" "write failed" \
+    "$SHELLBD" build --beads 400 --radius 4.472 --tau-build 1 -o "$tiny/old.net"
+  unchanged "build onto a full tmpfs" "$tiny/old.net" "$work/old.net"
+  no_temporaries "build onto a full tmpfs" "$tiny"
+  # 5000 rows of some 300 bytes: 1.5 MB of series
+  expect 1 "run onto a full tmpfs" "write failed" \
+    "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 2.5 --sample-every 0.0005 \
+    -o "$tiny/series.csv"
+  if [ ! -e "$tiny/series.csv" ]; then pass; else fail "run onto a full tmpfs: partial series left"; fi
+  no_temporaries "run onto a full tmpfs" "$tiny"
+else
+  skip "tmpfs of 64 kB: needs root and mount(8)"
+fi
+
+if [ "$skipped" -gt 0 ]; then
+  echo "$passed passed, $failed failed, $skipped skipped"
+else
+  echo "$passed passed, $failed failed"
+fi
+[ "$failed" -eq 0 ]
