@@ -206,9 +206,13 @@ dist-hook:
 	    cp -R "$(srcdir)/$$d" "$(distdir)/" || exit 1; \
 	    chmod -R u+w "$(distdir)/$$d" || exit 1; \
 	    find "$(distdir)/$$d" \( -name '*.o' -o -name '*.pyc' \
-	      -o -name '__pycache__' -o -name '.deps' -o -name '.libs' \) \
+	      -o -name '__pycache__' -o -name '.deps' -o -name '.libs' \
+	      -o -name '*.log' -o -name '*.trs' -o -name '.dirstamp' \) \
 	      -prune -exec rm -rf {} + ; \
 	  fi; \
+	done
+	@for p in $(VERIFY_TESTS) $(BENCHMARKS); do \
+	  rm -f "$(distdir)/$$p"; \
 	done
 
 # ---------------------------------------------------------------- bench
@@ -221,6 +225,8 @@ EXTRA_PROGRAMS = $(BENCHMARKS)
 bench_bench_bd_SOURCES = bench/bench_bd.c
 bench_bench_bd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 BENCH_FLAGS =
+# EXTRA_PROGRAMS are not cleaned by default; the CSVs the benchmarks write.
+CLEANFILES = $(BENCHMARKS) bench_*.csv
 
 bench: $(BENCHMARKS)
 	@for b in $(BENCHMARKS); do \
