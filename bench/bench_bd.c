@@ -32,10 +32,11 @@
  * network file.
  *
  * Internal modes (also useful under valgrind --tool=callgrind):
- *   bench_bd --build N TAU SETTLE FILE   build, settle and save one network
- *   bench_bd --measure FILE [opts]   the measurements above, as CSV rows
- *   bench_bd --profile FILE RNG K    K steps and nothing else
- *   bench_bd --empty                 an empty process (the memory baseline) */
+ *   bench_bd --build N TAU SETTLE FILE [--kT T]  build, settle, save
+ *   bench_bd --memory FILE [--skin S]   peak memory of reading and stepping
+ *   bench_bd --measure FILE [opts]      the measurements above, as CSV rows
+ *   bench_bd --profile FILE RNG K       K steps and nothing else
+ *   bench_bd --empty                    an empty process (memory baseline) */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -81,7 +82,7 @@ typedef struct {
   double bonds, pairs, contacts;  /* per bead */
   double step, floor, ratio, forces, check, rebuild;  /* ns per bead */
   double rebuilds_per_1000;
-  long maxrss_kb;
+  long maxrss_kb;  /* of the run process (memory_mode) */
 } row;
 
 static double cpu_seconds(void)
@@ -114,7 +115,8 @@ static long maxrss_kb(void)
 
 /* ------------------------------------------------------------ child modes */
 
-static const shellbd_bd_params step_params = {
+/* The benchmark's step (kT may be changed with --kT). */
+static shellbd_bd_params step_params = {
   .dt = SHELLBD_DT_DEFAULT, .drag = 1.0, .kT = 1e-3, .tension = 0.0
 };
 
@@ -311,10 +313,9 @@ done:
 
 static void print_row_csv(FILE *s, const row *w)
 {
-  fprintf(s, "row,%zu,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%ld\n",
+  fprintf(s, "row,%zu,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n",
           w->n, w->rng, w->bonds, w->pairs, w->contacts, w->step, w->floor,
-          w->ratio, w->forces, w->check, w->rebuild, w->rebuilds_per_1000,
-          w->maxrss_kb);
+          w->ratio, w->forces, w->check, w->rebuild, w->rebuilds_per_1000);
 }
 
 static int measure_mode(const char *path, const options *o)
@@ -328,13 +329,34 @@ static int measure_mode(const char *path, const options *o)
       shellbd_network_free(net);
       return 1;
     }
-  long rss = maxrss_kb();
-  for (int g = 0; g < o->n_rngs; g++) {
-    rows[g].maxrss_kb = rss;
+  for (int g = 0; g < o->n_rngs; g++)
     print_row_csv(stdout, &rows[g]);
-  }
   shellbd_network_free(net);
   return 0;
+}
+
+/* What `shellbd run` holds: the network read from its file, a BD workspace
+ * (generator, forces, trial state, neighbour list) and steps taken; prints
+ * the peak resident set. */
+static int memory_mode(const char *path, double skin)
+{
+  shellbd_network *net = read_network(path);
+  if (net == NULL)
+    return 1;
+  shellbd_error err = {0};
+  shellbd_bd *bd = shellbd_bd_alloc(net, SHELLBD_RNG_DEFAULT, 1, skin, &err);
+  if (bd == NULL) {
+    fprintf(stderr, "bench_bd: %s\n", err.message);
+    shellbd_network_free(net);
+    return 1;
+  }
+  int status = 0;
+  for (long s = 0; s < 20 && status == 0; s++)
+    status = step_or_report(bd, net, net->r);
+  printf("memory,%zu,%ld\n", net->n_beads, maxrss_kb());
+  shellbd_bd_free(bd);
+  shellbd_network_free(net);
+  return status;
 }
 
 static int profile_mode(const char *path, const char *rng_name, long steps)
@@ -400,44 +422,155 @@ static int parse_row(const char *line, row *w)
 {
   char rng[32];
   int got = sscanf(line,
-                   "row,%zu,%31[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%ld",
+                   "row,%zu,%31[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf",
                    &w->n, rng, &w->bonds, &w->pairs, &w->contacts, &w->step,
                    &w->floor, &w->ratio, &w->forces, &w->check, &w->rebuild,
-                   &w->rebuilds_per_1000, &w->maxrss_kb);
+                   &w->rebuilds_per_1000);
   snprintf(w->rng, sizeof w->rng, "%s", rng);
-  return got == 13 ? 0 : -1;
+  w->maxrss_kb = 0;
+  return got == 12 ? 0 : -1;
+}
+
+/* Runs one child process that must print exactly one line starting with
+ * prefix; the line in line (512 chars).  Returns 0 or -1. */
+static int run_one(char *const args[], const char *prefix, char line[512])
+{
+  char lines[1][512];
+  if (run_self(args, prefix, lines, 1) != 1)
+    return -1;
+  memcpy(line, lines[0], 512);
+  return 0;
+}
+
+static void print_table(const options *o, const row *rows, int n_rows,
+                        long empty_kb)
+{
+  printf("\n%6s %-8s %7s %7s %6s %7s %6s %8s %7s %6s %6s %7s %7s\n", "N",
+         "rng", "step", "floor", "step/", "forces", "check", "rebuild",
+         "reb per", "pairs", "cont-", "rss", "above");
+  printf("%6s %-8s %7s %7s %6s %7s %6s %8s %7s %6s %6s %7s %7s\n", "", "",
+         "ns/bs", "ns/bs", "floor", "ns/bs", "ns/bs", "ns/bead", "1000 st",
+         "/bead", "acts", "B/bead", "B/bead");
+  for (int k = 0; k < n_rows; k++) {
+    const row *w = &rows[k];
+    printf("%6zu %-8s %7.1f %7.1f %6.2f %7.1f %6.2f %8.1f %7.2f %6.2f %6.2f "
+           "%7.0f %7.0f\n",
+           w->n, w->rng, w->step, w->floor, w->ratio, w->forces, w->check,
+           w->rebuild, w->rebuilds_per_1000, w->pairs, w->contacts,
+           1024.0 * (double) w->maxrss_kb / (double) w->n,
+           1024.0 * (double) (w->maxrss_kb - empty_kb) / (double) w->n);
+  }
+  printf("ns/bs: ns per bead-step (median of %d blocks); step/floor: median "
+         "of the per-block ratios;\nrss: peak resident set of a process that "
+         "reads the network and steps (as shellbd run);\nabove: less an empty "
+         "process (%ld kB); contacts: listed pairs closer than contact\n",
+         o->repeats, empty_kb);
+}
+
+/* The goals of issue 9, from the rows. */
+static void print_goals(const options *o, const row *rows, int n_rows,
+                        long empty_kb)
+{
+  printf("\ngoals (issue 9):\n");
+  for (int g = 0; g < o->n_rngs; g++) {
+    double lo = INFINITY, hi = 0, at1000 = NAN;
+    for (int k = 0; k < n_rows; k++) {
+      if (strcmp(rows[k].rng, o->rngs[g]) != 0)
+        continue;
+      lo = fmin(lo, rows[k].step);
+      hi = fmax(hi, rows[k].step);
+      if (rows[k].n == 1000)
+        at1000 = rows[k].ratio;
+    }
+    if (!isnan(at1000))
+      printf("  %-8s step/floor at N = 1000: %.2f (goal <= 2)\n", o->rngs[g],
+             at1000);
+    printf("  %-8s step max/min over N = %zu..%zu: %.2f (goal <= 1.2)\n",
+           o->rngs[g], o->sizes[0], o->sizes[o->n_sizes - 1], hi / lo);
+  }
+  const row *last = &rows[n_rows - 1];
+  printf("  memory at N = %zu: %.0f B/bead above an empty process (goal <= "
+         "1024)\n", last->n,
+         1024.0 * (double) (last->maxrss_kb - empty_kb) / (double) last->n);
+  if (o->n_sizes >= 2) {
+    const row *prev = &rows[(o->n_sizes - 2) * o->n_rngs];
+    printf("  memory slope between N = %zu and %zu: %.0f B/bead\n", prev->n,
+           last->n,
+           1024.0 * (double) (last->maxrss_kb - prev->maxrss_kb)
+               / ((double) last->n - (double) prev->n));
+  }
+}
+
+static int write_csv(const options *o, const row *rows, int n_rows,
+                     long empty_kb, const double *build_s,
+                     const long *build_kb)
+{
+  FILE *csv = fopen(o->csv, "w");
+  if (csv == NULL) {
+    fprintf(stderr, "bench_bd: %s: %s\n", o->csv, strerror(errno));
+    return 1;
+  }
+  fprintf(csv, "# bench_bd: shellbd BD step, sigma = 20, kT = %g, dt = %g, "
+          "zeta = %g, F = %g, skin = %g, tau_build = %g, settle = %g, %d "
+          "repeats of %g bead-steps, process CPU time\n", step_params.kT,
+          step_params.dt, step_params.drag, step_params.tension, o->skin,
+          o->tau_build, o->settle, o->repeats, o->block);
+  fprintf(csv, "N,rng,bonds_per_bead,pairs_per_bead,contacts_per_bead,"
+          "step_ns,floor_ns,step_over_floor,forces_ns,check_ns,"
+          "rebuild_ns_per_bead,rebuilds_per_1000_steps,run_maxrss_kB,"
+          "empty_maxrss_kB,rss_B_per_bead,rss_above_empty_B_per_bead,"
+          "build_s,build_maxrss_kB\n");
+  for (int k = 0; k < n_rows; k++) {
+    const row *w = &rows[k];
+    int size_index = k / o->n_rngs;
+    fprintf(csv, "%zu,%s,%.3f,%.3f,%.3f,%.2f,%.2f,%.3f,%.2f,%.3f,%.2f,%.3f,"
+            "%ld,%ld,%.0f,%.0f,%.2f,%ld\n",
+            w->n, w->rng, w->bonds, w->pairs, w->contacts, w->step, w->floor,
+            w->ratio, w->forces, w->check, w->rebuild, w->rebuilds_per_1000,
+            w->maxrss_kb, empty_kb,
+            1024.0 * (double) w->maxrss_kb / (double) w->n,
+            1024.0 * (double) (w->maxrss_kb - empty_kb) / (double) w->n,
+            build_s[size_index], build_kb[size_index]);
+  }
+  if (fclose(csv) != 0) {
+    fprintf(stderr, "bench_bd: %s: write failed\n", o->csv);
+    return 1;
+  }
+  printf("wrote %s\n", o->csv);
+  return 0;
 }
 
 static int driver(const char *self, const options *o)
 {
-  char rng_list[256] = "", num[4][64];
+  char rng_list[256] = "", num[5][64];
   for (int g = 0; g < o->n_rngs; g++) {
     if (g > 0)
       strncat(rng_list, ",", sizeof rng_list - strlen(rng_list) - 1);
     strncat(rng_list, o->rngs[g], sizeof rng_list - strlen(rng_list) - 1);
   }
   printf("bench_bd: BD step of shellbd (Eq. 2), sigma = N/R^2 = 20\n"
-         "  kT = %g, dt = %g, zeta = %g, F = %g, skin = %g, tau_build = %g "
-         "(paper: 100), settled for %g tau\n"
-         "  generators %s; %d repeats of %g bead-steps, warm-up %g "
-         "bead-steps; process CPU time\n",
+         "  kT = %g, dt = %g, zeta = %g, F = %g, skin = %g\n"
+         "  networks: tau_build = %g (paper: 100), then %g tau of BD at this "
+         "kT\n"
+         "  generators %s; %d blocks of %g bead-steps after %g bead-steps of "
+         "warm-up; process CPU time\n",
          step_params.kT, step_params.dt, step_params.drag,
          step_params.tension, o->skin, o->tau_build, o->settle, rng_list,
-         o->repeats,
-         o->block, o->warmup);
+         o->repeats, o->block, o->warmup);
   fflush(stdout);
   snprintf(num[0], sizeof num[0], "%d", o->repeats);
   snprintf(num[1], sizeof num[1], "%.17g", o->skin);
   snprintf(num[2], sizeof num[2], "%.17g", o->block);
   snprintf(num[3], sizeof num[3], "%.17g", o->warmup);
+  snprintf(num[4], sizeof num[4], "%.17g", step_params.kT);
 
-  char lines[MAX_RNGS][512];
+  char line[512];
   char *empty_args[] = { (char *) self, "--empty", NULL };
-  if (run_self(empty_args, "empty,", lines, 1) != 1) {
+  if (run_one(empty_args, "empty,", line) != 0) {
     fprintf(stderr, "bench_bd: the empty process failed\n");
     return 1;
   }
-  long empty_kb = strtol(lines[0] + 6, NULL, 10);
+  long empty_kb = strtol(line + 6, NULL, 10);
 
   row rows[MAX_SIZES * MAX_RNGS];
   double build_s[MAX_SIZES];
@@ -459,99 +592,41 @@ static int driver(const char *self, const options *o)
     snprintf(tau_text, sizeof tau_text, "%.17g", o->tau_build);
     snprintf(settle_text, sizeof settle_text, "%.17g", o->settle);
     char *build_args[] = { (char *) self, "--build", n_text, tau_text,
-                           settle_text, path, NULL };
-    if (run_self(build_args, "build,", lines, 1) != 1) {
-      fprintf(stderr, "bench_bd: building N = %zu failed\n", o->sizes[k]);
-      unlink(path);
-      return 1;
-    }
-    sscanf(lines[0], "build,%*[^,],%lf,%ld", &build_s[k], &build_kb[k]);
+                           settle_text, path, "--kT", num[4], NULL };
+    char *memory_args[] = { (char *) self, "--memory", path, "--skin", num[1],
+                            NULL };
     char *measure_args[] = { (char *) self, "--measure", path,
                              "--rng", rng_list, "--repeats", num[0],
                              "--skin", num[1], "--block", num[2],
-                             "--warmup", num[3], NULL };
-    int got = run_self(measure_args, "row,", lines, MAX_RNGS);
+                             "--warmup", num[3], "--kT", num[4], NULL };
+    char lines[MAX_RNGS][512];
+    long run_kb = 0;
+    int got = -1;
+    if (run_one(build_args, "build,", line) == 0) {
+      sscanf(line, "build,%*[^,],%lf,%ld", &build_s[k], &build_kb[k]);
+      if (run_one(memory_args, "memory,", line) == 0) {
+        sscanf(line, "memory,%*[^,],%ld", &run_kb);
+        got = run_self(measure_args, "row,", lines, MAX_RNGS);
+      }
+    }
     unlink(path);
     if (got != o->n_rngs) {
-      fprintf(stderr, "bench_bd: measuring N = %zu failed\n", o->sizes[k]);
+      fprintf(stderr, "bench_bd: N = %zu failed\n", o->sizes[k]);
       return 1;
     }
-    for (int g = 0; g < got; g++)
-      if (parse_row(lines[g], &rows[n_rows++]) != 0) {
+    for (int g = 0; g < got; g++) {
+      if (parse_row(lines[g], &rows[n_rows]) != 0) {
         fprintf(stderr, "bench_bd: bad row: %s", lines[g]);
         return 1;
       }
+      rows[n_rows++].maxrss_kb = run_kb;
+    }
     fprintf(stderr, "bench_bd: N = %zu done (build %.1f s)\n", o->sizes[k],
             build_s[k]);
   }
-
-  printf("\n%6s %-8s %7s %7s %7s %8s %7s %9s %8s %8s %8s %8s %8s\n", "N",
-         "rng", "step", "floor", "step/", "forces", "check", "rebuild",
-         "reb per", "pairs", "contacts", "rss", "above");
-  printf("%6s %-8s %7s %7s %7s %8s %7s %9s %8s %8s %8s %8s %8s\n", "",
-         "", "ns/bs", "ns/bs", "floor", "ns/bs", "ns/bs", "ns/bead",
-         "1000 st", "/bead", "/bead", "B/bead", "B/bead");
-  for (int k = 0; k < n_rows; k++) {
-    const row *w = &rows[k];
-    printf("%6zu %-8s %7.1f %7.1f %7.2f %8.1f %7.2f %9.1f %8.2f %8.2f %8.2f "
-           "%8.0f %8.0f\n",
-           w->n, w->rng, w->step, w->floor, w->ratio, w->forces, w->check,
-           w->rebuild, w->rebuilds_per_1000, w->pairs, w->contacts,
-           1024.0 * (double) w->maxrss_kb / (double) w->n,
-           1024.0 * (double) (w->maxrss_kb - empty_kb) / (double) w->n);
-  }
-  printf("(ns/bs: ns per bead-step; rss: peak resident set of the run "
-         "process; above: less an empty process, %ld kB)\n", empty_kb);
-  for (int g = 0; g < o->n_rngs; g++) {
-    double lo = INFINITY, hi = 0;
-    for (int k = 0; k < n_rows; k++)
-      if (strcmp(rows[k].rng, o->rngs[g]) == 0) {
-        lo = fmin(lo, rows[k].step);
-        hi = fmax(hi, rows[k].step);
-      }
-    printf("%s: step max/min over N = %.2f\n", o->rngs[g], hi / lo);
-  }
-  if (o->n_sizes >= 2) {
-    long a = rows[(o->n_sizes - 2) * o->n_rngs].maxrss_kb,
-         b = rows[(o->n_sizes - 1) * o->n_rngs].maxrss_kb;
-    double dn = (double) o->sizes[o->n_sizes - 1]
-                - (double) o->sizes[o->n_sizes - 2];
-    printf("memory slope between the two largest N: %.0f B/bead\n",
-           1024.0 * (double) (b - a) / dn);
-  }
-
-  FILE *csv = fopen(o->csv, "w");
-  if (csv == NULL) {
-    fprintf(stderr, "bench_bd: %s: %s\n", o->csv, strerror(errno));
-    return 1;
-  }
-  fprintf(csv, "# bench_bd: shellbd BD step, sigma = 20, kT = %g, dt = %g, "
-          "skin = %g, tau_build = %g, settle = %g, %d repeats of %g "
-          "bead-steps, process CPU time\n", step_params.kT, step_params.dt,
-          o->skin, o->tau_build, o->settle, o->repeats, o->block);
-  fprintf(csv, "N,rng,bonds_per_bead,pairs_per_bead,contacts_per_bead,"
-          "step_ns,floor_ns,step_over_floor,forces_ns,check_ns,"
-          "rebuild_ns_per_bead,rebuilds_per_1000_steps,maxrss_kB,"
-          "empty_maxrss_kB,rss_B_per_bead,rss_above_empty_B_per_bead,"
-          "build_s,build_maxrss_kB\n");
-  for (int k = 0; k < n_rows; k++) {
-    const row *w = &rows[k];
-    int size_index = k / o->n_rngs;
-    fprintf(csv, "%zu,%s,%.3f,%.3f,%.3f,%.2f,%.2f,%.3f,%.2f,%.3f,%.2f,%.3f,"
-            "%ld,%ld,%.0f,%.0f,%.2f,%ld\n",
-            w->n, w->rng, w->bonds, w->pairs, w->contacts, w->step, w->floor,
-            w->ratio, w->forces, w->check, w->rebuild, w->rebuilds_per_1000,
-            w->maxrss_kb, empty_kb,
-            1024.0 * (double) w->maxrss_kb / (double) w->n,
-            1024.0 * (double) (w->maxrss_kb - empty_kb) / (double) w->n,
-            build_s[size_index], build_kb[size_index]);
-  }
-  if (fclose(csv) != 0) {
-    fprintf(stderr, "bench_bd: %s: write failed\n", o->csv);
-    return 1;
-  }
-  printf("wrote %s\n", o->csv);
-  return 0;
+  print_table(o, rows, n_rows, empty_kb);
+  print_goals(o, rows, n_rows, empty_kb);
+  return write_csv(o, rows, n_rows, empty_kb, build_s, build_kb);
 }
 
 /* ------------------------------------------------------------ options */
@@ -595,7 +670,8 @@ static void usage(FILE *s)
           "  --warmup W         bead-steps of warm-up (default 2e6)\n"
           "  --tau-build T      construction time tau_1 (default 10)\n"
           "  --settle S         BD time after the construction (default 2)\n"
-          "  --skin S           neighbour skin, a (default 0.3)\n");
+          "  --skin S           neighbour skin, a (default 0.3)\n"
+          "  --kT T             temperature, f0 a (default 1e-3)\n");
 }
 
 int main(int argc, char **argv)
@@ -606,32 +682,25 @@ int main(int argc, char **argv)
   static char sizes_default[] = "250,1000,4000,15000",
               rngs_default[] = "mt19937,taus2";
   char *sizes_text = sizes_default, *rngs_text = rngs_default;
-  const char *measure = NULL;
 
-  if (argc >= 2 && strcmp(argv[1], "--empty") == 0) {
-    printf("empty,%ld\n", maxrss_kb());
-    return 0;
+  /* the mode and its positional arguments, then the options */
+  const char *mode = argc >= 2 && strncmp(argv[1], "--", 2) == 0
+                             && (strcmp(argv[1], "--empty") == 0
+                                 || strcmp(argv[1], "--build") == 0
+                                 || strcmp(argv[1], "--memory") == 0
+                                 || strcmp(argv[1], "--measure") == 0
+                                 || strcmp(argv[1], "--profile") == 0)
+                         ? argv[1] : NULL;
+  int positional = mode == NULL ? 0
+                   : strcmp(mode, "--empty") == 0 ? 0
+                   : strcmp(mode, "--build") == 0 ? 4
+                   : strcmp(mode, "--profile") == 0 ? 3 : 1;
+  if (1 + (mode != NULL) + positional > argc) {
+    fprintf(stderr, "bench_bd: %s: missing arguments\n", mode);
+    return 2;
   }
-  if (argc == 6 && strcmp(argv[1], "--build") == 0) {
-    double n, tau, settle;
-    if (parse_positive(argv[2], "--build N", &n)
-        || parse_positive(argv[3], "--build TAU", &tau)
-        || parse_positive(argv[4], "--build SETTLE", &settle))
-      return 2;
-    return build_mode((size_t) n, tau, settle, argv[5]);
-  }
-  if (argc == 5 && strcmp(argv[1], "--profile") == 0) {
-    double steps;
-    if (parse_positive(argv[4], "--profile K", &steps))
-      return 2;
-    return profile_mode(argv[2], argv[3], (long) steps);
-  }
-  int a = 1;
-  if (argc >= 3 && strcmp(argv[1], "--measure") == 0) {
-    measure = argv[2];
-    a = 3;
-  }
-  for (; a < argc; a++) {
+  char **pos = argv + 2;
+  for (int a = 1 + (mode != NULL) + positional; a < argc; a++) {
     const char *opt = argv[a];
     if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
       usage(stdout);
@@ -666,6 +735,9 @@ int main(int argc, char **argv)
     } else if (strcmp(opt, "--settle") == 0) {
       if (parse_positive(val, opt, &o.settle))
         return 2;
+    } else if (strcmp(opt, "--kT") == 0) {
+      if (parse_positive(val, opt, &step_params.kT))
+        return 2;
     } else if (strcmp(opt, "--skin") == 0) {
       char *end;
       o.skin = strtod(val, &end);
@@ -683,8 +755,29 @@ int main(int argc, char **argv)
     fprintf(stderr, "bench_bd: --rng: empty list\n");
     return 2;
   }
-  if (measure != NULL)
-    return measure_mode(measure, &o);
+
+  if (mode != NULL && strcmp(mode, "--empty") == 0) {
+    printf("empty,%ld\n", maxrss_kb());
+    return 0;
+  }
+  if (mode != NULL && strcmp(mode, "--build") == 0) {
+    double n, tau, settle;
+    if (parse_positive(pos[0], "--build N", &n)
+        || parse_positive(pos[1], "--build TAU", &tau)
+        || parse_positive(pos[2], "--build SETTLE", &settle))
+      return 2;
+    return build_mode((size_t) n, tau, settle, pos[3]);
+  }
+  if (mode != NULL && strcmp(mode, "--memory") == 0)
+    return memory_mode(pos[0], o.skin);
+  if (mode != NULL && strcmp(mode, "--measure") == 0)
+    return measure_mode(pos[0], &o);
+  if (mode != NULL && strcmp(mode, "--profile") == 0) {
+    double steps;
+    if (parse_positive(pos[2], "--profile K", &steps))
+      return 2;
+    return profile_mode(pos[0], pos[1], (long) steps);
+  }
 
   const char *size_items[MAX_SIZES];
   if (split_list(sizes_text, "--sizes", MAX_SIZES, size_items, &o.n_sizes))

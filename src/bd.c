@@ -4,15 +4,7 @@
  * gsl_ran_gaussian_ziggurat from the workspace's generator.  The new state is
  * written to a scratch array and copied back only when every coordinate is
  * finite and no bead moved farther than SHELLBD_BD_MAX_DISPLACEMENT, so a
- * failed step leaves r untouched.
- *
- * The displacement test costs no pass of its own: while writing the new
- * state the loop notes whether any coordinate moved more than
- * SCREEN = 0.2886 < SHELLBD_BD_MAX_DISPLACEMENT / sqrt(3) (or is not finite).
- * If none did, every bead moved at most sqrt(3) SCREEN, and
- * 3 SCREEN^2 = 0.24987 < 0.25 leaves room for the rounding of the sum of
- * squares: no bead can fail the test.  Otherwise the beads are tested one by
- * one as before; the outcome is the same either way. */
+ * failed step leaves r untouched. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,10 +13,6 @@
 
 #include "shellbd/bd.h"
 #include "shellbd/rng.h"
-
-/* A coordinate that moved at most this (a) keeps its bead within
- * SHELLBD_BD_MAX_DISPLACEMENT (header comment). */
-#define SCREEN (0.5772 * SHELLBD_BD_MAX_DISPLACEMENT)
 
 struct shellbd_bd {
   size_t n;
@@ -94,20 +82,6 @@ int shellbd_bd_params_check(const shellbd_bd_params *p, shellbd_error *err)
   return SHELLBD_OK;
 }
 
-/* The first bead (in index order) that moved farther than
- * SHELLBD_BD_MAX_DISPLACEMENT or has a non-finite coordinate, or n. */
-static size_t first_bad_bead(size_t n, const double *before, const double *after)
-{
-  const double limit2 = SHELLBD_BD_MAX_DISPLACEMENT * SHELLBD_BD_MAX_DISPLACEMENT;
-  for (size_t i = 0; i < n; i++) {
-    double dx = after[i] - before[i], dy = after[n + i] - before[n + i],
-           dz = after[2 * n + i] - before[2 * n + i];
-    if (!(dx * dx + dy * dy + dz * dz <= limit2)) /* NaN fails too */
-      return i;
-  }
-  return n;
-}
-
 int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
                     const shellbd_bd_params *p, shellbd_error *err)
 {
@@ -123,32 +97,28 @@ int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
   double noise = sqrt(2 * p->kT * p->dt / p->drag);
   double *trial = bd->trial;
   const double *force = bd->force;
-  int far = 0; /* some coordinate moved more than SCREEN, or is not finite */
   if (noise > 0) {
-    for (size_t k = 0; k < 3 * n; k++) {
+    for (size_t k = 0; k < 3 * n; k++)
       trial[k] = r[k] + force[k] * mobility_dt
                  + noise * gsl_ran_gaussian_ziggurat(bd->rng, 1.0);
-      far |= !(fabs(trial[k] - r[k]) <= SCREEN);
-    }
   } else {
-    for (size_t k = 0; k < 3 * n; k++) {
+    for (size_t k = 0; k < 3 * n; k++)
       trial[k] = r[k] + force[k] * mobility_dt;
-      far |= !(fabs(trial[k] - r[k]) <= SCREEN);
-    }
   }
-  size_t i = far ? first_bad_bead(n, r, trial) : n;
-  if (i < n) {
+  const double limit2 = SHELLBD_BD_MAX_DISPLACEMENT * SHELLBD_BD_MAX_DISPLACEMENT;
+  for (size_t i = 0; i < n; i++) {
     double dx = trial[i] - r[i], dy = trial[n + i] - r[n + i],
            dz = trial[2 * n + i] - r[2 * n + i];
-    return shellbd_error_set(
-        err, SHELLBD_EBLOWUP,
-        "step %llu: bead %zu %s (|f| = %g f0, dt = %g): unstable; reduce dt or the forces",
-        bd->steps + 1, i,
-        isfinite(dx * dx + dy * dy + dz * dz) ? "moved farther than 0.5 a"
-                                              : "has a non-finite coordinate",
-        sqrt(force[i] * force[i] + force[n + i] * force[n + i]
-             + force[2 * n + i] * force[2 * n + i]),
-        p->dt);
+    double d2 = dx * dx + dy * dy + dz * dz;
+    if (!(d2 <= limit2)) /* NaN fails too */
+      return shellbd_error_set(
+          err, SHELLBD_EBLOWUP,
+          "step %llu: bead %zu %s (|f| = %g f0, dt = %g): unstable; reduce dt or the forces",
+          bd->steps + 1, i,
+          isfinite(d2) ? "moved farther than 0.5 a" : "has a non-finite coordinate",
+          sqrt(force[i] * force[i] + force[n + i] * force[n + i]
+               + force[2 * n + i] * force[2 * n + i]),
+          p->dt);
   }
   memcpy(r, trial, 3 * n * sizeof *r);
   bd->steps++;

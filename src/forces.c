@@ -130,9 +130,8 @@ static inline double repulsion_pair(const shellbd_network *net,
 }
 
 /* Eq. 1 over the neighbour list, bead by bead: for bead i, the run of its
- * partners j > i.  With one species every pair has the same (k, c), taken
- * once instead of per pair (a branch on the data, not on options).  f may
- * be NULL.  Returns the energy. */
+ * partners j > i (the force on i is summed over the run in registers).  f
+ * may be NULL.  Returns the energy. */
 static double repulsion_list(const shellbd_network *net, const pair_table *t,
                              const double *r, const shellbd_neighbours *nl,
                              double *f)
@@ -141,7 +140,6 @@ static double repulsion_list(const shellbd_network *net, const pair_table *t,
   const size_t *first = shellbd_neighbours_first(nl);
   const size_t *second = shellbd_neighbours_second(nl);
   const int *species = net->species;
-  const int one_species = net->n_species == 1;
   const const_coords p = split_const(r, n);
   coords force = { NULL, NULL, NULL };
   if (f != NULL)
@@ -159,15 +157,14 @@ static double repulsion_list(const shellbd_network *net, const pair_table *t,
     }
     for (; k < count && first[k] == i; k++) {
       const size_t j = second[k];
-      const int sj = one_species ? 0 : species[j];
-      const double c = one_species ? t->contact[0][0] : t->contact[si][sj];
+      const int sj = species[j];
+      const double c = t->contact[si][sj];
       double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
       double d2 = dx * dx + dy * dy + dz * dz;
       if (d2 >= c * c)
         continue;
       double s;
-      energy += repulsion_term(one_species ? t->k[0][0] : t->k[si][sj], c, d2,
-                               &s);
+      energy += repulsion_term(t->k[si][sj], c, d2, &s);
       if (f != NULL && s != 0) {
         fxi += s * dx;
         fyi += s * dy;

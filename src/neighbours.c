@@ -3,18 +3,21 @@
  *
  * Rebuild: bin beads into a grid of cubic cells of side >= cutoff + skin over
  * their bounding box (a counting sort, which also copies the positions in
- * cell order), then for each bead i in index order collect the j > i of the
- * 27 surrounding cells closer than cutoff + skin and sort them, so the list
- * is ordered by (i, j).  In cell order the three cells of a row of the
- * 3 x 3 x 3 block are consecutive, so each bead scans nine contiguous runs of
- * positions; the test "j > i and closer than cutoff + skin" is taken without
- * a branch (a pair slot is always written, and kept only when the test
- * holds), since j > i is a coin toss for the branch predictor.
+ * cell order); then, cell by cell, collect for each bead i of the cell the
+ * j > i of the 27 surrounding cells closer than cutoff + skin, sorted; then
+ * place these runs in bead order, so the list is ordered by (i, j).  Going
+ * cell by cell keeps the 27-cell block in cache for all beads of a cell, and
+ * in cell order the three cells of a row of the block are consecutive: nine
+ * contiguous runs of positions.  The test "j > i and closer than
+ * cutoff + skin" is taken without a branch (the slot is always written and
+ * kept only when the test holds), since j > i is a coin toss for the branch
+ * predictor.  The list is the same whatever the order of the search: every
+ * pair closer than cutoff + skin, each once, sorted.
  *
  * The grid never has more than 8N + 64 cells (the side grows for sparse
  * configurations such as the 2R sphere at the start of construction), so all
  * storage but the pair list is allocated once; the pair list grows
- * geometrically when a rebuild finds more pairs than it ever held.
+ * geometrically when a rebuild needs more room than it ever had.
  *
  * Update: the list is kept while every bead is within skin/2 of where it was
  * at the last rebuild (one pass over the positions, stopping at the first
@@ -38,7 +41,7 @@ struct shellbd_neighbours {
   size_t *run_start;       /* n: where each bead's partners are in scratch */
   size_t count, capacity;
   size_t *first, *second;  /* capacity */
-  size_t *scratch;         /* capacity + 1: partners in cell order */
+  size_t *scratch;         /* capacity: partners in cell order */
   size_t rebuilds;
 };
 
@@ -64,7 +67,7 @@ shellbd_neighbours *shellbd_neighbours_alloc(size_t n_beads, double cutoff,
   nl->run_start = malloc(n_beads * sizeof *nl->run_start);
   nl->first = malloc(nl->capacity * sizeof *nl->first);
   nl->second = malloc(nl->capacity * sizeof *nl->second);
-  nl->scratch = malloc((nl->capacity + 1) * sizeof *nl->scratch);
+  nl->scratch = malloc(nl->capacity * sizeof *nl->scratch);
   if (nl->reference == NULL || nl->cell_of == NULL || nl->cell_start == NULL
       || nl->cell_beads == NULL || nl->cell_r == NULL || nl->run_start == NULL
       || nl->first == NULL || nl->second == NULL || nl->scratch == NULL) {
@@ -95,11 +98,11 @@ void shellbd_neighbours_invalidate(shellbd_neighbours *nl)
   nl->valid = 0;
 }
 
-/* Doubles the pair storage (scratch keeps its slot beyond the count). */
+/* Doubles the pair storage. */
 static int grow(shellbd_neighbours *nl)
 {
   size_t capacity = 2 * nl->capacity;
-  size_t *scratch = realloc(nl->scratch, (capacity + 1) * sizeof *scratch);
+  size_t *scratch = realloc(nl->scratch, capacity * sizeof *scratch);
   if (scratch == NULL)
     return SHELLBD_ENOMEM;
   nl->scratch = scratch;
@@ -210,7 +213,7 @@ static int rebuild(shellbd_neighbours *nl, const double *r)
   const double range2 = range * range;
   const size_t *beads = nl->cell_beads;
   size_t *run_start = nl->run_start, *run_length = nl->cell_of;
-  size_t used = 0;
+  size_t *scratch = nl->scratch, capacity = nl->capacity, used = 0;
   for (size_t c = 0; c < cells; c++) {
     if (start[c] == start[c + 1])
       continue;
@@ -219,7 +222,7 @@ static int rebuild(shellbd_neighbours *nl, const double *r)
                            c / (dims[0] * dims[1]) };
     const size_t x_lo = ci[0] > 0 ? ci[0] - 1 : 0;
     const size_t x_hi = ci[0] + 1 < dims[0] ? ci[0] + 1 : ci[0];
-    size_t from[9], to[9];
+    size_t from[9], to[9], candidates = 0;
     int rows = 0;
     for (int dz = -1; dz <= 1; dz++)
       for (int dy = -1; dy <= 1; dy++) {
@@ -229,43 +232,47 @@ static int rebuild(shellbd_neighbours *nl, const double *r)
         size_t row = ((size_t) rz * dims[1] + (size_t) ry) * dims[0];
         from[rows] = start[row + x_lo];
         to[rows] = start[row + x_hi + 1];
+        candidates += to[rows] - from[rows];
         rows++;
       }
     for (size_t a = start[c]; a < start[c + 1]; a++) {
       const size_t i = beads[a];
       const double xi = cx[a], yi = cy[a], zi = cz[a];
       const size_t begin = used;
+      while (used + candidates > capacity) { /* room for every candidate */
+        if (grow(nl) != SHELLBD_OK)
+          return SHELLBD_ENOMEM;
+        scratch = nl->scratch;
+        capacity = nl->capacity;
+      }
       for (int w = 0; w < rows; w++)
         for (size_t k = from[w]; k < to[w]; k++) {
           const size_t j = beads[k];
           double ddx = xi - cx[k], ddy = yi - cy[k], ddz = zi - cz[k];
           int keep = (j > i) & (ddx * ddx + ddy * ddy + ddz * ddz < range2);
-          nl->scratch[used] = j;
+          scratch[used] = j; /* kept only if used advances */
           used += (size_t) keep;
-          if (used == nl->capacity && grow(nl) != SHELLBD_OK)
-            return SHELLBD_ENOMEM;
         }
       /* insertion sort of this bead's partners: short runs */
-      size_t *run = nl->scratch;
       for (size_t u = begin + 1; u < used; u++) {
-        size_t j = run[u], b = u;
-        while (b > begin && run[b - 1] > j) {
-          run[b] = run[b - 1];
+        size_t j = scratch[u], b = u;
+        while (b > begin && scratch[b - 1] > j) {
+          scratch[b] = scratch[b - 1];
           b--;
         }
-        run[b] = j;
+        scratch[b] = j;
       }
       run_start[i] = begin;
       run_length[i] = used - begin;
     }
   }
   /* pass 2: the runs in bead order, which sorts the list by (i, j) */
-  size_t count = 0;
+  size_t *first = nl->first, *second = nl->second, count = 0;
   for (size_t i = 0; i < n; i++) {
-    const size_t *run = nl->scratch + run_start[i];
-    for (size_t u = 0; u < run_length[i]; u++) {
-      nl->first[count] = i;
-      nl->second[count] = run[u];
+    const size_t *run = scratch + run_start[i], length = run_length[i];
+    for (size_t u = 0; u < length; u++) {
+      first[count] = i;
+      second[count] = run[u];
       count++;
     }
   }

@@ -11,7 +11,8 @@
  *              mixing rule (k k_p/(k + k_p) paper, twice that code).
  * The construction follows the order of the authors' code: polymer first
  * (walk, cross-links, relaxation with the cross-links ramped in), then the
- * shell shrinks onto it and is bonded, then the tethers are made. */
+ * shell shrinks onto it and is bonded, then the tethers are made (and, for
+ * tau_tether > 0, ramped in the same way). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>

@@ -9,7 +9,8 @@
  *            happened exactly when some bead had moved more than skin/2
  *            since the previous one (the criterion, neither weaker nor
  *            needlessly stronger); a rebuilt list holds exactly the pairs
- *            closer than cutoff + skin.
+ *            closer than cutoff + skin; a dense cluster makes the list
+ *            outgrow its initial storage.
  *  forces    along such walks on built shells (one species, and two species
  *            of different diameter), forces and energies over the list are
  *            bit-identical to the all-pairs sum, for skins 0, 0.1 and 0.3:
@@ -275,6 +276,35 @@ START_TEST(test_walk_converging_pairs) {
 }
 END_TEST
 
+/* A dense cluster: 300 beads in a cube of side 2.1 with cutoff 1 and skin
+ * 0.5, so most of the 44850 pairs are in reach, far beyond the list's
+ * initial room of 8N + 16 pairs: the rebuild must grow its storage (several
+ * doublings) and still list every pair.  40 updates of jitter 0.05. */
+START_TEST(test_walk_dense) {
+  enum { n = 300 };
+  const double cutoff = 1.0, skin = 0.5;
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 1234);
+  double *r = malloc(3 * n * sizeof *r);
+  for (size_t k = 0; k < 3 * n; k++) r[k] = 2.1 * gsl_rng_uniform(rng);
+  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin);
+  ck_assert_ptr_nonnull(nl);
+  walk_check w;
+  walk_init(&w, n, cutoff, skin);
+  for (int s = 0; s < 40; s++) {
+    walk_update(&w, nl, r, "dense");
+    for (size_t k = 0; k < 3 * n; k++)
+      r[k] += gsl_ran_gaussian_ziggurat(rng, 0.05);
+  }
+  ck_assert_uint_gt(shellbd_neighbours_count(nl), 8 * n + 16);
+  ck_assert_uint_gt(w.rebuilds, 2);
+  walk_free(&w);
+  free(r);
+  gsl_rng_free(rng);
+  shellbd_neighbours_free(nl);
+}
+END_TEST
+
 /* ---------------------------------------------------------------- forces */
 
 /* Forces and energy over nl equal the all-pairs ones bit for bit. */
@@ -396,6 +426,7 @@ static Suite *neighbours_suite(void) {
   tcase_add_loop_test(tc, test_walk_shell, 0, 3);
   tcase_add_test(tc, test_walk_drift);
   tcase_add_test(tc, test_walk_converging_pairs);
+  tcase_add_test(tc, test_walk_dense);
   suite_add_tcase(s, tc);
 
   tc = tcase_create("forces");

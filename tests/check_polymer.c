@@ -67,7 +67,8 @@ START_TEST(test_defaults_paper) {
   ck_assert_int_eq(p.crosslink.kind, SHELLBD_BOND_HARMONIC);
   ck_assert_int_eq(p.tether.kind, SHELLBD_BOND_HARMONIC);
   /* shellbd's choices for what the text leaves open */
-  ck_assert(p.chain.rest_rule == SHELLBD_REST_FIXED && p.chain.rest_length == 0.8);
+  ck_assert(p.chain.rest_rule == SHELLBD_REST_FIXED &&
+            p.chain.rest_length == 0.8);
   ck_assert(p.crosslink.rest_rule == SHELLBD_REST_FIXED &&
             p.crosslink.rest_length == 0.8);
   ck_assert_int_eq(p.tether.rest_rule, SHELLBD_REST_SEPARATION);
@@ -228,7 +229,8 @@ START_TEST(test_walk) {
   }
   /* centroid at the origin: n terms of size <= 2 radius, rounding n eps */
   for (int k = 0; k < 3; k++)
-    ck_assert_close(c[k] / (double)n, 0.0, 4 * n * DBL_EPSILON * radius);
+    ck_assert_close(c[k] / (double)n, 0.0,
+                    4.0 * (double)n * DBL_EPSILON * radius);
   /* the walk explores the ball: its radius of gyration is a sizeable
    * fraction of the confining radius (a uniform ball has sqrt(3/5) R =
    * 0.77 R; an unconfined walk of 388 steps would have 6.4 R): > 0.4 R */

@@ -331,7 +331,7 @@ static int parse_options(int argc, char **argv, build_options *o)
     }
     if (c == '?' || c == ':')
       return cli_getopt_error(cmd, c, argv);
-    int rc = parse_option(c, o);
+    rc = parse_option(c, o);
     if (rc != CLI_EXIT_OK)
       return rc;
   }

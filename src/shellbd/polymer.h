@@ -148,7 +148,7 @@ int shellbd_polymer_tether(shellbd_network *net, size_t count,
                            const shellbd_link_params *link, gsl_rng *rng,
                            shellbd_error *err);
 
-/* ---- description ---------------------------------------------------------- */
+/* ---- description -------------------------------------------------------- */
 
 typedef struct {
   size_t polymer_beads;        /* beads of SHELLBD_SPECIES_POLYMER */
