@@ -416,6 +416,8 @@ static int read_line(line_reader *lr)
   lr->number++;
   while (length > 0 && (lr->line[length - 1] == '\n' || lr->line[length - 1] == '\r'))
     lr->line[--length] = '\0';
+  if (strlen(lr->line) != (size_t) length)
+    lr->line[0] = '\0'; /* a NUL byte: refused as a malformed line */
   return 1;
 }
 
@@ -519,6 +521,27 @@ int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
     status = shellbd_error_set(err, SHELLBD_EFORMAT,
                                "%s: checkpoint: stage, stage_step, steps_done or samples out of range",
                                name);
+    goto done;
+  }
+  /* steps_done and samples follow from (stage, stage_step) in this run's
+   * schedule (shellbd_protocol_advance): a checkpoint whose counters
+   * disagree would run past its end or average the wrong samples */
+  unsigned long long expected_done = stage_step;
+  size_t expected_samples = 0;
+  for (size_t k = 0; k <= stage && k < run->p.n_stages; k++) {
+    const shellbd_stage_spec *sk = &run->p.stage[k];
+    unsigned long long steps = k < stage ? run->stage_steps[k] : stage_step;
+    if (k < stage)
+      expected_done += run->stage_steps[k];
+    if (sk->measure && !sk->solver)
+      expected_samples += (size_t) (steps / run->sample_steps);
+  }
+  if (steps_done != expected_done || samples != expected_samples
+      || (stage == run->p.n_stages && stage_step != 0)) {
+    status = shellbd_error_set(err, SHELLBD_EFORMAT,
+                               "%s: checkpoint: steps_done and samples do not "
+                               "match stage %zu, stage_step %lu", name, stage,
+                               stage_step);
     goto done;
   }
   gsl_rng *rng = shellbd_bd_rng(run->bd);

@@ -8,9 +8,11 @@
 #   directory     -o names a directory;
 #   unwritable    -o in a directory without write permission (skipped as
 #                 root, who has it anyway) and, for root, in /proc;
-#   /dev/full     -o /dev/full, a symbolic link to it, and --final on it
-#                 beside a good -o: ENOSPC at the flush, the device itself
-#                 left alone (a rename over it would replace the node);
+#   /dev/full     -o on a full device (a node of our own with the numbers
+#                 of /dev/full as root, else a link to /dev/full), a link
+#                 to /dev/full, and --final on it beside a good -o: ENOSPC
+#                 at the flush, the device left alone (a rename over it
+#                 would replace the node);
 #   symlink       -o through a symbolic link to a regular file: the file is
 #                 replaced, the link kept;
 #   vanished      an input that does not exist, a directory as input, an
@@ -115,28 +117,45 @@ else
 fi
 
 # ---------------------------------------------------------------- /dev/full
-if [ -c /dev/full ]; then
-  expect 1 "build -o /dev/full" "No space left on device" \
-    "$SHELLBD" build --beads 40 --radius 1.414 --tau-build 1 -o /dev/full
-  expect 1 "run -o /dev/full" "No space left on device" \
-    "$SHELLBD" run "$net" $run_args -o /dev/full
-  if [ -c /dev/full ] && ! ls /dev | grep -q '^full\.tmp\.'; then
+# The device is reached through a node of our own (root: mknod c 1 7, the
+# numbers of /dev/full) or a symbolic link to it, never as /dev/full
+# itself: a shellbd built before the output fix renamed its temporary over
+# the destination, and as root that replaced the system's /dev/full.
+mkdir "$work/full"
+full=""
+if [ "$(id -u)" -eq 0 ] && mknod "$work/full/dev-full" c 1 7 2>/dev/null; then
+  full="$work/full/dev-full"
+elif [ -c /dev/full ]; then
+  ln -s /dev/full "$work/full/dev-full"
+  full="$work/full/dev-full"
+fi
+if [ -n "$full" ]; then
+  expect 1 "build -o a full device" "No space left on device" \
+    "$SHELLBD" build --beads 40 --radius 1.414 --tau-build 1 -o "$full"
+  expect 1 "run -o a full device" "No space left on device" \
+    "$SHELLBD" run "$net" $run_args -o "$full"
+  if [ -c "$full" ] && [ "$(ls -A "$work/full")" = "dev-full" ]; then
     pass
   else
-    fail "/dev/full was replaced, or temporaries were left in /dev"
+    fail "the full device was replaced, or temporaries were left beside it"
   fi
-  mkdir "$work/full"
-  ln -s /dev/full "$work/full/link.csv"
-  expect 1 "run -o a symbolic link to /dev/full" "No space left on device" \
-    "$SHELLBD" run "$net" $run_args -o "$work/full/link.csv"
-  if [ -L "$work/full/link.csv" ]; then pass; else fail "the link to /dev/full was replaced"; fi
+  if [ -c /dev/full ]; then
+    ln -s /dev/full "$work/full/link.csv"
+    expect 1 "run -o a symbolic link to /dev/full" "No space left on device" \
+      "$SHELLBD" run "$net" $run_args -o "$work/full/link.csv"
+    if [ -L "$work/full/link.csv" ] && [ -c /dev/full ]; then
+      pass
+    else
+      fail "the link to /dev/full was replaced"
+    fi
+  fi
   cp "$work/previous" "$work/full/series.csv"
-  expect 1 "run --final /dev/full beside a good -o" "No space left on device" \
-    "$SHELLBD" run "$net" $run_args -o "$work/full/series.csv" --final /dev/full
-  unchanged "--final /dev/full" "$work/full/series.csv" "$work/previous"
-  no_temporaries "/dev/full cases" "$work/full"
+  expect 1 "run --final on a full device beside a good -o" "No space left on device" \
+    "$SHELLBD" run "$net" $run_args -o "$work/full/series.csv" --final "$full"
+  unchanged "--final on a full device" "$work/full/series.csv" "$work/previous"
+  no_temporaries "full device cases" "$work/full"
 else
-  skip "/dev/full: not present"
+  skip "a full device: /dev/full is not a character device here"
 fi
 
 # ---------------------------------------------------------------- symlink

@@ -6,8 +6,8 @@
 #   sh tests/sanitize.sh [BUILD_DIR]   (default: a new directory in $TMPDIR)
 #
 # from the source tree, or anywhere with SRCDIR set.  Configures with
-#   CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined
-#           -fno-omit-frame-pointer -g -O1"
+#   CFLAGS="-fsanitize=address,undefined,float-cast-overflow
+#           -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1"
 # and --disable-shared (no libtool wrapper between the sanitizer runtime and
 # the program), so that any report fails the test that triggered it.  CC
 # defaults to gcc (clang works too: CC=clang sh tests/sanitize.sh).
@@ -19,7 +19,8 @@ BUILD=${1:-$(mktemp -d "${TMPDIR:-/tmp}/shellbd-sanitize.XXXXXX")}
 echo "sanitize: building in $BUILD"
 CC=${CC:-gcc}
 JOBS=${JOBS:-2}
-flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1"
+# float-cast-overflow is part of clang's "undefined" but not of gcc's
+flags="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1"
 
 ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
@@ -39,7 +40,7 @@ fi
 mkdir -p "$BUILD/build"
 cd "$BUILD/build"
 "$SRC/configure" --disable-shared CC="$CC" CFLAGS="$flags" \
-  LDFLAGS="-fsanitize=address,undefined" >configure.out \
+  LDFLAGS="-fsanitize=address,undefined,float-cast-overflow" >configure.out \
   || { tail -n 20 config.log; exit 1; }
 make -j"$JOBS" >make.out 2>&1 || { tail -n 40 make.out; exit 1; }
 if ! make -j"$JOBS" check >check.out 2>&1; then
@@ -55,4 +56,4 @@ if ! make -j"$JOBS" check >check.out 2>&1; then
   exit 1
 fi
 sed -n '/^Check summaries/,$p' check.out
-echo "sanitize: make check passed under -fsanitize=address,undefined ($CC)"
+echo "sanitize: make check passed under -fsanitize=address,undefined,float-cast-overflow ($CC)"

@@ -13,6 +13,7 @@
 # Set by the Makefile: SHELLBD, LIBTOOL, VALGRIND, srcdir.
 
 SHELLBD=${SHELLBD:-./shellbd}
+srcdir=${srcdir:-.}
 VALGRIND=${VALGRIND:-valgrind}
 LIBTOOL=${LIBTOOL:-./libtool}
 
@@ -60,8 +61,7 @@ vg 0 "sweep" sweep --beads 20 --radius 1 --force 0,1 --shells 2 \
 vg 0 "sweep --resume (nothing left to do)" sweep --beads 20 --radius 1 \
   --force 0,1 --shells 2 --tau-build 0.2 --tau-zero 0.05 --tau-sim 0.05 \
   --window 0.1 --sample-every 0.01 --quiet --resume -o "$work/curve.csv"
-printf 'X,Y\n0,1\n1,5\n2,1\n3,2\n4,1\n5,6\n6,1\n' >"$work/scan.csv"
-vg 0 "linescan" linescan "$work/scan.csv"
+vg 0 "linescan" linescan "$srcdir/fuzz/corpus/linescan/imagej.csv"
 printf 'extension,force\n0.1,0.01\n0.2,0.021\n0.3,0.029\n0.4,0.041\n0.5,0.06\n0.6,0.09\n0.7,0.12\n0.8,0.15\n' \
   >"$work/exp.csv"
 vg 0 "fit --experiment" fit --experiment "$work/exp.csv"
@@ -79,8 +79,11 @@ printf 'X,Y\n0,1\n1,nan\n2,1\n' >"$work/badscan.csv"
 vg 2 "linescan with nan" linescan "$work/badscan.csv"
 sed 's/^beads = 20$/beads = 1000000000000/' "$net" >"$work/huge.net"
 vg 1 "info beads = 10^12" info "$work/huge.net"
-if [ -c /dev/full ]; then
-  vg 1 "run -o /dev/full" run "$net" --force 1 --kT 0.001 --time 0.01 -o /dev/full
+# a full device of our own (or a link to /dev/full), never /dev/full itself
+if { [ "$(id -u)" -eq 0 ] && mknod "$work/full" c 1 7 2>/dev/null; } \
+   || { [ -c /dev/full ] && ln -s /dev/full "$work/full"; }; then
+  vg 1 "run -o a full device" run "$net" --force 1 --kT 0.001 --time 0.01 \
+    -o "$work/full"
 fi
 cat >"$work/dimer.net" <<'EOF'
 # shellbd network
