@@ -301,11 +301,79 @@ SHELL_TESTS += tests/reference_check.sh tests/lammps_crosscheck.sh
 CLI_SOURCES += src/cli/cmd_solve.c src/cli/cmd_relax.c
 CHECK_TESTS += tests/check_hessian tests/check_zerot
 SHELL_TESTS += verify/zerot_curve.sh
-VERIFY_TESTS = verify/zerot_crosscheck
-check_PROGRAMS += $(VERIFY_TESTS)
-TESTS += $(VERIFY_TESTS)
-verify_zerot_crosscheck_SOURCES = verify/zerot_crosscheck.c
-verify_zerot_crosscheck_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 BENCHMARKS += bench/bench_zerot
 bench_bench_zerot_SOURCES = bench/bench_zerot.c
 bench_bench_zerot_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+
+# ---------------------------------------------------------------- verification
+# The verification suite (issue 7, verify/README.md, docs/verification.md).
+# VERIFY_TESTS: C programs verify/NAME.c on verify/verify.c;
+# VERIFY_SHELL_TESTS: sh scripts on verify/lib.sh.  Each is one group of checks
+# with a fast tier (run by `make check`) and a full tier (`make verify`,
+# SHELLBD_VERIFY_TIER=full).  Every run leaves NAME.tsv in
+# verify-results/<tier>/; `make verify-report` turns the newest tier present
+# into docs/verification.md.
+VERIFY_TESTS = verify/zerot_crosscheck verify/em_exact verify/weak_order \
+	verify/forces_fd
+VERIFY_SHELL_TESTS = verify/units.sh verify/tzero_limit.sh \
+	verify/paper_claims.sh
+VERIFY_COMMON = verify/verify.c verify/verify.h
+check_PROGRAMS += $(VERIFY_TESTS)
+TESTS += $(VERIFY_TESTS)
+verify_zerot_crosscheck_SOURCES = verify/zerot_crosscheck.c $(VERIFY_COMMON)
+verify_zerot_crosscheck_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+verify_em_exact_SOURCES = verify/em_exact.c $(VERIFY_COMMON)
+verify_em_exact_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+verify_weak_order_SOURCES = verify/weak_order.c $(VERIFY_COMMON)
+verify_weak_order_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+verify_forces_fd_SOURCES = verify/forces_fd.c $(VERIFY_COMMON)
+verify_forces_fd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+SHELL_TESTS += $(VERIFY_SHELL_TESTS)
+AM_TESTS_ENVIRONMENT += \
+	SHELLBD_VERIFY_TIER=fast; export SHELLBD_VERIFY_TIER; \
+	SHELLBD_VERIFY_DIR='$(abs_top_builddir)/verify-results/fast'; \
+	export SHELLBD_VERIFY_DIR; \
+	$(MKDIR_P) "$$SHELLBD_VERIFY_DIR" || exit 1;
+
+# make verify [VERIFY_JOBS=2] [VERIFY_ONLY='verify/units.sh ...']: the full
+# tier, one check group after another, each logged to
+# verify-results/full/NAME.log.  A group whose NAME.tsv exists is done and
+# skipped (VERIFY_FORCE=1 reruns it); the sweeps of a stopped group resume
+# from verify-results/full/work.  Exit status 1 when a correctness check
+# failed.
+VERIFY_JOBS = 2
+VERIFY_ONLY = $(VERIFY_TESTS) $(VERIFY_SHELL_TESTS)
+verify: all $(VERIFY_TESTS)
+	@dir='$(abs_top_builddir)/verify-results/full'; \
+	$(MKDIR_P) "$$dir/work" || exit 1; \
+	status=0; \
+	for t in $(VERIFY_ONLY); do \
+	  name=`basename "$$t" .sh`; \
+	  if test -f "$$dir/$$name.tsv" && test "$(VERIFY_FORCE)" != 1; then \
+	    echo "== $$name: done (verify-results/full/$$name.tsv)"; continue; \
+	  fi; \
+	  case $$t in *.sh) run="$(SHELL) $(srcdir)/$$t" ;; *) run="./$$t" ;; esac; \
+	  echo "== $$name: running (log: verify-results/full/$$name.log)"; \
+	  start=`date +%s`; \
+	  SHELLBD='$(abs_top_builddir)/shellbd' srcdir='$(srcdir)' \
+	  SHELLBD_VERIFY_TIER=full SHELLBD_VERIFY_DIR="$$dir" \
+	  SHELLBD_VERIFY_WORK="$$dir/work" SHELLBD_VERIFY_JOBS='$(VERIFY_JOBS)' \
+	    $$run > "$$dir/$$name.log" 2>&1 || status=1; \
+	  echo "   `tail -n 1 "$$dir/$$name.log"` (`expr \`date +%s\` - $$start` s)"; \
+	done; \
+	exit $$status
+
+# docs/verification.md from the newest results: the full tier when every
+# group has run in it, else the fast tier of the last `make check`.
+verify-report:
+	srcdir='$(srcdir)' $(SHELL) $(srcdir)/verify/report.sh \
+	  '$(abs_top_builddir)/verify-results' \
+	  '$(VERIFY_TESTS) $(VERIFY_SHELL_TESTS) tests/sweep_invariance.sh' \
+	  > '$(srcdir)/docs/verification.md.tmp' \
+	  || { rm -f '$(srcdir)/docs/verification.md.tmp'; exit 1; }
+	mv '$(srcdir)/docs/verification.md.tmp' '$(srcdir)/docs/verification.md'
+
+clean-local: clean-verify
+clean-verify:
+	rm -rf verify-results
+.PHONY: verify verify-report clean-verify

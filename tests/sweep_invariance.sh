@@ -3,14 +3,25 @@
 # its tasks were run (issue 4): one process, two jobs, three slices merged,
 # a run killed mid-way and resumed, and (when built) two MPI ranks.  Only the
 # "# command" provenance line may differ.  Last line: "N passed, M failed".
+# Run from the source directory or with srcdir set (verify/lib.sh).
 set -u
 SHELLBD=${SHELLBD:-./shellbd}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/shellbd-sweep.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-ok() { passed=$((passed + 1)); echo "ok: $1"; }
-bad() { failed=$((failed + 1)); echo "FAIL: $1"; }
+# Each invariance is check 15 of the verification suite (verify/lib.sh):
+# a correctness check whose measured value is 0 when the results are
+# identical and 1 when they differ.
+. "${srcdir:-.}/verify/lib.sh"
+verify_begin sweep_invariance
+checks=0
+invariance() {
+  checks=$((checks + 1))
+  verify_report "invariance-$checks" 15 correctness within "$2" \
+    "sweep of N = 80, 3 tensions, 3 shells, every stage present" 0 \
+    "bit identity of the merged curve and per-shell table" 0 "exact" "$1" - ""
+}
+ok() { invariance 0 "$1"; }
+bad() { invariance 1 "$1"; }
 same() { # same data in two curves, provenance aside
   grep -v '^# command' "$1" > "$tmp/a.cmp"
   grep -v '^# command' "$2" > "$tmp/b.cmp"
@@ -109,5 +120,5 @@ if [ -n "$SHELLBD_MPI" ] && [ -x "$SHELLBD_MPI" ]; then
   fi
 fi
 
-echo "$passed passed, $failed failed"
-[ $failed -eq 0 ]
+verify_end
+exit $?

@@ -2,7 +2,7 @@
  * Euler integrator of bd.h (issue 3, cross-validations 1-3).  Exit status 0
  * when every check passes; one line per check on stdout.
  *
- * Last line "N passed, M failed" (the form make check's summary counts).
+ * Reported through verify/verify.h; last line "N passed, M failed".
  *
  * Shell: N = 60 beads, R = sqrt(N / 20), the paper's construction, seed 1.
  * Start: its F = 0 steady state rotated so that the pole axis is along x
@@ -39,22 +39,27 @@
 #include "shellbd.h"
 #include "shellbd/hessian.h"
 #include "shellbd/zerot.h"
+#include "verify.h"
 
-static int failures = 0, passes = 0;
-
-static void check(int ok, const char *what, double value, double tol)
+/* One check of this program: |measured - expected| <= tolerance, item 4 of
+ * the verification suite (the T = 0 answer three ways). */
+static void check(verify_run *run, const char *id, const char *claim,
+                  const char *source, const char *derivation, const char *unit,
+                  double expected, double measured, double tolerance)
 {
-  printf("%s %s: %.6g (tolerance %.3g)\n", ok ? "PASS" : "FAIL", what, value,
-         tol);
-  if (ok)
-    passes++;
-  else
-    failures++;
+  verify_report(run, &(verify_check) {
+    .id = id, .item = "4", .kind = VERIFY_CORRECTNESS,
+    .compare = VERIFY_WITHIN, .claim = claim,
+    .method = "N = 60 shell (seed 1), F = 0 steady state loaded at F = 0.5 "
+              "(trajectories at F = 3)",
+    .source = source, .derivation = derivation, .unit = unit,
+    .expected = expected, .tolerance = tolerance, .measured = measured,
+    .se = NAN });
 }
 
 static void die(const char *what, const shellbd_error *err)
 {
-  printf("FAIL %s: %s\n", what, err->message);
+  printf("FAIL %s: %s\n0 passed, 1 failed\n", what, err->message);
   exit(1);
 }
 
@@ -114,6 +119,9 @@ static void euler(const shellbd_network *net, double *r, double tension,
 
 int main(void)
 {
+  verify_run *run = verify_begin("zerot_crosscheck");
+  if (run == NULL)
+    return 1;
   const size_t n = 60;
   const double tension = 0.5;
   shellbd_build_params bp;
@@ -143,8 +151,10 @@ int main(void)
   memcpy(kin, start, dim * sizeof *kin);
   if (shellbd_zerot_follow(z, net, kin, 0.0, tension, &sk, &err))
     die("continuation", &err);
-  check(sk.method == SHELLBD_ZEROT_KINSOL, "continuation 0 -> 0.5 by Newton "
-        "alone (below the first fold)", (double) sk.newton_rejected, 0);
+  check(run, "zerot-newton-only", "the continuation 0 -> 0.5 needs Newton "
+        "alone (below the first fold): CVODE fallbacks", "no fold below 0.5",
+        "exact count", "", 0.0,
+        sk.method == SHELLBD_ZEROT_KINSOL ? 0.0 : 1.0, 0.0);
   memcpy(cv, start, dim * sizeof *cv);
   if (shellbd_zerot_relax(z, net, cv, tension, &sc, &err))
     die("relax", &err);
@@ -159,10 +169,13 @@ int main(void)
   /* 3. KINSOL and CVODE. */
   double bound = sqrt((double) n) * (sk.residual + sc.residual) / lambda;
   double d = fabs(pole_separation(net, kin) - pole_separation(net, cv));
-  check(d <= sqrt(2.0) * bound, "3: KINSOL vs CVODE pole separation", d,
-        sqrt(2.0) * bound);
+  check(run, "zerot-kinsol-cvode-poles", "KINSOL and CVODE steady states: "
+        "pole separation", "the same minimum", "sqrt(2) sqrt(N) (eps_K + "
+        "eps_C) / lambda_min", "a", 0.0, d, sqrt(2.0) * bound);
   d = bond_difference(net, kin, cv);
-  check(d <= 2 * bound, "3: KINSOL vs CVODE bond lengths", d, 2 * bound);
+  check(run, "zerot-kinsol-cvode-bonds", "KINSOL and CVODE steady states: "
+        "largest bond-length difference", "the same minimum", "2 sqrt(N) "
+        "(eps_K + eps_C) / lambda_min", "a", 0.0, d, 2 * bound);
 
   /* 1. Euler for tau_2 = 1000 (2e6 steps of 5e-4). */
   memcpy(eu, start, dim * sizeof *eu);
@@ -171,11 +184,14 @@ int main(void)
   bound = sqrt((double) n) * (sk.residual + eps_e) / lambda;
   printf("INFO Euler after tau_2 = 1000: max |f| = %.3g f0\n", eps_e);
   d = fabs(pole_separation(net, kin) - pole_separation(net, eu));
-  check(d <= sqrt(2.0) * bound, "1: Euler (tau_2) vs KINSOL pole separation",
-        d, sqrt(2.0) * bound);
+  check(run, "zerot-euler-kinsol-poles", "noiseless Euler BD after tau_2 = "
+        "1000 reaches the KINSOL state: pole separation", "the same minimum",
+        "sqrt(2) sqrt(N) (eps_K + eps_E) / lambda_min", "a", 0.0, d,
+        sqrt(2.0) * bound);
   d = bond_difference(net, kin, eu);
-  check(d <= 2 * bound, "1: Euler (tau_2) vs KINSOL bond lengths", d,
-        2 * bound);
+  check(run, "zerot-euler-kinsol-bonds", "noiseless Euler BD after tau_2 = "
+        "1000 reaches the KINSOL state: bond lengths", "the same minimum",
+        "2 sqrt(N) (eps_K + eps_E) / lambda_min", "a", 0.0, d, 2 * bound);
 
   /* 2. Trajectories. */
   shellbd_zerot_params tight = zp;
@@ -214,18 +230,23 @@ int main(void)
     printf("INFO t = %g, F = 3: Euler errors %.4g %.4g %.4g %.4g a at dt = "
            "4e-4 ... 5e-5; CVODE error %.3g a\n", times[t], e[0], e[1], e[2],
            e[3], cvode_error);
-    char what[96];
-    snprintf(what, sizeof what, "2: Euler order at t = %g (log-log slope)",
-             times[t]);
-    check(fabs(slope - 1) <= 0.1, what, slope, 0.1);
-    snprintf(what, sizeof what, "2: CVODE error / smallest Euler error at "
-             "t = %g", times[t]);
-    check(cvode_error <= 0.01 * e[3], what, cvode_error / e[3], 0.01);
+    char id[64], claim[160];
+    snprintf(id, sizeof id, "zerot-euler-order-t%g", times[t]);
+    snprintf(claim, sizeof claim, "Euler trajectories converge to CVODE's at "
+             "first order (log-log slope), t = %g", times[t]);
+    check(run, id, claim, "first order: slope 1", "|C2/C1| dt <= 0.1", "",
+          1.0, slope, 0.1);
+    snprintf(id, sizeof id, "zerot-cvode-accuracy-t%g", times[t]);
+    snprintf(claim, sizeof claim, "CVODE's own error is below 1%% of the "
+             "smallest Euler error, t = %g", times[t]);
+    check(run, id, claim, "rtol 1e-9 vs 1e-12 runs", "a reference 100x "
+          "better than what it measures", "", 0.0, cvode_error / e[3], 0.01);
     for (int k = 0; k + 1 < 4; k++) {
-      snprintf(what, sizeof what, "2: Euler error halves with dt, %g -> %g, "
-               "t = %g (ratio - 1/2)", dts[k], dts[k + 1], times[t]);
-      check(fabs(e[k + 1] / e[k] - 0.5) <= 0.05, what, e[k + 1] / e[k] - 0.5,
-            0.05);
+      snprintf(id, sizeof id, "zerot-euler-halving-%d-t%g", k, times[t]);
+      snprintf(claim, sizeof claim, "the Euler error halves with dt, %g -> "
+               "%g, t = %g", dts[k], dts[k + 1], times[t]);
+      check(run, id, claim, "first order: ratio 1/2", "|C2/C1| dt <= 0.1",
+            "", 0.5, e[k + 1] / e[k], 0.05);
     }
     free(ref);
     free(ref2);
@@ -238,6 +259,5 @@ int main(void)
   free(cv);
   free(eu);
   shellbd_network_free(net);
-  printf("%d passed, %d failed\n", passes, failures);
-  return failures ? 1 : 0;
+  return verify_end(run);
 }

@@ -1,0 +1,81 @@
+# verify/lib.sh: the report of a verification script, the shell twin of
+# verify/verify.h (same blocks on stdout, same TSV row, same verdicts).
+# Source it, then
+#   verify_begin NAME
+#   verify_report ID ITEM KIND COMPARE CLAIM METHOD EXPECTED SOURCE \
+#                 TOLERANCE DERIVATION MEASURED SE UNIT
+#       KIND: correctness | replication;  COMPARE: within | above | below
+#       SE: '-' when exact
+#   verify_info TEXT...
+#   verify_end          # prints "N passed, M failed"; returns 0 or 1
+# SHELLBD_VERIFY_TIER (fast | full) and SHELLBD_VERIFY_DIR as in verify.h.
+
+verify_tier=${SHELLBD_VERIFY_TIER:-fast}
+[ "$verify_tier" = full ] || verify_tier=fast
+
+verify_begin() {
+  verify_name=$1
+  verify_passed=0
+  verify_failed=0
+  verify_rows=$(mktemp "${TMPDIR:-/tmp}/verify_rows.XXXXXX") || exit 1
+  echo "== $verify_name ($verify_tier tier)"
+}
+
+verify_info() { echo "INFO $*"; }
+
+# The verdict: awk does the arithmetic (numbers such as 1e-9 and '-').
+verify_report() {
+  v_id=$1 v_item=$2 v_kind=$3 v_cmp=$4 v_claim=$5 v_method=$6
+  v_exp=$7 v_source=$8 v_tol=$9
+  shift 9
+  v_deriv=$1 v_meas=$2 v_se=$3 v_unit=$4
+  v_ok=$(awk -v m="$v_meas" -v e="$v_exp" -v t="$v_tol" -v c="$v_cmp" '
+    BEGIN {
+      if (m !~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/) { print 0; exit }
+      d = m - e
+      if (c == "above") ok = d > t + 0
+      else if (c == "below") ok = -d > t + 0
+      else ok = (d < 0 ? -d : d) <= t + 0
+      print ok ? 1 : 0 }')
+  if [ "$v_kind" = replication ]; then
+    if [ "$v_ok" = 1 ]; then v_verdict=REPRODUCED; else v_verdict="NOT REPRODUCED"; fi
+    verify_passed=$((verify_passed + 1))
+  else
+    if [ "$v_ok" = 1 ]; then
+      v_verdict=PASS; verify_passed=$((verify_passed + 1))
+    else
+      v_verdict=FAIL; verify_failed=$((verify_failed + 1))
+    fi
+  fi
+  case $v_cmp in
+    above) v_rel='measured - expected > tolerance' ;;
+    below) v_rel='expected - measured > tolerance' ;;
+    *) v_rel='|measured - expected| <= tolerance' ;;
+  esac
+  if [ "$v_se" = - ]; then v_pm=""; else v_pm=" +- $v_se"; fi
+  echo "$v_verdict [$v_id] $v_claim"
+  echo "    method:    $v_method"
+  echo "    expected:  $v_exp $v_unit ($v_source)"
+  echo "    measured:  $v_meas$v_pm $v_unit"
+  echo "    tolerance: $v_tol ($v_deriv; $v_rel)"
+  printf '%s\n' "$v_id	$verify_name	$v_item	$v_kind	$verify_tier	$v_verdict	$v_claim	$v_exp	$v_meas	$v_se	$v_tol	$v_unit	$v_source	$v_deriv	$v_method" \
+    | tr -d '\r' >> "$verify_rows"
+}
+
+verify_end() {
+  v_status=0
+  [ "$verify_failed" -eq 0 ] || v_status=1
+  if [ -n "${SHELLBD_VERIFY_DIR:-}" ]; then
+    if cp "$verify_rows" "$SHELLBD_VERIFY_DIR/$verify_name.tsv.tmp" &&
+       mv "$SHELLBD_VERIFY_DIR/$verify_name.tsv.tmp" \
+          "$SHELLBD_VERIFY_DIR/$verify_name.tsv"; then
+      :
+    else
+      echo "$verify_name: cannot write $SHELLBD_VERIFY_DIR/$verify_name.tsv" >&2
+      v_status=1
+    fi
+  fi
+  rm -f "$verify_rows"
+  echo "$verify_passed passed, $verify_failed failed"
+  return $v_status
+}

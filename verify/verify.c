@@ -1,0 +1,237 @@
+/* verify/verify.c: the report of a verification program (verify.h). */
+#include "verify.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+  char *fields[13];   /* the TSV columns after id (see verify/README.md) */
+  char *id;
+} verify_row;
+
+struct verify_run {
+  char *name;
+  verify_tier tier;
+  verify_row *rows;
+  size_t n, capacity;
+  int passed, failed, write_error;
+};
+
+static char *copy_text(const char *s)
+{
+  if (s == NULL)
+    s = "";
+  char *c = malloc(strlen(s) + 1);
+  if (c != NULL) {
+    strcpy(c, s);
+    /* one row per check: the TSV has no quoting */
+    for (char *p = c; *p != '\0'; p++)
+      if (*p == '\t' || *p == '\n' || *p == '\r')
+        *p = ' ';
+  }
+  return c;
+}
+
+verify_tier verify_tier_get(void)
+{
+  const char *t = getenv("SHELLBD_VERIFY_TIER");
+  return t != NULL && strcmp(t, "full") == 0 ? VERIFY_TIER_FULL
+                                               : VERIFY_TIER_FAST;
+}
+
+const char *verify_tier_name(verify_tier tier)
+{
+  return tier == VERIFY_TIER_FULL ? "full" : "fast";
+}
+
+verify_run *verify_begin(const char *name)
+{
+  verify_run *run = calloc(1, sizeof *run);
+  if (run == NULL)
+    return NULL;
+  run->name = copy_text(name);
+  if (run->name == NULL) {
+    free(run);
+    return NULL;
+  }
+  run->tier = verify_tier_get();
+  printf("== %s (%s tier)\n", name, verify_tier_name(run->tier));
+  return run;
+}
+
+static int passes(const verify_check *c)
+{
+  double d = c->measured - c->expected;
+  switch (c->compare) {
+  case VERIFY_ABOVE: return d > c->tolerance;
+  case VERIFY_BELOW: return -d > c->tolerance;
+  default: return fabs(d) <= c->tolerance;
+  }
+}
+
+static const char *verdict(const verify_check *c, int ok)
+{
+  if (c->kind == VERIFY_REPLICATION)
+    return ok ? "REPRODUCED" : "NOT REPRODUCED";
+  return ok ? "PASS" : "FAIL";
+}
+
+static const char *relation(verify_compare compare)
+{
+  switch (compare) {
+  case VERIFY_ABOVE: return "measured - expected > tolerance";
+  case VERIFY_BELOW: return "expected - measured > tolerance";
+  default: return "|measured - expected| <= tolerance";
+  }
+}
+
+static void number(char *buffer, size_t size, double x)
+{
+  if (isnan(x))
+    snprintf(buffer, size, "-");
+  else
+    snprintf(buffer, size, "%.6g", x);
+}
+
+static void add_row(verify_run *run, const verify_check *c, const char *v)
+{
+  if (run->n == run->capacity) {
+    size_t cap = run->capacity ? 2 * run->capacity : 16;
+    verify_row *rows = realloc(run->rows, cap * sizeof *rows);
+    if (rows == NULL) {
+      run->write_error = 1;
+      return;
+    }
+    run->rows = rows;
+    run->capacity = cap;
+  }
+  char e[32], t[32], m[32], s[32];
+  number(e, sizeof e, c->expected);
+  number(t, sizeof t, c->tolerance);
+  number(m, sizeof m, c->measured);
+  number(s, sizeof s, c->se);
+  const char *values[13] = {
+    c->item, c->kind == VERIFY_CORRECTNESS ? "correctness" : "replication",
+    verify_tier_name(run->tier), v, c->claim, e, m, s, t, c->unit,
+    c->source, c->derivation, c->method
+  };
+  verify_row *row = &run->rows[run->n];
+  row->id = copy_text(c->id);
+  int ok = row->id != NULL;
+  for (int k = 0; k < 13; k++) {
+    row->fields[k] = copy_text(values[k]);
+    ok &= row->fields[k] != NULL;
+  }
+  if (!ok) {
+    run->write_error = 1;
+    free(row->id);
+    for (int k = 0; k < 13; k++)
+      free(row->fields[k]);
+    return;
+  }
+  run->n++;
+}
+
+int verify_report(verify_run *run, const verify_check *c)
+{
+  int ok = passes(c);
+  const char *v = verdict(c, ok);
+  char se[40] = "";
+  if (!isnan(c->se))
+    snprintf(se, sizeof se, " +- %.3g", c->se);
+  printf("%s [%s] %s\n", v, c->id, c->claim);
+  printf("    method:    %s\n", c->method);
+  printf("    expected:  %.6g %s (%s)\n", c->expected, c->unit, c->source);
+  printf("    measured:  %.6g%s %s\n", c->measured, se, c->unit);
+  printf("    tolerance: %.3g (%s; %s)\n", c->tolerance, c->derivation,
+         relation(c->compare));
+  add_row(run, c, v);
+  if (c->kind == VERIFY_CORRECTNESS && !ok) {
+    run->failed++;
+    return 0;
+  }
+  run->passed++;
+  return 1;
+}
+
+void verify_info(verify_run *run, const char *format, ...)
+{
+  (void) run;
+  va_list ap;
+  va_start(ap, format);
+  fputs("INFO ", stdout);
+  vprintf(format, ap);
+  fputc('\n', stdout);
+  va_end(ap);
+}
+
+void verify_error(verify_run *run, const char *id, const char *item,
+                  const char *what)
+{
+  verify_check c = {
+    .id = id, .item = item, .kind = VERIFY_CORRECTNESS,
+    .compare = VERIFY_WITHIN, .claim = what, .method = "(not run: error)",
+    .source = "", .derivation = "", .unit = "", .expected = 0.0,
+    .tolerance = -1.0, .measured = NAN, .se = NAN
+  };
+  verify_report(run, &c);
+}
+
+/* DIR/<name>.tsv through DIR/<name>.tsv.tmp, renamed when complete. */
+static int write_table(const verify_run *run, const char *dir)
+{
+  size_t len = strlen(dir) + strlen(run->name) + 16;
+  char *path = malloc(len), *tmp = malloc(len);
+  if (path == NULL || tmp == NULL) {
+    free(path);
+    free(tmp);
+    return -1;
+  }
+  snprintf(path, len, "%s/%s.tsv", dir, run->name);
+  snprintf(tmp, len, "%s/%s.tsv.tmp", dir, run->name);
+  FILE *f = fopen(tmp, "w");
+  int ok = f != NULL;
+  if (!ok)
+    fprintf(stderr, "%s: %s: %s\n", run->name, tmp, strerror(errno));
+  for (size_t i = 0; ok && i < run->n; i++) {
+    ok = fprintf(f, "%s\t%s", run->rows[i].id, run->name) > 0;
+    for (int k = 0; ok && k < 13; k++)
+      ok = fprintf(f, "\t%s", run->rows[i].fields[k]) > 0;
+    ok = ok && fputc('\n', f) != EOF;
+  }
+  if (f != NULL && fclose(f) != 0)
+    ok = 0;
+  if (ok && rename(tmp, path) != 0) {
+    fprintf(stderr, "%s: %s: %s\n", run->name, path, strerror(errno));
+    ok = 0;
+  }
+  if (!ok && f != NULL)
+    remove(tmp);
+  free(path);
+  free(tmp);
+  return ok ? 0 : -1;
+}
+
+int verify_end(verify_run *run)
+{
+  const char *dir = getenv("SHELLBD_VERIFY_DIR");
+  int status = run->failed > 0 || run->write_error;
+  if (run->write_error)
+    fprintf(stderr, "%s: out of memory recording the checks\n", run->name);
+  if (dir != NULL && dir[0] != '\0' && write_table(run, dir) != 0)
+    status = 1;
+  printf("%d passed, %d failed\n", run->passed, run->failed);
+  for (size_t i = 0; i < run->n; i++) {
+    free(run->rows[i].id);
+    for (int k = 0; k < 13; k++)
+      free(run->rows[i].fields[k]);
+  }
+  free(run->rows);
+  free(run->name);
+  free(run);
+  return status;
+}

@@ -1,0 +1,237 @@
+/* verify/weak_order.c: Euler-Maruyama is of first weak order in dt
+ * (issue 7, check 3).
+ *
+ * System: two beads joined by a bond of rest length l and stiffness k, no
+ * repulsion, no load; the observable is the mean extension <|q|>, q = r_1 -
+ * r_2.  The rest length equals the thermal length sqrt(kT / k), so the
+ * dimer is far from both its linear limits (l = 0: a Gaussian q; l >> the
+ * thermal length: a 1-D oscillator in |q|), and the observable |q| is
+ * nonlinear: <|q|>_dt = <|q|>_0 + c1 dt + c2 dt^2 + ... for a first-order
+ * weak scheme, with c1 != 0.
+ * The limit is known exactly from the Boltzmann law of q (the pair's
+ * relative coordinate, U = k (|q| - l)^2 / 2):
+ *   <|q|>_0 = int r^3 w(r) dr / int r^2 w(r) dr,  w = exp(-k (r - l)^2 / 2kT),
+ * by adaptive quadrature (gsl_integration_qag, its error estimate kept).
+ *
+ * Method: <|q|> at four dt, each doubling the last (2 k dt / zeta = 0.05
+ * ... 0.4), each from blocks of 0.1 tau (20 relaxation times zeta / 2k of
+ * the bond, so the block means are independent: their SE is std /
+ * sqrt(blocks), and their tau_int is checked); weighted least squares of
+ * c0 + c1 dt + c2 dt^2 through the four points (gsl_multifit_wlinear: at
+ * the largest dt the quadratic term of the bias is of the order of the SE,
+ * so it is fitted rather than left to bias the intercept).  Checks:
+ *   - the intercept c0 equals <|q|>_0 within 4 SE (plus the quadrature
+ *     error): the scheme converges to the right law;
+ *   - |c1| exceeds 4 SE: the bias is first order in dt and resolved (a
+ *     scheme of zeroth weak order would fail the intercept, one of second
+ *     order would leave c1 insignificant);
+ *   - the model fits: chi^2 with 1 degree of freedom at most 10.8 (its
+ *     p = 0.001 point). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_matrix.h>
+#include <gsl/gsl_multifit.h>
+#include <gsl/gsl_integration.h>
+
+#include "shellbd.h"
+#include "verify.h"
+
+static const double k_bond = 100.0, rest = 0.01, kT = 0.01, zeta = 1.0;
+
+typedef struct { int power; } moment;
+
+static double integrand(double r, void *p)
+{
+  const moment *m = p;
+  double u = k_bond * (r - rest) * (r - rest) / (2 * kT);
+  return pow(r, m->power) * exp(-u);
+}
+
+/* <|q|>_0 and its quadrature error; the integrals run over l +- 14 thermal
+ * lengths (cut at 0), beyond which w < exp(-98). */
+static int exact_mean(double *mean, double *error)
+{
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
+  if (w == NULL)
+    return 0;
+  double s = sqrt(kT / k_bond), lo = fmax(0.0, rest - 14 * s),
+         hi = rest + 14 * s;
+  moment m3 = { 3 }, m2 = { 2 };
+  gsl_function f3 = { integrand, &m3 }, f2 = { integrand, &m2 };
+  double i3, e3, i2, e2;
+  int status = gsl_integration_qag(&f3, lo, hi, 0, 1e-13, 1000,
+                                   GSL_INTEG_GAUSS61, w, &i3, &e3);
+  if (status == GSL_SUCCESS)
+    status = gsl_integration_qag(&f2, lo, hi, 0, 1e-13, 1000,
+                                 GSL_INTEG_GAUSS61, w, &i2, &e2);
+  gsl_integration_workspace_free(w);
+  if (status != GSL_SUCCESS)
+    return 0;
+  *mean = i3 / i2;
+  *error = *mean * (e3 / i3 + e2 / i2);
+  return 1;
+}
+
+/* <|q|> at time step dt over `blocks` blocks of 0.1 tau. */
+static int mean_extension(double dt, size_t blocks, unsigned long seed,
+                          double *mean, double *se, shellbd_error *err)
+{
+  shellbd_network *net = shellbd_network_alloc(2);
+  if (net == NULL)
+    return SHELLBD_ENOMEM;
+  net->species_table[0].k_exc = 0.0;
+  net->mixing = SHELLBD_MIXING_PAPER;
+  net->r[1] = rest;
+  net->pole_min = 0;
+  net->pole_max = 1;
+  int status = shellbd_network_add_bond(net, 0, 1, rest, k_bond,
+                                        SHELLBD_BOND_HARMONIC,
+                                        SHELLBD_ORIGIN_SHELL);
+  shellbd_bd *bd = status == SHELLBD_OK
+                     ? shellbd_bd_alloc(net, "mt19937", seed, 0.3, err)
+                     : NULL;
+  double *block = malloc(blocks * sizeof *block);
+  if (bd == NULL || block == NULL) {
+    free(block);
+    shellbd_bd_free(bd);
+    shellbd_network_free(net);
+    return status != SHELLBD_OK ? status : SHELLBD_ENOMEM;
+  }
+  const shellbd_bd_params p = { .dt = dt, .drag = zeta, .kT = kT,
+                                .tension = 0.0 };
+  const size_t per_block = (size_t) llround(0.1 / dt);
+  for (size_t s = 0; s < per_block && status == SHELLBD_OK; s++)
+    status = shellbd_bd_step(bd, net, net->r, &p, err);   /* burn-in */
+  for (size_t b = 0; b < blocks && status == SHELLBD_OK; b++) {
+    double sum = 0;
+    for (size_t s = 0; s < per_block && status == SHELLBD_OK; s++) {
+      status = shellbd_bd_step(bd, net, net->r, &p, err);
+      double dx = net->r[1] - net->r[0], dy = net->r[3] - net->r[2],
+             dz = net->r[5] - net->r[4];
+      sum += sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    block[b] = sum / per_block;
+  }
+  if (status == SHELLBD_OK) {
+    shellbd_series_stats st;
+    status = shellbd_stats_series(block, blocks, &st);
+    *mean = st.mean;
+    /* independent blocks: s / sqrt(m); block averaging of the block means
+     * agrees when tau_int ~ 1/2, which the caller prints */
+    *se = sqrt(st.variance / blocks);
+    if (status == SHELLBD_OK && st.tau_int > 1.0)
+      fprintf(stderr, "weak_order: dt = %g: block means correlated "
+              "(tau_int %.2f)\n", dt, st.tau_int);
+  }
+  free(block);
+  shellbd_bd_free(bd);
+  shellbd_network_free(net);
+  return status;
+}
+
+/* Weighted least squares of y = c0 + c1 x + c2 x^2 through four points. */
+static int fit_quadratic(const double *x, const double *y, const double *se,
+                         double *c0, double *c1, double *c2, double *se0,
+                         double *se1, double *chi2)
+{
+  gsl_matrix *X = gsl_matrix_alloc(4, 3), *cov = gsl_matrix_alloc(3, 3);
+  gsl_vector *Y = gsl_vector_alloc(4), *W = gsl_vector_alloc(4),
+             *c = gsl_vector_alloc(3);
+  gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(4, 3);
+  int ok = X && cov && Y && W && c && ws;
+  if (ok) {
+    for (size_t i = 0; i < 4; i++) {
+      gsl_matrix_set(X, i, 0, 1.0);
+      gsl_matrix_set(X, i, 1, x[i]);
+      gsl_matrix_set(X, i, 2, x[i] * x[i]);
+      gsl_vector_set(Y, i, y[i]);
+      gsl_vector_set(W, i, 1 / (se[i] * se[i]));
+    }
+    ok = gsl_multifit_wlinear(X, W, Y, c, cov, chi2, ws) == GSL_SUCCESS;
+  }
+  if (ok) {
+    *c0 = gsl_vector_get(c, 0);
+    *c1 = gsl_vector_get(c, 1);
+    *c2 = gsl_vector_get(c, 2);
+    *se0 = sqrt(gsl_matrix_get(cov, 0, 0));
+    *se1 = sqrt(gsl_matrix_get(cov, 1, 1));
+  }
+  gsl_multifit_linear_free(ws);
+  gsl_matrix_free(X);
+  gsl_matrix_free(cov);
+  gsl_vector_free(Y);
+  gsl_vector_free(W);
+  gsl_vector_free(c);
+  return ok;
+}
+
+int main(void)
+{
+  gsl_set_error_handler_off();
+  verify_run *run = verify_begin("weak_order");
+  if (run == NULL)
+    return 1;
+  const int full = verify_tier_get() == VERIFY_TIER_FULL;
+  const size_t blocks = full ? 1000000 : 100000;
+  double dt[4] = { 2.5e-4, 5e-4, 1e-3, 2e-3 }, mean[4], se[4];
+  for (int i = 0; i < 4; i++) {
+    shellbd_error err = { 0 };
+    char key[32];
+    snprintf(key, sizeof key, "weak-order-%d", i);
+    int status = mean_extension(dt[i], blocks, shellbd_seed_derive(1, key),
+                                &mean[i], &se[i], &err);
+    if (status != SHELLBD_OK) {
+      verify_error(run, "weak-order-limit", "3",
+                   err.message[0] ? err.message : shellbd_strerror(status));
+      return verify_end(run);
+    }
+    verify_info(run, "dt = %g (a = 2 k dt / zeta = %.2f): <|q|> = %.7f +- "
+                "%.2g a", dt[i], 2 * k_bond * dt[i] / zeta, mean[i], se[i]);
+  }
+  double c0, c1, c2, se0, se1, chi2;
+  if (!fit_quadratic(dt, mean, se, &c0, &c1, &c2, &se0, &se1, &chi2)) {
+    verify_error(run, "weak-order-limit", "3", "the fit failed");
+    return verify_end(run);
+  }
+  verify_info(run, "fit: c0 = %.8f +- %.2g a, c1 = %.4g +- %.2g a/tau, "
+              "c2 = %.4g a/tau^2", c0, se0, c1, se1, c2);
+  double exact, quad_error;
+  if (!exact_mean(&exact, &quad_error)) {
+    verify_error(run, "weak-order-limit", "3", "quadrature failed");
+    return verify_end(run);
+  }
+  char method[240];
+  snprintf(method, sizeof method, "dimer k = %g, l = %g, kT = %g, zeta = %g;"
+           " <|q|> at dt = 2.5e-4 ... 2e-3 over %g tau each; weighted "
+           "quadratic in dt", k_bond, rest, kT, zeta, 0.1 * blocks);
+  verify_report(run, &(verify_check) {
+    .id = "weak-order-limit", .item = "3", .kind = VERIFY_CORRECTNESS,
+    .compare = VERIFY_WITHIN,
+    .claim = "the dt -> 0 extrapolation of the mean extension is the "
+             "Boltzmann mean",
+    .method = method,
+    .source = "quadrature of the Boltzmann law of the dimer",
+    .derivation = "4 SE of the intercept + the quadrature error",
+    .unit = "a", .expected = exact, .tolerance = 4 * se0 + quad_error,
+    .measured = c0, .se = se0 });
+  verify_report(run, &(verify_check) {
+    .id = "weak-order-slope", .item = "3", .kind = VERIFY_CORRECTNESS,
+    .compare = VERIFY_ABOVE,
+    .claim = "the bias of the mean extension is first order in dt and "
+             "resolved",
+    .method = method, .source = "first weak order: |slope| > 0",
+    .derivation = "4 SE of the slope", .unit = "a/tau",
+    .expected = 0.0, .tolerance = 4 * se1, .measured = fabs(c1), .se = se1 });
+  verify_report(run, &(verify_check) {
+    .id = "weak-order-line", .item = "3", .kind = VERIFY_CORRECTNESS,
+    .compare = VERIFY_WITHIN,
+    .claim = "the four means follow c0 + c1 dt + c2 dt^2",
+    .method = method, .source = "chi^2 of the weighted fit, 1 dof",
+    .derivation = "chi^2 <= 10.8, the p = 0.001 point of chi^2(1)",
+    .unit = "", .expected = 0.0, .tolerance = 10.8, .measured = chi2,
+    .se = NAN });
+  return verify_end(run);
+}
