@@ -377,3 +377,10 @@ clean-local: clean-verify
 clean-verify:
 	rm -rf verify-results
 .PHONY: verify verify-report clean-verify
+
+# ---------------------------------------------------------------- nucleus
+# Fig. 4 B-D, filled against empty shells under both presets (issue 6,
+# docs/nucleus.md): fast tier ~2.5 CPU minutes, full tier the paper's sizes.
+# (VERIFY_SHELL_TESTS: a name ending in _SCRIPTS is an automake primary.)
+VERIFY_SHELL_TESTS += verify/nucleus_fig4.sh
+EXTRA_DIST += verify/nucleus_fig4.sh

@@ -21,6 +21,8 @@
 #include <gsl/gsl_randist.h>
 
 #include "shellbd/forces.h"
+#include "shellbd/meta.h"
+#include "shellbd/parse.h"
 #include "shellbd/polymer.h"
 #include "shellbd/preset.h"
 #include "shellbd/rng.h"
@@ -644,28 +646,10 @@ static int record_link(shellbd_meta *m, const char *name,
   return status;
 }
 
-static int record(shellbd_network *net, const shellbd_polymer_params *p,
-                  size_t connect_bonds)
+int shellbd_nucleus_params_record(shellbd_meta *m,
+                                  const shellbd_polymer_params *p)
 {
-  shellbd_meta *m = net->meta;
-  const shellbd_build_params *b = &p->shell;
   int status = SHELLBD_OK;
-  status |= shellbd_meta_setf(m, "library", "shellbd %s", shellbd_version());
-  status |= shellbd_meta_set(m, "model", "nucleus");
-  status |= shellbd_meta_setf(m, "build.beads", "%zu", b->beads);
-  status |= shellbd_meta_set_double(m, "radius", b->radius);
-  status |= shellbd_meta_setf(m, "build.z", "%d", b->z);
-  status |= shellbd_meta_setf(m, "build.zmax", "%d", b->z_max);
-  status |= shellbd_meta_set_double(m, "build.kbond", b->k_bond);
-  status |= shellbd_meta_set_double(m, "build.kexc", b->k_exc);
-  status |= shellbd_meta_set_double(m, "build.tau_build", b->tau_build);
-  status |= shellbd_meta_set_double(m, "build.dt", b->dt);
-  status |= shellbd_meta_set_double(m, "build.annulus_start", b->annulus_start);
-  status |= shellbd_meta_set_double(m, "build.annulus_step", b->annulus_step);
-  status |= shellbd_meta_setf(m, "seed", "%lu", b->seed);
-  status |= shellbd_meta_set(m, "rng", b->rng ? b->rng : SHELLBD_RNG_DEFAULT);
-  status |= shellbd_meta_setf(m, "build.connectivity_bonds", "%zu",
-                              connect_bonds);
   status |= shellbd_meta_setf(m, "nucleus.polymer_beads", "%zu", p->beads);
   status |= shellbd_meta_set_double(m, "nucleus.polymer_diameter",
                                     p->diameter);
@@ -690,6 +674,126 @@ static int record(shellbd_network *net, const shellbd_polymer_params *p,
   status |= record_link(m, "tether", &p->tether);
   status |= shellbd_meta_set_double(m, "nucleus.tau_tether", p->tau_tether);
   return status == SHELLBD_OK ? SHELLBD_OK : SHELLBD_ENOMEM;
+}
+
+/* ---- reading the nucleus.* keys back ----------------------------------- */
+
+static int read_missing(const char *name, const char *key, shellbd_error *err)
+{
+  return shellbd_error_set(err, SHELLBD_EFORMAT,
+                           "%s: %s: missing or malformed", name, key);
+}
+
+static int read_double(const shellbd_meta *m, const char *key, double *out,
+                       const char *name, shellbd_error *err)
+{
+  const char *text = shellbd_meta_get(m, key);
+  if (text == NULL || shellbd_parse_double(text, out) != SHELLBD_OK)
+    return read_missing(name, key, err);
+  return SHELLBD_OK;
+}
+
+static int read_size(const shellbd_meta *m, const char *key, size_t *out,
+                     const char *name, shellbd_error *err)
+{
+  const char *text = shellbd_meta_get(m, key);
+  if (text == NULL || shellbd_parse_size(text, out) != SHELLBD_OK)
+    return read_missing(name, key, err);
+  return SHELLBD_OK;
+}
+
+static int read_link(const shellbd_meta *m, const char *link,
+                     shellbd_link_params *l, const char *name,
+                     shellbd_error *err)
+{
+  char key[64];
+  snprintf(key, sizeof key, "nucleus.%s.kind", link);
+  const char *kind = shellbd_meta_get(m, key);
+  if (kind != NULL && strcmp(kind, "pull") == 0)
+    l->kind = SHELLBD_BOND_PULL;
+  else if (kind != NULL && strcmp(kind, "harmonic") == 0)
+    l->kind = SHELLBD_BOND_HARMONIC;
+  else
+    return read_missing(name, key, err);
+  snprintf(key, sizeof key, "nucleus.%s.stiffness", link);
+  int status = read_double(m, key, &l->stiffness, name, err);
+  if (status != SHELLBD_OK)
+    return status;
+  snprintf(key, sizeof key, "nucleus.%s.rest", link);
+  const char *rest = shellbd_meta_get(m, key);
+  if (rest != NULL && strcmp(rest, "separation") == 0) {
+    l->rest_rule = SHELLBD_REST_SEPARATION;
+    return SHELLBD_OK;
+  }
+  l->rest_rule = SHELLBD_REST_FIXED;
+  return read_double(m, key, &l->rest_length, name, err);
+}
+
+int shellbd_nucleus_params_read(const shellbd_meta *m,
+                                shellbd_polymer_params *p, const char *name,
+                                shellbd_error *err)
+{
+  int status = SHELLBD_OK;
+  struct { const char *key; double *target; } doubles[] = {
+    { "nucleus.polymer_diameter", &p->diameter },
+    { "nucleus.kexc_polymer", &p->k_exc },
+    { "nucleus.walk_step", &p->walk_step },
+    { "nucleus.confine_margin", &p->confine_margin },
+    { "nucleus.tau_polymer", &p->tau_polymer },
+    { "nucleus.capture_radius", &p->capture_radius },
+    { "nucleus.tether_margin", &p->tether_margin },
+    { "nucleus.tau_tether", &p->tau_tether },
+  };
+  struct { const char *key; size_t *target; } sizes[] = {
+    { "nucleus.polymer_beads", &p->beads },
+    { "nucleus.crosslinks", &p->crosslinks },
+    { "nucleus.crosslink_min_separation", &p->crosslink_min_separation },
+    { "nucleus.tethers", &p->tethers },
+  };
+  for (size_t k = 0; status == SHELLBD_OK && k < sizeof doubles / sizeof doubles[0]; k++)
+    status = read_double(m, doubles[k].key, doubles[k].target, name, err);
+  for (size_t k = 0; status == SHELLBD_OK && k < sizeof sizes / sizeof sizes[0]; k++)
+    status = read_size(m, sizes[k].key, sizes[k].target, name, err);
+  if (status == SHELLBD_OK) {
+    p->crosslink_rule = shellbd_polymer_crosslink_rule_from_name(
+        shellbd_meta_get(m, "nucleus.crosslink_rule"));
+    if (p->crosslink_rule < 0)
+      status = read_missing(name, "nucleus.crosslink_rule", err);
+  }
+  if (status == SHELLBD_OK)
+    status = read_link(m, "chain", &p->chain, name, err);
+  if (status == SHELLBD_OK)
+    status = read_link(m, "crosslink", &p->crosslink, name, err);
+  if (status == SHELLBD_OK)
+    status = read_link(m, "tether", &p->tether, name, err);
+  return status;
+}
+
+static int record(shellbd_network *net, const shellbd_polymer_params *p,
+                  size_t connect_bonds)
+{
+  shellbd_meta *m = net->meta;
+  const shellbd_build_params *b = &p->shell;
+  int status = SHELLBD_OK;
+  status |= shellbd_meta_setf(m, "library", "shellbd %s", shellbd_version());
+  status |= shellbd_meta_set(m, "model", "nucleus");
+  status |= shellbd_meta_setf(m, "build.beads", "%zu", b->beads);
+  status |= shellbd_meta_set_double(m, "radius", b->radius);
+  status |= shellbd_meta_setf(m, "build.z", "%d", b->z);
+  status |= shellbd_meta_setf(m, "build.zmax", "%d", b->z_max);
+  status |= shellbd_meta_set_double(m, "build.kbond", b->k_bond);
+  status |= shellbd_meta_set_double(m, "build.kexc", b->k_exc);
+  status |= shellbd_meta_set_double(m, "build.tau_build", b->tau_build);
+  status |= shellbd_meta_set_double(m, "build.dt", b->dt);
+  status |= shellbd_meta_set_double(m, "build.annulus_start", b->annulus_start);
+  status |= shellbd_meta_set_double(m, "build.annulus_step", b->annulus_step);
+  status |= shellbd_meta_setf(m, "seed", "%lu", b->seed);
+  status |= shellbd_meta_set(m, "rng", b->rng ? b->rng : SHELLBD_RNG_DEFAULT);
+  status |= shellbd_meta_setf(m, "build.connectivity_bonds", "%zu",
+                              connect_bonds);
+  if (status != SHELLBD_OK)
+    return SHELLBD_ENOMEM;
+  return shellbd_nucleus_params_record(m, p);
 }
 
 int shellbd_build_nucleus(const shellbd_polymer_params *p,

@@ -43,6 +43,8 @@ void shellbd_sweep_plan_default(shellbd_sweep_plan *plan)
   plan->sample_every = 1.0;
   plan->skin = 0.3;
   strcpy(plan->rng, SHELLBD_RNG_DEFAULT);
+  plan->nucleus = 0;
+  shellbd_nucleus_params_default(&plan->polymer, SHELLBD_PRESET_PAPER);
 }
 
 static int compare_doubles(const void *a, const void *b)
@@ -110,6 +112,12 @@ int shellbd_sweep_plan_finish(shellbd_sweep_plan *plan, shellbd_error *err)
     b.radius = task.radius;
     b.k_bond = task.kbond;
     status = shellbd_build_params_check(&b, err);
+    if (status == SHELLBD_OK && plan->nucleus) {
+      shellbd_polymer_params np = plan->polymer;
+      np.shell = b;
+      np.shell.mixing = shellbd_preset_mixing(plan->spec.preset);
+      status = shellbd_nucleus_params_check(&np, err);
+    }
     if (status != SHELLBD_OK)
       return status;
     shellbd_protocol_spec spec = plan->spec;
@@ -143,6 +151,38 @@ size_t shellbd_sweep_tasks(const shellbd_sweep_plan *plan)
   return shellbd_sweep_points(plan) * plan->shells * chains;
 }
 
+int shellbd_sweep_interior(const shellbd_sweep_plan *plan, char *buffer,
+                           size_t size)
+{
+  if (!plan->nucleus) {
+    snprintf(buffer, size, "empty");
+    return SHELLBD_OK;
+  }
+  shellbd_meta *m = shellbd_meta_alloc();
+  if (m == NULL || shellbd_nucleus_params_record(m, &plan->polymer) != SHELLBD_OK) {
+    shellbd_meta_free(m);
+    return SHELLBD_ENOMEM;
+  }
+  /* the digest of "key=value;" over the keys in their recorded order */
+  size_t length = 1;
+  for (size_t k = 0; k < shellbd_meta_count(m); k++)
+    length += strlen(shellbd_meta_key(m, k)) + strlen(shellbd_meta_value(m, k)) + 2;
+  char *text = malloc(length);
+  if (text == NULL) {
+    shellbd_meta_free(m);
+    return SHELLBD_ENOMEM;
+  }
+  size_t used = 0;
+  for (size_t k = 0; k < shellbd_meta_count(m); k++)
+    used += (size_t) snprintf(text + used, length - used, "%s=%s;",
+                              shellbd_meta_key(m, k), shellbd_meta_value(m, k));
+  snprintf(buffer, size, "nucleus-%016llx",
+           (unsigned long long) shellbd_seed_derive(0, text));
+  free(text);
+  shellbd_meta_free(m);
+  return SHELLBD_OK;
+}
+
 int shellbd_sweep_task_describe(const shellbd_sweep_plan *plan, size_t index,
                                 shellbd_sweep_task *task)
 {
@@ -174,7 +214,7 @@ int shellbd_sweep_task_describe(const shellbd_sweep_plan *plan, size_t index,
            "N=%zu/R=%.17g/kbond=%.17g/kT=%.17g/preset=%s", task->beads,
            task->radius, task->kbond, task->kT,
            shellbd_preset_name(plan->spec.preset));
-  return SHELLBD_OK;
+  return shellbd_sweep_interior(plan, task->interior, sizeof task->interior);
 }
 
 /* The tension of step k of a task's chain and its direction. */
@@ -225,8 +265,21 @@ static int obtain_shell(const shellbd_sweep_plan *plan,
   char path[4096];
   path_name(path, sizeof path, workdir, "shell-p%zu-s%zu.net", task->point,
             task->shell);
-  if (file_exists(path))
-    return shellbd_network_read(path, out, err);
+  if (file_exists(path)) {
+    int status = shellbd_network_read(path, out, err);
+    if (status != SHELLBD_OK)
+      return status;
+    const char *interior = shellbd_meta_get((*out)->meta, "sweep.interior");
+    if (strcmp(interior ? interior : "empty", task->interior) != 0) {
+      status = shellbd_error_set(err, SHELLBD_EFORMAT,
+                                 "%s: holds a shell with interior %s, the plan "
+                                 "asks for %s", path,
+                                 interior ? interior : "empty", task->interior);
+      shellbd_network_free(*out);
+      *out = NULL;
+    }
+    return status;
+  }
   shellbd_build_params b = plan->build;
   b.beads = task->beads;
   b.radius = task->radius;
@@ -236,12 +289,22 @@ static int obtain_shell(const shellbd_sweep_plan *plan,
   snprintf(key, sizeof key, "build/%s/shell=%zu", task->point_key, task->shell);
   b.seed = shellbd_seed_for_gsl(shellbd_seed_derive(plan->master_seed, key));
   shellbd_network *net;
-  int status = shellbd_build_shell(&b, &net, err);
+  int status;
+  if (plan->nucleus) {
+    /* the same seed as the empty shell of this point and shell: paired */
+    shellbd_polymer_params np = plan->polymer;
+    np.shell = b;
+    status = shellbd_build_nucleus(&np, &net, err);
+  } else {
+    status = shellbd_build_shell(&b, &net, err);
+  }
   if (status != SHELLBD_OK)
     return status;
   status = shellbd_meta_set(net->meta, "preset", shellbd_preset_name(plan->spec.preset));
   if (status == SHELLBD_OK)
     status = shellbd_meta_set(net->meta, "sweep.seed_key", key);
+  if (status == SHELLBD_OK && plan->nucleus)
+    status = shellbd_meta_set(net->meta, "sweep.interior", task->interior);
   if (status != SHELLBD_OK) {
     shellbd_network_free(net);
     return shellbd_error_set(err, status, "out of memory");
@@ -295,8 +358,8 @@ static int write_result(const char *path, const shellbd_sweep_task *task, size_t
   if (out == NULL)
     return err ? err->status : SHELLBD_EIO;
   FILE *f = shellbd_output_stream(out);
-  fprintf(f, "# program = shellbd %s\n# point_key = %s\n", shellbd_version(),
-          task->point_key);
+  fprintf(f, "# program = shellbd %s\n# point_key = %s\n# interior = %s\n",
+          shellbd_version(), task->point_key, task->interior);
   fprintf(f, "# beads = %zu\n# radius = %.17g\n# kbond = %.17g\n# kT = %.17g\n",
           task->beads, task->radius, task->kbond, task->kT);
   fprintf(f, "%s", result_columns);
@@ -312,14 +375,15 @@ static int write_result(const char *path, const shellbd_sweep_task *task, size_t
   return shellbd_output_commit(out, err);
 }
 
-static int save_checkpoint(const char *path, size_t k,
+static int save_checkpoint(const char *path, size_t k, const char *interior,
                            const shellbd_protocol *run, shellbd_error *err)
 {
   shellbd_output *out = shellbd_output_open(path, err);
   if (out == NULL)
     return err ? err->status : SHELLBD_EIO;
   FILE *f = shellbd_output_stream(out);
-  if (fprintf(f, "# shellbd sweep checkpoint\nstep = %zu\n", k) < 0
+  if (fprintf(f, "# shellbd sweep checkpoint\nstep = %zu\ninterior = %s\n", k,
+              interior) < 0
       || shellbd_protocol_checkpoint_write(run, f) != SHELLBD_OK) {
     shellbd_output_abort(out);
     return shellbd_error_set(err, SHELLBD_EIO, "%s: write failed", path);
@@ -327,9 +391,11 @@ static int save_checkpoint(const char *path, size_t k,
   return shellbd_output_commit(out, err);
 }
 
-/* Reads "step = K" and positions the stream at the protocol checkpoint. */
+/* Reads "step = K" and "interior = X" (a checkpoint written before the
+ * line existed is of an empty shell), refuses an interior other than the
+ * task's, and positions the stream at the protocol checkpoint. */
 static int checkpoint_step(FILE *stream, const char *path, size_t *k,
-                           shellbd_error *err)
+                           const char *interior, shellbd_error *err)
 {
   char line[256];
   if (fgets(line, sizeof line, stream) == NULL
@@ -340,6 +406,21 @@ static int checkpoint_step(FILE *stream, const char *path, size_t *k,
   line[strcspn(line, "\n")] = '\0';
   if (shellbd_parse_size(line + 7, k) != SHELLBD_OK)
     return shellbd_error_set(err, SHELLBD_EFORMAT, "%s:2: step: bad value", path);
+  long here = ftell(stream);
+  if (here < 0)
+    return shellbd_error_set(err, SHELLBD_EIO, "%s: cannot tell the position", path);
+  const char *saved = "empty";
+  if (fgets(line, sizeof line, stream) != NULL && strncmp(line, "interior = ", 11) == 0) {
+    line[strcspn(line, "\n")] = '\0';
+    saved = line + 11;
+  } else if (fseek(stream, here, SEEK_SET) != 0) {
+    return shellbd_error_set(err, SHELLBD_EIO, "%s: cannot seek", path);
+  }
+  if (strcmp(saved, interior) != 0)
+    return shellbd_error_set(err, SHELLBD_EFORMAT,
+                             "%s:3: interior: the checkpoint is of a shell with "
+                             "interior %s, the plan asks for %s", path, saved,
+                             interior);
   return SHELLBD_OK;
 }
 
@@ -376,7 +457,7 @@ int shellbd_sweep_run_task(const shellbd_sweep_plan *plan, const char *workdir,
   size_t start = 0;
   FILE *resume = fopen(checkpoint, "r");
   if (resume != NULL) {
-    status = checkpoint_step(resume, checkpoint, &start, err);
+    status = checkpoint_step(resume, checkpoint, &start, task.interior, err);
     if (status == SHELLBD_OK && start >= length)
       status = shellbd_error_set(err, SHELLBD_EFORMAT, "%s: step out of range",
                                  checkpoint);
@@ -436,7 +517,7 @@ int shellbd_sweep_run_task(const shellbd_sweep_plan *plan, const char *workdir,
       int due = control != NULL && control->checkpoint_seconds > 0
                 && seconds_now() - last >= control->checkpoint_seconds;
       if ((stop || due) && !shellbd_protocol_done(run)) {
-        status = save_checkpoint(checkpoint, k, run, err);
+        status = save_checkpoint(checkpoint, k, task.interior, run, err);
         last = seconds_now();
         if (status == SHELLBD_OK && stop)
           status = shellbd_error_set(err, SHELLBD_ESTOPPED,
@@ -468,7 +549,7 @@ int shellbd_sweep_run_task(const shellbd_sweep_plan *plan, const char *workdir,
           if (fresh == NULL)
             status = err ? err->status : SHELLBD_ENOMEM;
           else
-            status = save_checkpoint(checkpoint, k + 1, fresh, err);
+            status = save_checkpoint(checkpoint, k + 1, task.interior, fresh, err);
           shellbd_protocol_free(fresh);
         }
       }
@@ -496,8 +577,8 @@ typedef struct {
 } shell_result;
 
 static int read_result(const char *const *workdirs, size_t n_workdirs,
-                       size_t task, size_t k, shell_result *out,
-                       shellbd_error *err)
+                       size_t task, size_t k, const char *interior,
+                       shell_result *out, shellbd_error *err)
 {
   char path[4096];
   const char *found = NULL;
@@ -517,6 +598,16 @@ static int read_result(const char *const *workdirs, size_t n_workdirs,
   if (shellbd_table_rows(t) != 1) {
     shellbd_table_free(t);
     return shellbd_error_set(err, SHELLBD_EFORMAT, "%s: expected one row", found);
+  }
+  /* a result written before the key existed is of an empty shell */
+  const char *saved = shellbd_meta_get(shellbd_table_meta(t), "interior");
+  if (strcmp(saved ? saved : "empty", interior) != 0) {
+    status = shellbd_error_set(err, SHELLBD_EFORMAT,
+                               "%s: a result for a shell with interior %s, the "
+                               "plan asks for %s", found, saved ? saved : "empty",
+                               interior);
+    shellbd_table_free(t);
+    return status;
   }
   double value;
   for (int o = 0; o < SHELLBD_OBS_COUNT && status == SHELLBD_OK; o++) {
@@ -577,11 +668,27 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
 {
   size_t S = plan->shells, length = shellbd_sweep_task_length(plan);
   size_t rows_per_point = plan->path == SHELLBD_PATH_INDEPENDENT ? plan->n_forces : length;
+  char interior[40];
+  shellbd_meta *nucleus_keys = plan->nucleus ? shellbd_meta_alloc() : NULL;
+  if (shellbd_sweep_interior(plan, interior, sizeof interior) != SHELLBD_OK
+      || (plan->nucleus && (nucleus_keys == NULL
+                            || shellbd_nucleus_params_record(nucleus_keys, &plan->polymer)
+                                   != SHELLBD_OK))) {
+    shellbd_meta_free(nucleus_keys);
+    return shellbd_error_set(err, SHELLBD_ENOMEM, "merge: out of memory");
+  }
+  /* Filled shells are marked by "# interior = nucleus-<digest>", the
+   * nucleus.* keys and a last column "interior" (= nucleus) in both tables;
+   * an empty study's tables are as they were before the nucleus existed
+   * (the stored reference curves of verify/reference stay bit-identical). */
+  const char *interior_column = plan->nucleus ? ",interior" : "";
+  const char *interior_cell = plan->nucleus ? ",nucleus" : "";
   shell_result *res = malloc(S * rows_per_point * sizeof *res);
   double *values = malloc(S * sizeof *values);
   if (res == NULL || values == NULL) {
     free(res);
     free(values);
+    shellbd_meta_free(nucleus_keys);
     return shellbd_error_set(err, SHELLBD_ENOMEM, "merge: out of memory");
   }
   shellbd_output *curve = shellbd_output_open(curve_path, err);
@@ -590,6 +697,7 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
     shellbd_output_abort(curve);
     free(res);
     free(values);
+    shellbd_meta_free(nucleus_keys);
     return err ? err->status : SHELLBD_EIO;
   }
   FILE *fc = shellbd_output_stream(curve), *fs = shellbd_output_stream(shells);
@@ -615,9 +723,15 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
             plan->spec.drag, plan->spec.drag_zero, plan->spec.kT_zero, plan->dt,
             plan->sample_every, plan->rng, plan->build.z, plan->build.z_max,
             plan->build.k_exc, plan->density);
+    if (plan->nucleus) {
+      fprintf(f, "# interior = %s\n", interior);
+      /* a failed write sets the stream error: shellbd_output_commit refuses */
+      (void) shellbd_meta_write(f, nucleus_keys, "# ");
+    }
     fprintf(f, "# statistics = time averages over the window with block-averaging SE "
                "(per shell); ensemble mean and SE over shells (curve)\n");
   }
+  shellbd_meta_free(nucleus_keys);
   fprintf(fc, "beads,radius,kbond,kT,preset,force,direction,shells,extension,"
               "extension_se,extension_time_se,strain,strain_se,transverse,"
               "transverse_se,transverse_strain,transverse_strain_se,pole_distance,"
@@ -625,13 +739,13 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
               "transverse_z_se");
   for (int m = 0; m < SHELLBD_N_MODES; m++)
     fprintf(fc, ",f%d,f%d_se", m, m);
-  fprintf(fc, ",tau_int_max,unreliable_shells\n");
+  fprintf(fc, ",tau_int_max,unreliable_shells%s\n", interior_column);
   fprintf(fs, "beads,radius,kbond,kT,preset,force,direction,shell,seed,samples,"
               "tau_int,reliable,extension,extension_se,transverse,transverse_se,"
               "transverse_y,transverse_z,pole_distance");
   for (int m = 0; m < SHELLBD_N_MODES; m++)
     fprintf(fs, ",f%d", m);
-  fputc('\n', fs);
+  fprintf(fs, "%s\n", interior_column);
 
   int status = SHELLBD_OK;
   for (size_t p = 0; p < shellbd_sweep_points(plan) && status == SHELLBD_OK; p++) {
@@ -645,7 +759,7 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
           task = p * S + s;
           k = row;
         }
-        status = read_result(workdirs, n_workdirs, task, k,
+        status = read_result(workdirs, n_workdirs, task, k, interior,
                              &res[s * rows_per_point + row], err);
       }
     if (status != SHELLBD_OK)
@@ -707,7 +821,7 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
           values[s] = res[s * rows_per_point + row].mean[SHELLBD_OBS_F0 + m];
         ensemble(values, S, fc);
       }
-      fprintf(fc, ",%.17g,%zu\n", tau_max, unreliable);
+      fprintf(fc, ",%.17g,%zu%s\n", tau_max, unreliable, interior_cell);
       for (size_t s = 0; s < S; s++) {
         const shell_result *r = &res[s * rows_per_point + row];
         fprintf(fs, "%zu,%.17g,%.17g,%.17g,%s,%.17g,%s,%zu,%lu,%zu,%.17g,%d",
@@ -720,7 +834,7 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
                 r->mean[SHELLBD_OBS_TRANSVERSE_Z], r->mean[SHELLBD_OBS_POLE_DISTANCE]);
         for (int m = 0; m < SHELLBD_N_MODES; m++)
           fprintf(fs, ",%.17g", r->mean[SHELLBD_OBS_F0 + m]);
-        fputc('\n', fs);
+        fprintf(fs, "%s\n", interior_cell);
       }
     }
   }
@@ -800,6 +914,9 @@ int shellbd_sweep_plan_save(const char *path, const shellbd_sweep_plan *plan,
   st |= shellbd_meta_set_double(m, "sample_every", plan->sample_every);
   st |= shellbd_meta_set_double(m, "skin", plan->skin);
   st |= shellbd_meta_set(m, "rng", plan->rng);
+  st |= shellbd_meta_setf(m, "nucleus", "%d", plan->nucleus ? 1 : 0);
+  if (plan->nucleus)
+    st |= shellbd_nucleus_params_record(m, &plan->polymer);
   if (st != SHELLBD_OK) {
     shellbd_meta_free(m);
     return shellbd_error_set(err, SHELLBD_ENOMEM, "plan: out of memory");
@@ -956,6 +1073,14 @@ int shellbd_sweep_plan_load(const char *path, shellbd_sweep_plan *plan,
     status = shellbd_error_set(err, SHELLBD_EFORMAT, "%s: rng: missing", path);
   if (status == SHELLBD_OK)
     strcpy(plan->rng, rng);
+  /* "nucleus" absent: a plan of an empty-shelled study */
+  if (status == SHELLBD_OK && shellbd_meta_get(m, "nucleus") != NULL)
+    status = get_int(m, "nucleus", &plan->nucleus, path, err);
+  if (status == SHELLBD_OK && plan->nucleus != 0 && plan->nucleus != 1)
+    status = shellbd_error_set(err, SHELLBD_EFORMAT, "%s: nucleus: expected 0 or 1",
+                               path);
+  if (status == SHELLBD_OK && plan->nucleus)
+    status = shellbd_nucleus_params_read(m, &plan->polymer, path, err);
   shellbd_meta_free(m);
   if (status == SHELLBD_OK)
     status = shellbd_sweep_plan_finish(plan, err);

@@ -942,6 +942,191 @@ START_TEST(test_observables_exclude_polymer) {
 }
 END_TEST
 
+/* ------------------------------------------------------------- record */
+
+/* Every nucleus field of a and b equal (the shell's are not recorded). */
+static void assert_same_nucleus(const shellbd_polymer_params *a,
+                                const shellbd_polymer_params *b) {
+  ck_assert_uint_eq(a->beads, b->beads);
+  ck_assert(a->diameter == b->diameter && a->k_exc == b->k_exc);
+  ck_assert(a->walk_step == b->walk_step);
+  ck_assert(a->confine_margin == b->confine_margin);
+  ck_assert(a->tau_polymer == b->tau_polymer);
+  ck_assert_uint_eq(a->crosslinks, b->crosslinks);
+  ck_assert_uint_eq(a->crosslink_min_separation, b->crosslink_min_separation);
+  ck_assert_int_eq(a->crosslink_rule, b->crosslink_rule);
+  ck_assert(a->capture_radius == b->capture_radius);
+  ck_assert_uint_eq(a->tethers, b->tethers);
+  ck_assert(a->tether_margin == b->tether_margin);
+  ck_assert(a->tau_tether == b->tau_tether);
+  const shellbd_link_params *la[3] = {&a->chain, &a->crosslink, &a->tether};
+  const shellbd_link_params *lb[3] = {&b->chain, &b->crosslink, &b->tether};
+  for (int k = 0; k < 3; k++) {
+    ck_assert_int_eq(la[k]->kind, lb[k]->kind);
+    ck_assert(la[k]->stiffness == lb[k]->stiffness);
+    ck_assert_int_eq(la[k]->rest_rule, lb[k]->rest_rule);
+    if (la[k]->rest_rule == SHELLBD_REST_FIXED)
+      ck_assert(la[k]->rest_length == lb[k]->rest_length);
+  }
+}
+
+/* A nucleus unlike either preset's defaults: high-entropy values, the
+ * nearest rule, separation rest lengths. */
+static void odd_nucleus(shellbd_polymer_params *p, int preset) {
+  shellbd_nucleus_params_default(p, preset);
+  p->beads = 123;
+  p->diameter = 0.7385;
+  p->k_exc = 238.5;
+  p->walk_step = 0.61803398874989485;
+  p->confine_margin = 0.4142;
+  p->tau_polymer = 12.5;
+  p->chain.stiffness = 211.7;
+  p->crosslinks = 17;
+  p->crosslink_min_separation = 6;
+  p->crosslink_rule = SHELLBD_CROSSLINK_NEAREST;
+  p->capture_radius = 1.2345;
+  p->crosslink.rest_rule = SHELLBD_REST_SEPARATION;
+  p->tethers = 9;
+  p->tether_margin = 1.0 / 3.0;
+  p->tether.kind = SHELLBD_BOND_PULL;
+  p->tether.stiffness = 1e-3 * 2385;
+  p->tau_tether = 7.25;
+}
+
+START_TEST(test_record_roundtrip) {
+  /* _i: 0, 1 the presets' defaults; 2, 3 odd values on each */
+  shellbd_polymer_params p, q;
+  int preset = _i % 2 ? SHELLBD_PRESET_AUTHORS_CODE : SHELLBD_PRESET_PAPER;
+  if (_i < 2)
+    shellbd_nucleus_params_default(&p, preset);
+  else
+    odd_nucleus(&p, preset);
+  shellbd_meta *m = shellbd_meta_alloc();
+  ck_assert_ptr_nonnull(m);
+  ck_assert_int_eq(shellbd_nucleus_params_record(m, &p), SHELLBD_OK);
+  /* read into the other preset's defaults: every field must be overwritten */
+  shellbd_nucleus_params_default(&q, _i % 2 ? SHELLBD_PRESET_PAPER
+                                            : SHELLBD_PRESET_AUTHORS_CODE);
+  shellbd_error err = {0};
+  ck_assert_int_eq(shellbd_nucleus_params_read(m, &q, "m", &err), SHELLBD_OK);
+  assert_same_nucleus(&p, &q);
+  shellbd_meta_free(m);
+}
+END_TEST
+
+/* Keys whose absence or corruption the reader must name. */
+static const char *const read_bad[][2] = {
+  {"nucleus.tethers", NULL},
+  {"nucleus.polymer_beads", "12.5"},
+  {"nucleus.walk_step", "fast"},
+  {"nucleus.chain.kind", "spring"},
+  {"nucleus.tether.rest", "long"},
+  {"nucleus.crosslink_rule", "closest"},
+  {"nucleus.crosslink.stiffness", "nan"},
+};
+
+START_TEST(test_record_refused) {
+  shellbd_polymer_params p, q;
+  shellbd_nucleus_params_default(&p, SHELLBD_PRESET_AUTHORS_CODE);
+  shellbd_meta *full = shellbd_meta_alloc(), *m = shellbd_meta_alloc();
+  ck_assert_ptr_nonnull(full);
+  ck_assert_ptr_nonnull(m);
+  ck_assert_int_eq(shellbd_nucleus_params_record(full, &p), SHELLBD_OK);
+  /* copy every key except the one removed (value NULL) or replaced */
+  const char *key = read_bad[_i][0], *value = read_bad[_i][1];
+  for (size_t k = 0; k < shellbd_meta_count(full); k++) {
+    const char *kk = shellbd_meta_key(full, k);
+    if (strcmp(kk, key) == 0 && value == NULL) continue;
+    ck_assert_int_eq(shellbd_meta_set(m, kk, strcmp(kk, key) == 0
+                                                 ? value
+                                                 : shellbd_meta_value(full, k)),
+                     SHELLBD_OK);
+  }
+  q = p;
+  shellbd_error err = {0};
+  ck_assert_int_eq(shellbd_nucleus_params_read(m, &q, "plan.txt", &err),
+                   SHELLBD_EFORMAT);
+  ck_assert_msg(strstr(err.message, key) != NULL &&
+                    strstr(err.message, "plan.txt") != NULL,
+                "message '%s' names neither %s nor the file", err.message, key);
+  shellbd_meta_free(full);
+  shellbd_meta_free(m);
+}
+END_TEST
+
+START_TEST(test_sweep_plan_nucleus) {
+  char dir[512], path[600];
+  tu_mkdtemp(dir, sizeof dir);
+  snprintf(path, sizeof path, "%s/plan.txt", dir);
+  shellbd_sweep_plan plan, back;
+  shellbd_error err = {0};
+  char empty[40], filled[40], other[40], loaded[40];
+  shellbd_sweep_plan_default(&plan);
+  plan.forces[1] = 23.85;
+  plan.n_forces = 2;
+  ck_assert_int_eq(shellbd_sweep_plan_finish(&plan, &err), SHELLBD_OK);
+  ck_assert_int_eq(shellbd_sweep_interior(&plan, empty, sizeof empty),
+                   SHELLBD_OK);
+  ck_assert_str_eq(empty, "empty");
+  /* an empty plan round-trips as empty */
+  ck_assert_int_eq(shellbd_sweep_plan_save(path, &plan, "test", &err),
+                   SHELLBD_OK);
+  ck_assert_int_eq(shellbd_sweep_plan_load(path, &back, &err), SHELLBD_OK);
+  ck_assert_int_eq(back.nucleus, 0);
+  /* a filled one: every nucleus field and the interior survive */
+  plan.nucleus = 1;
+  odd_nucleus(&plan.polymer, SHELLBD_PRESET_PAPER);
+  plan.beads[0] = 400;
+  plan.radius[0] = sqrt(20.0);
+  plan.polymer.tether_margin = 1.5;
+  ck_assert_int_eq(shellbd_sweep_plan_finish(&plan, &err), SHELLBD_OK);
+  ck_assert_int_eq(shellbd_sweep_interior(&plan, filled, sizeof filled),
+                   SHELLBD_OK);
+  ck_assert_uint_eq(strlen(filled), strlen("nucleus-") + 16);
+  ck_assert(strncmp(filled, "nucleus-", 8) == 0);
+  ck_assert_int_eq(shellbd_sweep_plan_save(path, &plan, "test", &err),
+                   SHELLBD_OK);
+  ck_assert_int_eq(shellbd_sweep_plan_load(path, &back, &err), SHELLBD_OK);
+  ck_assert_int_eq(back.nucleus, 1);
+  assert_same_nucleus(&plan.polymer, &back.polymer);
+  ck_assert_int_eq(shellbd_sweep_interior(&back, loaded, sizeof loaded),
+                   SHELLBD_OK);
+  ck_assert_str_eq(loaded, filled);
+  /* the task description carries it; the seed key does not (paired seeds) */
+  shellbd_sweep_task task;
+  ck_assert_int_eq(shellbd_sweep_task_describe(&back, 0, &task), SHELLBD_OK);
+  ck_assert_str_eq(task.interior, filled);
+  ck_assert_ptr_null(strstr(task.point_key, "nucleus"));
+  /* one parameter changed by one part in 10^9: another digest */
+  plan.polymer.tether.stiffness *= 1 + 1e-9;
+  ck_assert_int_eq(shellbd_sweep_interior(&plan, other, sizeof other),
+                   SHELLBD_OK);
+  ck_assert_str_ne(other, filled);
+  /* nucleus must be 0 or 1; a nucleus plan missing a key is refused */
+  char *text = tu_slurp(path);
+  ck_assert_ptr_nonnull(text);
+  size_t length = strlen(text);
+  char *bad = malloc(length + 32);
+  snprintf(bad, length + 32, "%snucleus = 2\n", text);
+  tu_write_file(path, bad);
+  ck_assert_int_eq(shellbd_sweep_plan_load(path, &back, &err), SHELLBD_EFORMAT);
+  ck_assert_ptr_nonnull(strstr(err.message, "nucleus"));
+  char *cut = strstr(text, "nucleus.tethers = ");
+  ck_assert_ptr_nonnull(cut);
+  char *eol = strchr(cut, '\n');
+  memmove(cut, eol + 1, strlen(eol + 1) + 1);
+  tu_write_file(path, text);
+  ck_assert_int_eq(shellbd_sweep_plan_load(path, &back, &err), SHELLBD_EFORMAT);
+  ck_assert_ptr_nonnull(strstr(err.message, "nucleus.tethers"));
+  /* an impossible nucleus for the plan's shell is refused by finish */
+  plan.polymer.crosslinks = 62;  /* 2 N_c = 124 > N_p = 123 */
+  ck_assert_int_eq(shellbd_sweep_plan_finish(&plan, &err), SHELLBD_EINVAL);
+  free(bad);
+  free(text);
+  tu_rmdir_all(dir);
+}
+END_TEST
+
 static Suite *polymer_suite(void) {
   Suite *s = suite_create("polymer");
   TCase *tc = tcase_create("params");
@@ -976,6 +1161,13 @@ static Suite *polymer_suite(void) {
   tcase_add_loop_test(tc, test_no_polymer_is_the_shell, 0, 2);
   tcase_add_test(tc, test_observables_exclude_polymer);
   tcase_add_loop_test(tc, test_nucleus_full, 0, 2);
+  suite_add_tcase(s, tc);
+
+  tc = tcase_create("record");
+  tcase_add_loop_test(tc, test_record_roundtrip, 0, 4);
+  tcase_add_loop_test(tc, test_record_refused, 0,
+                      (int)(sizeof read_bad / sizeof read_bad[0]));
+  tcase_add_test(tc, test_sweep_plan_nucleus);
   suite_add_tcase(s, tc);
   return s;
 }

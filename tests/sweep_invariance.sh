@@ -107,6 +107,139 @@ else
   bad "resumed run differs"
 fi
 
+# ---- the nucleus (sweep --nucleus, issue 6) ---------------------------------
+# A small filled shell (N = 80, R = 2; 12 polymer beads, about the paper's
+# 10 % volume fraction; 1 cross-link, 3 tethers): the same bits for one
+# process, two jobs and two slices merged, and a stopped run resumed; filled
+# and empty shells refused wherever a study could mix them.
+nargs="--nucleus --beads 80 --radius 2 --polymer-beads 12 --crosslinks 1 \
+ --tethers 3 --tether-margin 0.5 --tau-polymer 5 --force 0,5,10 --shells 2 \
+ --tau-build 10 --tau-zero 10 --tau-sim 20 --window 20 --quiet"
+eargs="--beads 80 --radius 2 --z 4 --force 0,5,10 --shells 2 --tau-build 10 \
+ --tau-zero 10 --tau-sim 20 --window 20 --quiet"
+mkdir "$tmp/n1" "$tmp/n2" "$tmp/nslices" "$tmp/nres" "$tmp/e1"
+if $SHELLBD sweep $nargs -o "$tmp/n1/curve.csv" > /dev/null \
+   && grep -q '^# interior = nucleus-' "$tmp/n1/curve.csv" \
+   && grep -q '^# nucleus.polymer_beads = 12$' "$tmp/n1/curve-shells.csv" \
+   && grep -v '^#' "$tmp/n1/curve.csv" | head -n 1 | grep -q ',interior$' \
+   && [ "$(grep -v '^#' "$tmp/n1/curve-shells.csv" | awk -F, 'NR > 1 && $NF != "nucleus"' | wc -l)" -eq 0 ]
+then
+  ok "nucleus: one process; tables marked filled (# interior, interior column)"
+else
+  bad "nucleus: one process failed or its tables are not marked"
+fi
+if $SHELLBD sweep $nargs --jobs 2 -o "$tmp/n2/curve.csv" > /dev/null \
+   && same "$tmp/n1/curve.csv" "$tmp/n2/curve.csv" \
+   && same "$tmp/n1/curve-shells.csv" "$tmp/n2/curve-shells.csv"; then
+  ok "nucleus: --jobs 2 equals one process bit for bit"
+else
+  bad "nucleus: --jobs 2 differs from one process"
+fi
+status=0
+for i in 0 1; do
+  $SHELLBD sweep $nargs --task $i/2 --workdir "$tmp/nslices/w$i" \
+    -o "$tmp/nslices/curve.csv" > /dev/null || status=1
+done
+if [ $status -eq 0 ] && $SHELLBD merge "$tmp/nslices/w0" "$tmp/nslices/w1" \
+     -o "$tmp/nslices/curve.csv" > /dev/null \
+   && same "$tmp/n1/curve.csv" "$tmp/nslices/curve.csv"; then
+  ok "nucleus: two slices merged equal one process"
+else
+  bad "nucleus: two slices merged differ"
+fi
+# The empty shells of the same construction and seed: an unmarked table.
+if $SHELLBD sweep $eargs -o "$tmp/e1/curve.csv" > /dev/null \
+   && ! grep -q 'interior' "$tmp/e1/curve.csv" "$tmp/e1/curve-shells.csv"; then
+  ok "empty: no interior marks (the tables of an empty study are unchanged)"
+else
+  bad "empty study failed or carries nucleus marks"
+fi
+# The nucleus's shell beads start from the empty shell's placement: the
+# seeds are paired (same build seed key).
+if [ "$(grep '^seed = ' "$tmp/n1/curve.csv.work/shell-p0-s1.net")" = \
+     "$(grep '^seed = ' "$tmp/e1/curve.csv.work/shell-p0-s1.net")" ]; then
+  ok "nucleus and empty shell 1 share their build seed"
+else
+  bad "nucleus and empty shell 1 have different build seeds"
+fi
+# Mixing refused: an empty study in the nucleus's work directory; merging a
+# filled and an empty slice; a filled result in an empty work directory; a
+# filled shell file cached in an empty one.
+if $SHELLBD sweep $eargs --resume --workdir "$tmp/n1/curve.csv.work" \
+     -o "$tmp/n1/x.csv" > /dev/null 2> "$tmp/mix.err"; then
+  bad "an empty study resumed in a nucleus work directory"
+else
+  [ $? -eq 2 ] && grep -q 'different study' "$tmp/mix.err" \
+    && ok "an empty study in a nucleus work directory: refused, exit 2" \
+    || bad "an empty study in a nucleus work directory: wrong refusal"
+fi
+if $SHELLBD merge "$tmp/nslices/w0" "$tmp/e1/curve.csv.work" -o "$tmp/x.csv" \
+     > /dev/null 2>&1; then
+  bad "a filled and an empty work directory merged"
+else
+  ok "a filled and an empty work directory: merge refused"
+fi
+cp -r "$tmp/e1/curve.csv.work" "$tmp/emix"
+cp "$tmp/n1/curve.csv.work/result-t1-k0.csv" "$tmp/emix/result-t1-k0.csv"
+if $SHELLBD merge "$tmp/emix" -o "$tmp/x.csv" > /dev/null 2> "$tmp/mix.err"; then
+  bad "a filled result merged into an empty study"
+else
+  grep -q 'interior nucleus-' "$tmp/mix.err" \
+    && ok "a filled result in an empty work directory: merge refused" \
+    || bad "a filled result in an empty work directory: wrong message"
+fi
+rm -f "$tmp/emix"/result-t0-k0.csv
+cp "$tmp/n1/curve.csv.work/shell-p0-s0.net" "$tmp/emix/shell-p0-s0.net"
+if $SHELLBD sweep $eargs --resume --workdir "$tmp/emix" -o "$tmp/x.csv" \
+     > /dev/null 2> "$tmp/mix.err"; then
+  bad "a filled shell file used by an empty study"
+else
+  grep -q 'interior nucleus-' "$tmp/mix.err" \
+    && ok "a filled shell file in an empty work directory: refused" \
+    || bad "a filled shell file in an empty work directory: wrong message"
+fi
+# Stopped mid-task and resumed (as above); a checkpoint whose interior line
+# says otherwise is refused.
+resume_flag=
+stopped=0
+checkpoints=0
+for attempt in 1 2 3 4; do
+  $SHELLBD sweep $nargs $resume_flag -o "$tmp/nres/curve.csv" > /dev/null 2>&1 &
+  pid=$!
+  sleep 1
+  kill -INT $pid 2> /dev/null
+  wait $pid
+  stopped=$?
+  resume_flag=--resume
+  checkpoints=$(ls "$tmp/nres/curve.csv.work" | grep -c '^checkpoint-')
+  [ $stopped -eq 3 ] && [ "$checkpoints" -ge 1 ] && break
+  [ $stopped -ne 3 ] && break
+done
+if [ $stopped -eq 3 ] && [ "$checkpoints" -ge 1 ]; then
+  ok "nucleus: SIGINT mid-task leaves a checkpoint"
+  ck=$(ls "$tmp/nres/curve.csv.work"/checkpoint-* | head -n 1)
+  cp "$ck" "$tmp/ck.saved"
+  sed 's/^interior = nucleus-.*/interior = empty/' "$tmp/ck.saved" > "$ck"
+  if $SHELLBD sweep $nargs --resume -o "$tmp/nres/curve.csv" > /dev/null \
+       2> "$tmp/mix.err"; then
+    bad "a checkpoint of an empty shell resumed a nucleus task"
+  else
+    grep -q 'interior: the checkpoint is of a shell with interior empty' "$tmp/mix.err" \
+      && ok "a checkpoint of another interior: refused" \
+      || bad "a checkpoint of another interior: wrong message"
+  fi
+  cp "$tmp/ck.saved" "$ck"
+  if $SHELLBD sweep $nargs --resume -o "$tmp/nres/curve.csv" > /dev/null \
+     && same "$tmp/n1/curve.csv" "$tmp/nres/curve.csv" \
+     && same "$tmp/n1/curve-shells.csv" "$tmp/nres/curve-shells.csv"; then
+    ok "nucleus: resumed run equals the uninterrupted one bit for bit"
+  else
+    bad "nucleus: resumed run differs"
+  fi
+else
+  bad "nucleus: SIGINT mid-task: exit $stopped, $checkpoints checkpoint(s)"
+fi
+
 # MPI: two ranks on this machine, when the MPI driver was built.
 SHELLBD_MPI=${SHELLBD_MPI:-}
 if [ -n "$SHELLBD_MPI" ] && [ -x "$SHELLBD_MPI" ]; then

@@ -39,7 +39,8 @@ enum {
   OPT_SHELLS_OUTPUT, OPT_CHECKPOINT_EVERY, OPT_QUIET, OPT_PROGRESS, OPT_RESUME
 };
 
-static const struct option long_options[] = {
+/* The sweep's own options; the nucleus options (common.h) are appended. */
+static const struct option sweep_options[] = {
   { "beads", required_argument, NULL, OPT_BEADS },
   { "radius", required_argument, NULL, OPT_RADIUS },
   { "kbond", required_argument, NULL, OPT_KBOND },
@@ -79,6 +80,9 @@ static const struct option long_options[] = {
   { "help", no_argument, NULL, 'h' },
   { NULL, 0, NULL, 0 }
 };
+
+static struct option long_options[sizeof sweep_options / sizeof sweep_options[0]
+                                  + CLI_NUCLEUS_OPTIONS];
 
 static void print_help(void)
 {
@@ -126,7 +130,13 @@ static void print_help(void)
       "  -o, --output FILE   the curve (required); --shells-output FILE the per-shell\n"
       "                      table (default: FILE with -shells.csv)\n"
       "\n"
-      "Exit status: 0 done, 1 failure, 2 bad input, 3 stopped (resumable).\n");
+      "\n"
+      "With --nucleus every shell is built as `shellbd build --nucleus` builds it\n"
+      "(seeds as for the empty shells: a filled and an empty study of one --seed\n"
+      "are paired shell by shell); --beads, --radius and --z then default to the\n"
+      "nucleus's and the tables carry '# interior' and an 'interior' column.\n");
+  cli_nucleus_help();
+  printf("\nExit status: 0 done, 1 failure, 2 bad input, 3 stopped (resumable).\n");
 }
 
 /* "a,b,c" or "start:step:end" (end included when within 1e-9 of a step). */
@@ -194,10 +204,21 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
   o->slice_count = 1;
   o->checkpoint_seconds = 300;
   o->progress = isatty(STDERR_FILENO);
-  int radius_given = 0, have_force = 0;
+  int radius_given = 0, have_force = 0, beads_given = 0, z_given = 0;
   double list[SHELLBD_SWEEP_MAX_VALUES];
   size_t n;
   int st, c;
+  if (cli_options_with_nucleus(sweep_options, long_options,
+                               sizeof long_options / sizeof long_options[0])
+      != 0)
+    return cli_runtime_error(cmd, "internal: option table too small");
+  /* first pass: --nucleus and --preset choose the polymer's defaults, which
+   * the options given override in any order */
+  st = cli_nucleus_prescan(cmd, argc, argv, long_options, OPT_PRESET,
+                           &plan->nucleus, &plan->spec.preset);
+  if (st != CLI_EXIT_OK)
+    return st;
+  shellbd_nucleus_params_default(&plan->polymer, plan->spec.preset);
   optind = 1;
   opterr = 0;
   while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
@@ -213,6 +234,7 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
         plan->beads[k] = (size_t) list[k];
       }
       plan->n_beads = n;
+      beads_given = 1;
       break;
     case OPT_RADIUS: st = parse_list("--radius", optarg, plan->radius, &plan->n_radius); radius_given = 1; break;
     case OPT_KBOND: st = parse_list("--kbond", optarg, plan->kbond, &plan->n_kbond); break;
@@ -267,7 +289,7 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
       plan->build.rng = optarg;
       break;
     case OPT_SKIN: st = cli_nonnegative_double(cmd, "--skin", optarg, &plan->skin); break;
-    case OPT_Z: st = cli_positive_int(cmd, "--z", optarg, &plan->build.z); break;
+    case OPT_Z: st = cli_positive_int(cmd, "--z", optarg, &plan->build.z); z_given = 1; break;
     case OPT_ZMAX: st = cli_positive_int(cmd, "--zmax", optarg, &plan->build.z_max); break;
     case OPT_KEXC: st = cli_positive_double(cmd, "--kexc", optarg, &plan->build.k_exc); break;
     case OPT_WORKDIR: o->workdir = optarg; break;
@@ -276,7 +298,13 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
     case OPT_QUIET: o->progress = 0; break;
     case OPT_PROGRESS: o->progress = 1; break;
     case OPT_RESUME: o->resume = 1; break;
-    default: return cli_getopt_error(cmd, c, argv);
+    case CLI_OPT_NUCLEUS: break; /* seen by the prescan */
+    default:
+      if (cli_is_nucleus_option(c)) {
+        st = cli_nucleus_option(cmd, c, optarg, plan->nucleus, &plan->polymer);
+        break;
+      }
+      return cli_getopt_error(cmd, c, argv);
     }
     if (st != CLI_EXIT_OK)
       return st;
@@ -289,6 +317,19 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
     return cli_missing(cmd, "--force");
   if ((plan->spec.tau_transient > 0) != (plan->spec.kT_transient > 0))
     return cli_usage_error(cmd, "--transient-kT and --transient-time go together");
+  if (plan->nucleus) {
+    /* the nucleus's shell (Methods: N = 1000, R = 7.1 a, z = 4; the preset's
+     * R) where the options do not say otherwise */
+    const shellbd_build_params *shell = &plan->polymer.shell;
+    if (!beads_given && plan->density <= 0)
+      plan->beads[0] = shell->beads;
+    if (!radius_given && plan->density <= 0) {
+      plan->radius[0] = shell->radius;
+      radius_given = 1;
+    }
+    if (!z_given)
+      plan->build.z = shell->z;
+  }
   if (!radius_given && plan->density <= 0) {
     for (size_t k = 0; k < plan->n_beads; k++)
       if (k > 0 && plan->beads[k] != plan->beads[0])
@@ -424,6 +465,17 @@ int cli_sweep_workdir(const cli_sweep_options *o, char *buffer, size_t size)
   return ensure_directory(buffer);
 }
 
+/* 1 when both plans build the same shells' interior (empty, or a nucleus
+ * of the same parameters). */
+static int same_interior(const shellbd_sweep_plan *a, const shellbd_sweep_plan *b)
+{
+  char x[40], y[40];
+  if (shellbd_sweep_interior(a, x, sizeof x) != SHELLBD_OK
+      || shellbd_sweep_interior(b, y, sizeof y) != SHELLBD_OK)
+    return 0;
+  return strcmp(x, y) == 0;
+}
+
 /* Writes the plan into the work directory, or (with --resume, or a plan
  * already there) checks that it is the same study. */
 int cli_sweep_prepare(const cli_sweep_options *o, const char *workdir,
@@ -452,7 +504,7 @@ int cli_sweep_prepare(const cli_sweep_options *o, const char *workdir,
         || shellbd_sweep_tasks(&mine) != shellbd_sweep_tasks(&saved)
         || memcmp(mine.forces, saved.forces, mine.n_forces * sizeof mine.forces[0]) != 0
         || mine.dt != saved.dt || mine.sample_every != saved.sample_every
-        || strcmp(mine.rng, saved.rng) != 0)
+        || strcmp(mine.rng, saved.rng) != 0 || !same_interior(&mine, &saved))
       return cli_usage_error(cmd, "%s: holds a different study (plan.txt differs); "
                                   "use another --workdir", workdir);
     if (!o->resume)
@@ -487,8 +539,9 @@ static int sweep_feasible(const cli_sweep_options *o)
     spec.kT = task.kT;
     if (shellbd_protocol_params_from_spec(&spec, &pp, &err) != SHELLBD_OK)
       return cli_library_error(cmd, err.status, &err);
-    if (task.beads > largest)
-      largest = task.beads;
+    size_t beads = task.beads + (plan->nucleus ? plan->polymer.beads : 0);
+    if (beads > largest)
+      largest = beads;
     double measured = 0;
     for (size_t k = 0; k < pp.n_stages; k++) {
       const shellbd_stage_spec *st = &pp.stage[k];
@@ -505,6 +558,20 @@ static int sweep_feasible(const cli_sweep_options *o)
       if (shellbd_stability_check(&bound, plan->dt, st->drag, what, &err)
           != SHELLBD_OK)
         return cli_usage_error(cmd, "%s", err.message);
+      if (plan->nucleus) {
+        /* a polymer bead: two chain bonds, one cross-link and one tether of
+         * the stiffest link class, and contacts of k_exc,p with as many */
+        const shellbd_polymer_params *np = &plan->polymer;
+        double k = fmax(np->chain.stiffness,
+                        fmax(np->crosslink.stiffness, np->tether.stiffness));
+        shellbd_stability_estimate(4, k, fmax(np->k_exc, plan->build.k_exc),
+                                   st->drag, &bound);
+        snprintf(what, sizeof what, "--dt (stage %s, polymer links %g)",
+                 st->name, k);
+        if (shellbd_stability_check(&bound, plan->dt, st->drag, what, &err)
+            != SHELLBD_OK)
+          return cli_usage_error(cmd, "%s", err.message);
+      }
     }
     if (measured / plan->sample_every + 1 > samples)
       samples = measured / plan->sample_every + 1;
@@ -692,8 +759,12 @@ int shellbd_cli_merge(int argc, char **argv)
     if (k == optind)
       o.plan = plan;
     else if (shellbd_sweep_tasks(&plan) != shellbd_sweep_tasks(&o.plan)
-             || plan.master_seed != o.plan.master_seed)
-      return cli_usage_error(mcmd, "%s: a different study from %s", argv[k], argv[optind]);
+             || plan.master_seed != o.plan.master_seed
+             || !same_interior(&plan, &o.plan)) {
+      free(command);
+      return cli_usage_error(mcmd, "%s: a different study from %s (tasks, seed or "
+                                   "interior)", argv[k], argv[optind]);
+    }
   }
   int st = cli_sweep_merge_outputs(&o, (const char *const *) argv + optind,
                                    (size_t) (argc - optind), command);

@@ -1,6 +1,7 @@
 /* cli/common.c: helpers shared by the shellbd subcommands (cli/common.h):
  * one-line error messages, strict option values with range checks, output
- * probes, provenance metadata, network summaries and the sampled BD loop.
+ * probes, provenance metadata, network summaries, the nucleus options of
+ * `build` and `sweep`, and the sampled BD loop.
  * No physics here: every number about the model comes from the library. */
 #include <getopt.h>
 #include <limits.h>
@@ -403,4 +404,207 @@ int cli_build_network(const char *cmd, const shellbd_build_params *p,
                              shellbd_strerror(status));
   }
   return CLI_EXIT_OK;
+}
+
+/* ---- nucleus options ------------------------------------------------------ */
+
+static const struct option nucleus_options[CLI_NUCLEUS_OPTIONS + 1] = {
+  { "nucleus", no_argument, NULL, CLI_OPT_NUCLEUS },
+  { "polymer-beads", required_argument, NULL, CLI_OPT_POLYMER_BEADS },
+  { "polymer-diameter", required_argument, NULL, CLI_OPT_POLYMER_DIAMETER },
+  { "kexc-polymer", required_argument, NULL, CLI_OPT_KEXC_POLYMER },
+  { "kp", required_argument, NULL, CLI_OPT_KP },
+  { "chain-rest", required_argument, NULL, CLI_OPT_CHAIN_REST },
+  { "crosslinks", required_argument, NULL, CLI_OPT_CROSSLINKS },
+  { "kc", required_argument, NULL, CLI_OPT_KC },
+  { "crosslink-rest", required_argument, NULL, CLI_OPT_CROSSLINK_REST },
+  { "crosslink-spacing", required_argument, NULL, CLI_OPT_CROSSLINK_SPACING },
+  { "crosslink-rule", required_argument, NULL, CLI_OPT_CROSSLINK_RULE },
+  { "capture-radius", required_argument, NULL, CLI_OPT_CAPTURE_RADIUS },
+  { "tethers", required_argument, NULL, CLI_OPT_TETHERS },
+  { "ks", required_argument, NULL, CLI_OPT_KS },
+  { "tether-rest", required_argument, NULL, CLI_OPT_TETHER_REST },
+  { "tether-margin", required_argument, NULL, CLI_OPT_TETHER_MARGIN },
+  { "link-kind", required_argument, NULL, CLI_OPT_LINK_KIND },
+  { "walk-step", required_argument, NULL, CLI_OPT_WALK_STEP },
+  { "confine-margin", required_argument, NULL, CLI_OPT_CONFINE_MARGIN },
+  { "tau-polymer", required_argument, NULL, CLI_OPT_TAU_POLYMER },
+  { "tau-tether", required_argument, NULL, CLI_OPT_TAU_TETHER },
+  { NULL, 0, NULL, 0 }
+};
+
+int cli_options_with_nucleus(const struct option *options,
+                             struct option *out, size_t capacity)
+{
+  size_t n = 0;
+  while (options[n].name != NULL)
+    n++;
+  if (n + CLI_NUCLEUS_OPTIONS + 1 > capacity)
+    return -1;
+  memcpy(out, options, n * sizeof *out);
+  memcpy(out + n, nucleus_options, (CLI_NUCLEUS_OPTIONS + 1) * sizeof *out);
+  return 0;
+}
+
+int cli_nucleus_prescan(const char *cmd, int argc, char **argv,
+                        const struct option *options, int preset_value,
+                        int *nucleus, int *preset)
+{
+  optind = 1;
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, ":ho:", options, NULL)) != -1) {
+    if (c == CLI_OPT_NUCLEUS)
+      *nucleus = 1;
+    else if (c == preset_value) {
+      int rc = cli_preset(cmd, "--preset", optarg, preset);
+      if (rc != CLI_EXIT_OK)
+        return rc;
+    }
+  }
+  return CLI_EXIT_OK;
+}
+
+int cli_is_nucleus_option(int c)
+{
+  return c > CLI_OPT_NUCLEUS && c <= CLI_OPT_TAU_TETHER;
+}
+
+/* A count that may be zero (--crosslinks 0, --tethers 0). */
+static int count_option(const char *cmd, const char *opt, const char *text,
+                        size_t *out)
+{
+  if (shellbd_parse_size(text, out) != SHELLBD_OK)
+    return cli_usage_error(cmd, "%s: expected a non-negative integer, got "
+                           "'%s'", opt, text);
+  return CLI_EXIT_OK;
+}
+
+/* A rest length: a number >= 0 or 'separation'. */
+static int rest_option(const char *cmd, const char *opt, const char *text,
+                       int separation_allowed, shellbd_link_params *l)
+{
+  if (separation_allowed && strcmp(text, "separation") == 0) {
+    l->rest_rule = SHELLBD_REST_SEPARATION;
+    return CLI_EXIT_OK;
+  }
+  l->rest_rule = SHELLBD_REST_FIXED;
+  return cli_nonnegative_double(cmd, opt, text, &l->rest_length);
+}
+
+int cli_nucleus_option(const char *cmd, int c, const char *text, int nucleus,
+                       shellbd_polymer_params *p)
+{
+  if (!cli_is_nucleus_option(c))
+    return cli_usage_error(cmd, "internal: not a nucleus option");
+  if (!nucleus)
+    return cli_usage_error(cmd, "--%s: needs --nucleus",
+                           nucleus_options[c - CLI_OPT_NUCLEUS].name);
+  switch (c) {
+  case CLI_OPT_POLYMER_BEADS:
+    return count_option(cmd, "--polymer-beads", text, &p->beads);
+  case CLI_OPT_POLYMER_DIAMETER:
+    return cli_positive_double(cmd, "--polymer-diameter", text, &p->diameter);
+  case CLI_OPT_KEXC_POLYMER:
+    return cli_positive_double(cmd, "--kexc-polymer", text, &p->k_exc);
+  case CLI_OPT_KP:
+    return cli_positive_double(cmd, "--kp", text, &p->chain.stiffness);
+  case CLI_OPT_CHAIN_REST:
+    return rest_option(cmd, "--chain-rest", text, 0, &p->chain);
+  case CLI_OPT_CROSSLINKS:
+    return count_option(cmd, "--crosslinks", text, &p->crosslinks);
+  case CLI_OPT_KC:
+    return cli_positive_double(cmd, "--kc", text, &p->crosslink.stiffness);
+  case CLI_OPT_CROSSLINK_REST:
+    return rest_option(cmd, "--crosslink-rest", text, 1, &p->crosslink);
+  case CLI_OPT_CROSSLINK_SPACING:
+    return cli_positive_size(cmd, "--crosslink-spacing", text,
+                             &p->crosslink_min_separation);
+  case CLI_OPT_CROSSLINK_RULE:
+    p->crosslink_rule = shellbd_polymer_crosslink_rule_from_name(text);
+    if (p->crosslink_rule < 0)
+      return cli_usage_error(cmd, "--crosslink-rule: expected random or "
+                             "nearest, got '%s'", text);
+    return CLI_EXIT_OK;
+  case CLI_OPT_CAPTURE_RADIUS:
+    return cli_positive_double(cmd, "--capture-radius", text,
+                               &p->capture_radius);
+  case CLI_OPT_TETHERS:
+    return count_option(cmd, "--tethers", text, &p->tethers);
+  case CLI_OPT_KS:
+    return cli_positive_double(cmd, "--ks", text, &p->tether.stiffness);
+  case CLI_OPT_TETHER_REST:
+    return rest_option(cmd, "--tether-rest", text, 1, &p->tether);
+  case CLI_OPT_TETHER_MARGIN:
+    return cli_nonnegative_double(cmd, "--tether-margin", text,
+                                  &p->tether_margin);
+  case CLI_OPT_LINK_KIND: {
+    int kind = strcmp(text, "harmonic") == 0 ? SHELLBD_BOND_HARMONIC
+               : strcmp(text, "pull") == 0   ? SHELLBD_BOND_PULL : -1;
+    if (kind < 0)
+      return cli_usage_error(cmd, "--link-kind: expected harmonic or pull, "
+                             "got '%s'", text);
+    p->chain.kind = p->crosslink.kind = p->tether.kind = kind;
+    return CLI_EXIT_OK;
+  }
+  case CLI_OPT_WALK_STEP:
+    return cli_positive_double(cmd, "--walk-step", text, &p->walk_step);
+  case CLI_OPT_CONFINE_MARGIN:
+    return cli_nonnegative_double(cmd, "--confine-margin", text,
+                                  &p->confine_margin);
+  case CLI_OPT_TAU_POLYMER:
+    return cli_nonnegative_double(cmd, "--tau-polymer", text,
+                                  &p->tau_polymer);
+  default: /* CLI_OPT_TAU_TETHER */
+    return cli_nonnegative_double(cmd, "--tau-tether", text, &p->tau_tether);
+  }
+}
+
+void cli_nucleus_help(void)
+{
+  shellbd_polymer_params a, c;
+  shellbd_nucleus_params_default(&a, SHELLBD_PRESET_PAPER);
+  shellbd_nucleus_params_default(&c, SHELLBD_PRESET_AUTHORS_CODE);
+  printf("\n"
+         "Nucleus (Fig. 4, docs/nucleus.md); defaults paper / authors-code:\n"
+         "  --nucleus              add the tethered cross-linked polymer;\n"
+         "                         defaults --beads %zu, --radius %g / %.9g,"
+         "\n"
+         "                         --z %d\n"
+         "  --polymer-beads N      N_p (%zu)\n"
+         "  --polymer-diameter D   polymer bead diameter, a (%g)\n"
+         "  --kexc-polymer K       k_exc,p, f0/a (%g)\n"
+         "  --kp K                 chain stiffness k_p, f0/a (%g)\n"
+         "  --chain-rest L         chain rest length, a (%g / %g)\n"
+         "  --crosslinks N         cross-link pairs N_c (%zu / %zu)\n"
+         "  --kc K                 cross-link stiffness, f0/a (%g)\n"
+         "  --crosslink-rest L     cross-link rest length, a, or "
+         "'separation' (%g)\n"
+         "  --crosslink-spacing S  partners at least S apart along the chain "
+         "(%zu / %zu)\n"
+         "  --crosslink-rule R     random | nearest (%s)\n"
+         "  --capture-radius C     nearest rule: largest partner distance, a "
+         "(%g)\n"
+         "  --tethers N            polymer-shell tethers N_s (%zu)\n"
+         "  --ks K                 tether stiffness, f0/a (%g)\n"
+         "  --tether-rest L        tether rest length, a, or 'separation'\n"
+         "                         (separation / %g)\n"
+         "  --tether-margin M      tethered beads within R - M of the centre, "
+         "a (%g)\n"
+         "  --link-kind K          harmonic | pull, for chain, cross-links, "
+         "tethers\n"
+         "                         (harmonic / pull)\n"
+         "  --walk-step S          random-walk step, a (%g / %.6g)\n"
+         "  --confine-margin M     walk kept within R - M, a (%g)\n"
+         "  --tau-polymer T        polymer relaxation, cross-link ramp (%g)\n"
+         "  --tau-tether T         tether ramp after linking (%g / %g)\n",
+         a.shell.beads, a.shell.radius, c.shell.radius, a.shell.z, a.beads,
+         a.diameter, a.k_exc, a.chain.stiffness, a.chain.rest_length,
+         c.chain.rest_length, a.crosslinks, c.crosslinks,
+         a.crosslink.stiffness, a.crosslink.rest_length,
+         a.crosslink_min_separation, c.crosslink_min_separation,
+         shellbd_polymer_crosslink_rule_name(a.crosslink_rule),
+         a.capture_radius, a.tethers, a.tether.stiffness,
+         c.tether.rest_length, a.tether_margin, a.walk_step, c.walk_step,
+         a.confine_margin, a.tau_polymer, a.tau_tether, c.tau_tether);
 }

@@ -10,6 +10,7 @@
 #ifndef SHELLBD_CLI_COMMON_H
 #define SHELLBD_CLI_COMMON_H
 
+#include <getopt.h>
 #include <stdio.h>
 
 #include "shellbd.h"
@@ -182,6 +183,50 @@ int cli_trajectory(const shellbd_network *net, double *r,
 
 /* Number of samples cli_trajectory produces: steps / sample_steps + 1. */
 unsigned long long cli_sample_count(const cli_trajectory_params *p);
+
+/* ---- nucleus options (build --nucleus, sweep --nucleus) ------------------ */
+
+/* getopt_long values of --nucleus and of the polymer's options; above every
+ * subcommand's own values (256..). */
+enum {
+  CLI_OPT_NUCLEUS = 1000, CLI_OPT_POLYMER_BEADS, CLI_OPT_POLYMER_DIAMETER,
+  CLI_OPT_KEXC_POLYMER, CLI_OPT_KP, CLI_OPT_CHAIN_REST, CLI_OPT_CROSSLINKS,
+  CLI_OPT_KC, CLI_OPT_CROSSLINK_REST, CLI_OPT_CROSSLINK_SPACING,
+  CLI_OPT_CROSSLINK_RULE, CLI_OPT_CAPTURE_RADIUS, CLI_OPT_TETHERS, CLI_OPT_KS,
+  CLI_OPT_TETHER_REST, CLI_OPT_TETHER_MARGIN, CLI_OPT_LINK_KIND,
+  CLI_OPT_WALK_STEP, CLI_OPT_CONFINE_MARGIN, CLI_OPT_TAU_POLYMER,
+  CLI_OPT_TAU_TETHER
+};
+/* Entries of the nucleus table, --nucleus included. */
+#define CLI_NUCLEUS_OPTIONS (CLI_OPT_TAU_TETHER - CLI_OPT_NUCLEUS + 1)
+
+/* options (terminated by a NULL name) followed by the nucleus options and
+ * the terminator, into out of `capacity` entries.  Returns 0, or -1 when
+ * capacity is too small (a programming error). */
+int cli_options_with_nucleus(const struct option *options,
+                             struct option *out, size_t capacity);
+
+/* A first pass over argv with options (which must include the nucleus
+ * table): *nucleus = 1 when --nucleus is given, *preset from the last
+ * option whose value is preset_value (--preset), so that every default is
+ * known before the second pass reads the values.  Only a bad preset is
+ * reported here (exit status); every other error is the second pass's. */
+int cli_nucleus_prescan(const char *cmd, int argc, char **argv,
+                        const struct option *options, int preset_value,
+                        int *nucleus, int *preset);
+
+/* 1 when c is one of the polymer's options (not --nucleus itself). */
+int cli_is_nucleus_option(int c);
+
+/* Parses polymer option c with value text into p ("--kp: needs --nucleus"
+ * when nucleus is 0).  The option names and ranges are those of
+ * docs/nucleus.md's table. */
+int cli_nucleus_option(const char *cmd, int c, const char *text, int nucleus,
+                       shellbd_polymer_params *p);
+
+/* Prints the nucleus section of a help text: every option with its
+ * defaults under both presets. */
+void cli_nucleus_help(void);
 
 /* ---- sweeps (cmd_sweep.c; shared with the MPI driver) --------------------- */
 

@@ -48,6 +48,7 @@
 
 #include <gsl/gsl_rng.h>
 #include "shellbd/build.h"
+#include "shellbd/meta.h"
 #include "shellbd/network.h"
 #include "shellbd/status.h"
 
@@ -113,6 +114,19 @@ void shellbd_nucleus_params_default(shellbd_polymer_params *p, int preset);
  * length; unknown kind, rest rule or cross-link rule. */
 int shellbd_nucleus_params_check(const shellbd_polymer_params *p,
                                  shellbd_error *err);
+
+/* Every nucleus parameter (not the shell's) as the "nucleus.*" keys of
+ * docs/nucleus.md (doubles with %.17g: the round trip is exact), into m.
+ * SHELLBD_ENOMEM. */
+int shellbd_nucleus_params_record(shellbd_meta *m,
+                                  const shellbd_polymer_params *p);
+/* The inverse: reads those keys of m into p (p->shell untouched).
+ * SHELLBD_EFORMAT naming `name` (the file) and the first missing or
+ * malformed key.  The values are not range-checked: that is
+ * shellbd_nucleus_params_check's work. */
+int shellbd_nucleus_params_read(const shellbd_meta *m,
+                                shellbd_polymer_params *p, const char *name,
+                                shellbd_error *err);
 
 /* Steps 1-8: a new network in *out (the caller frees it); every parameter
  * is recorded in out->meta.  SHELLBD_EINVAL also when fewer than N_s polymer

@@ -13,6 +13,14 @@
  *   build seed  = derive(master, "build/<point>/shell=<s>")
  *   run seed    = derive(master, "run/<point>/shell=<s>/force=<F>/<dir>")
  * with <point> = "N=<N>/R=<R>/kbond=<k>/kT=<kT>/preset=<name>" (%.17g).
+ * With `nucleus` set every shell is built as a nucleus (polymer.h) with the
+ * plan's polymer parameters and the point's shell parameters; the seeds are
+ * those of the empty shell of the same point and shell (a filled and an
+ * empty study of one master seed are paired shell by shell: the same
+ * placement draws, docs/nucleus.md), and the task's `interior` ("empty", or
+ * "nucleus-<digest of every nucleus parameter>") is recorded in every file
+ * of the work directory and checked whenever one is read, so that filled
+ * and empty shells never mix in a resumed or merged study.
  * A task's results are files in the work directory, written atomically as
  * each tension finishes, so a rerun skips finished work and the merged result
  * is the same bit for bit however the tasks were distributed (one process,
@@ -24,6 +32,7 @@
 #include <signal.h>
 #include <stdint.h>
 #include "shellbd/build.h"
+#include "shellbd/polymer.h"
 #include "shellbd/protocol.h"
 #include "shellbd/status.h"
 
@@ -46,6 +55,10 @@ typedef struct {
   shellbd_protocol_spec spec;   /* kT overridden per point */
   double dt, sample_every, skin;
   char rng[32];
+  int nucleus;                     /* 1: every shell a nucleus (polymer.h) */
+  shellbd_polymer_params polymer;  /* used when nucleus; polymer.shell is
+                                      ignored (the shell's parameters are
+                                      build and the lists above) */
 } shellbd_sweep_plan;
 
 /* Defaults: one point (N = 250, R = sqrt(250/20), k_bond 100, kT 1e-3),
@@ -56,7 +69,15 @@ void shellbd_sweep_plan_default(shellbd_sweep_plan *plan);
  * every value; SHELLBD_EINVAL naming the field. */
 int shellbd_sweep_plan_finish(shellbd_sweep_plan *plan, shellbd_error *err);
 
-/* Writes/reads the plan as "key = value" lines (docs/protocol.md). */
+/* The interior of every shell of plan: "empty", or "nucleus-" and 16 hex
+ * digits of a 64-bit FNV-1a/SplitMix64 digest (rng.h's
+ * shellbd_seed_derive) of the plan's "nucleus.*" keys
+ * (shellbd_nucleus_params_record).  SHELLBD_ENOMEM. */
+int shellbd_sweep_interior(const shellbd_sweep_plan *plan, char *buffer,
+                           size_t size);
+
+/* Writes/reads the plan as "key = value" lines (docs/protocol.md); a plan
+ * without the key "nucleus" (written before it existed) is empty-shelled. */
 int shellbd_sweep_plan_save(const char *path, const shellbd_sweep_plan *plan,
                             const char *command, shellbd_error *err);
 int shellbd_sweep_plan_load(const char *path, shellbd_sweep_plan *plan,
@@ -75,6 +96,7 @@ typedef struct {
   double radius, kbond, kT;
   size_t first_force;      /* independent mode: the force's index */
   char point_key[200];
+  char interior[40];       /* "empty" or "nucleus-<16 hex digits>" */
 } shellbd_sweep_task;
 int shellbd_sweep_task_describe(const shellbd_sweep_plan *plan, size_t index,
                                 shellbd_sweep_task *task);
