@@ -378,6 +378,38 @@ clean-verify:
 	rm -rf verify-results
 .PHONY: verify verify-report clean-verify
 
+# ---------------------------------------------------------------- teaching
+# The tutorial, the manual page and the example programs (issue 11).
+# tests/tutorial.sh runs every ```sh block of docs/tutorial.md;
+# tests/man_check.sh regenerates man/shellbd.1 from the built program's help
+# texts with man/mkman.sh and compares it with the committed page (the page
+# is installed as is: the generator is not needed to install);
+# tests/examples.sh runs the programs of docs/examples/ and compares their
+# output with docs/examples/NAME.out.  The programs are built as
+# tests/example_NAME, so that no executable lands in docs/, which dist-hook
+# copies whole.
+dist_man_MANS = man/shellbd.1
+TEACHING_EXAMPLES = tests/example_degree_histogram tests/example_trajectory \
+	tests/example_zero_t tests/example_fit_eq3
+check_PROGRAMS += $(TEACHING_EXAMPLES)
+tests_example_degree_histogram_SOURCES = docs/examples/degree_histogram.c
+tests_example_degree_histogram_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+tests_example_trajectory_SOURCES = docs/examples/trajectory.c
+tests_example_trajectory_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+tests_example_zero_t_SOURCES = docs/examples/zero_t.c
+tests_example_zero_t_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+tests_example_fit_eq3_SOURCES = docs/examples/fit_eq3.c
+tests_example_fit_eq3_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+SHELL_TESTS += tests/tutorial.sh tests/man_check.sh tests/examples.sh
+EXTRA_DIST += man/mkman.sh
+
+# make man-update: rewrite man/shellbd.1 from the help texts of ./shellbd
+# (after changing a help text; tests/man_check.sh fails until then).
+man-update: shellbd$(EXEEXT)
+	$(SHELL) $(srcdir)/man/mkman.sh ./shellbd$(EXEEXT) > man-update.tmp
+	mv man-update.tmp $(srcdir)/man/shellbd.1
+.PHONY: man-update
+
 # ---------------------------------------------------------------- nucleus
 # Fig. 4 B-D, filled against empty shells under both presets (issue 6,
 # docs/nucleus.md): fast tier ~2.5 CPU minutes, full tier the paper's sizes.

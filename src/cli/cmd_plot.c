@@ -82,9 +82,11 @@ static void print_help(void)
          "  --no-render          write the data and the script only\n"
          "  --branch K           buckling: the branch whose modes are drawn "
          "(default 1)\n"
-         "  --zero-t FILE        curve: also draw a curve with columns force "
-         "and strain\n"
-         "                       (e.g. the T = 0 solver's) as a line\n"
+         "  --zero-t FILE        curve: also draw, as a line, a curve with "
+         "columns force\n"
+         "                       and strain, or the output of 'shellbd solve' "
+         "(strain\n"
+         "                       L/L(0) - 1 from its extension column)\n"
          "  -h, --help           this help\n");
 }
 
@@ -375,12 +377,47 @@ static int read_zero_t(const char *path, shellbd_table **out)
   if (status != SHELLBD_OK)
     return cli_curves_input_error(cmd, status, &err);
   if (shellbd_table_find(*out, "force") < 0
-      || shellbd_table_find(*out, "strain") < 0) {
+      || (shellbd_table_find(*out, "strain") < 0
+          && shellbd_table_find(*out, "extension") < 0)) {
     shellbd_table_free(*out);
     *out = NULL;
     return cli_usage_error(cmd, "%s: --zero-t needs columns 'force' and "
-                           "'strain'", path);
+                           "'strain' (or 'extension' with a row at force "
+                           "0, as `shellbd solve` writes)", path);
   }
+  return CLI_EXIT_OK;
+}
+
+/* The T = 0 curve's strains: its 'strain' column, or (a `solve` output)
+ * L / L(0) - 1 from 'extension', L(0) that of the first row at F = 0. */
+static int zero_t_strains(const shellbd_table *zero, const char *path,
+                          double *force, double *strain)
+{
+  size_t rows = shellbd_table_rows(zero);
+  long cf = shellbd_table_find(zero, "force");
+  long cs = shellbd_table_find(zero, "strain");
+  long ce = shellbd_table_find(zero, "extension");
+  shellbd_error err = { 0 };
+  for (size_t r = 0; r < rows; r++) {
+    int status = shellbd_table_double(zero, r, (size_t) cf, &force[r], &err);
+    if (status == SHELLBD_OK)
+      status = shellbd_table_double(zero, r, (size_t) (cs >= 0 ? cs : ce),
+                                    &strain[r], &err);
+    if (status != SHELLBD_OK)
+      return cli_library_error(cmd, status, &err);
+  }
+  if (cs >= 0)
+    return CLI_EXIT_OK;
+  double length0 = NAN;
+  for (size_t r = 0; r < rows && isnan(length0); r++)
+    if (force[r] == 0.0)
+      length0 = strain[r];
+  if (!(length0 > 0.0))
+    return cli_usage_error(cmd, "%s: --zero-t: no row at force 0 with a "
+                           "positive extension, the reference of the strain",
+                           path);
+  for (size_t r = 0; r < rows; r++)
+    strain[r] = strain[r] / length0 - 1.0;
   return CLI_EXIT_OK;
 }
 
@@ -452,18 +489,17 @@ static int plot_curve(const plot_options *o, plot_files *files)
     fputs("\n\n", fit);
   }
   if (rc == CLI_EXIT_OK && zero != NULL) {
-    long cf = shellbd_table_find(zero, "force"), cs = shellbd_table_find(zero, "strain");
-    for (size_t r = 0; rc == CLI_EXIT_OK && r < shellbd_table_rows(zero); r++) {
-      double F, e;
-      shellbd_error err = { 0 };
-      int status = shellbd_table_double(zero, r, (size_t) cf, &F, &err);
-      if (status == SHELLBD_OK)
-        status = shellbd_table_double(zero, r, (size_t) cs, &e, &err);
-      if (status != SHELLBD_OK)
-        rc = cli_library_error(cmd, status, &err);
-      else
-        fprintf(zdat, "%.17g %.17g\n", F, e);
-    }
+    size_t rows = shellbd_table_rows(zero);
+    double *F = malloc((rows + 1) * sizeof *F),
+           *e = malloc((rows + 1) * sizeof *e);
+    if (F == NULL || e == NULL)
+      rc = cli_runtime_error(cmd, "out of memory");
+    else
+      rc = zero_t_strains(zero, o->zero_t, F, e);
+    for (size_t r = 0; rc == CLI_EXIT_OK && r < rows; r++)
+      fprintf(zdat, "%.17g %.17g\n", F[r], e[r]);
+    free(F);
+    free(e);
   }
   if (rc == CLI_EXIT_OK) {
     curve_context ctx = { o, set, fitted, files->path[0], files->path[1],

@@ -49,6 +49,7 @@ typedef struct {
   double max_relative_se;   /* refuse k1, k2 or F1 with SE/value above (1) */
 } shellbd_fit_params;
 
+/* The defaults in the comments above. */
 void shellbd_fit_params_default(shellbd_fit_params *p);
 
 typedef struct {
@@ -74,7 +75,9 @@ double shellbd_fit_eq3_model(double k1, double k2, double F1, double F);
  * replicates included).  NULL when n < 4 or out of memory. */
 typedef struct shellbd_fit_workspace shellbd_fit_workspace;
 shellbd_fit_workspace *shellbd_fit_alloc(size_t n);
+/* NULL is a no-op. */
 void shellbd_fit_free(shellbd_fit_workspace *w);
+/* The number of tensions n the workspace was allocated for. */
 size_t shellbd_fit_size(const shellbd_fit_workspace *w);
 
 /* Fits dL[i] at force[i] > 0 (i < n of the workspace), standard errors
@@ -129,7 +132,9 @@ typedef struct {
   double high[SHELLBD_FIT_QUANTITIES];    /* 97.5% percentile */
 } shellbd_fit_bootstrap_result;
 
-/* Scratch for m shells at n tensions and up to `replicates` replicates. */
+/* Scratch for m shells at n tensions and up to `replicates` replicates,
+ * owned by the caller; NULL when a size is 0 or out of memory.
+ * shellbd_fit_bootstrap_free(NULL) is a no-op. */
 typedef struct shellbd_fit_bootstrap_workspace shellbd_fit_bootstrap_workspace;
 shellbd_fit_bootstrap_workspace *shellbd_fit_bootstrap_alloc(size_t n,
                                                              size_t m,

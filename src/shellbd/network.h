@@ -76,7 +76,11 @@ typedef struct {
  * bonds, one species "shell" of diameter 1 and k_exc 100, CODE mixing).
  * Returns NULL when n_beads is 0 or memory runs out. */
 shellbd_network *shellbd_network_alloc(size_t n_beads);
+/* Frees the network and every array and the metadata it owns; NULL is a
+ * no-op. */
 void shellbd_network_free(shellbd_network *net);
+/* A deep copy of net (positions, bonds, species, poles, metadata), owned by
+ * the caller (free with shellbd_network_free); NULL when out of memory. */
 shellbd_network *shellbd_network_clone(const shellbd_network *net);
 
 /* Appends a bond; grows storage geometrically.  SHELLBD_EINVAL for i == j,
@@ -113,9 +117,14 @@ int shellbd_network_validate(const shellbd_network *net, shellbd_error *err);
 
 /* File format: docs/formats.md.  Positions and every real number are written
  * with %.17g, so write followed by read reproduces the network bit for bit.
- * shellbd_network_write writes to an open stream; shellbd_network_save goes
- * through an atomic temporary file.  shellbd_network_read names the file and
- * line of the first problem in err ("shell.net:12: bonds: ..."). */
+ * shellbd_network_write writes to an open stream (the caller's; SHELLBD_EIO
+ * when a write fails); shellbd_network_save goes through an atomic temporary
+ * file (output.h: SHELLBD_EIO, the destination untouched, on any failure).
+ * shellbd_network_read names the file and line of the first problem in err
+ * ("shell.net:12: bonds: ..."): SHELLBD_EIO for an unreadable file,
+ * SHELLBD_EFORMAT for a malformed or inconsistent one, SHELLBD_ENOMEM; on
+ * success *out is a new network owned by the caller, on failure *out is
+ * left untouched. */
 int shellbd_network_write(FILE *stream, const shellbd_network *net);
 int shellbd_network_save(const char *path, const shellbd_network *net,
                          shellbd_error *err);

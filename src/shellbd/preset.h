@@ -25,7 +25,9 @@ typedef struct {
   double kT;     /* kT_eff, f0 a */
 } shellbd_stage;
 
-/* "paper" or "authors-code" -> SHELLBD_PRESET_*; returns -1 when unknown. */
+/* "paper" or "authors-code" -> SHELLBD_PRESET_*; returns -1 when unknown.
+ * shellbd_preset_name is the inverse: a static string ("unknown" for any
+ * other value). */
 int shellbd_preset_from_name(const char *name);
 const char *shellbd_preset_name(int preset);
 

@@ -30,8 +30,11 @@ int shellbd_table_read(const char *path, int header_mode, shellbd_table **out,
                        shellbd_error *err);
 int shellbd_table_read_stream(FILE *stream, const char *name, int header_mode,
                               shellbd_table **out, shellbd_error *err);
+/* NULL is a no-op. */
 void shellbd_table_free(shellbd_table *table);
 
+/* Data rows and columns; the file name given to the reader and the name of
+ * column col (strings owned by the table, col < columns). */
 size_t shellbd_table_rows(const shellbd_table *table);
 size_t shellbd_table_columns(const shellbd_table *table);
 const char *shellbd_table_name(const shellbd_table *table);

@@ -128,6 +128,8 @@ typedef struct shellbd_zerot shellbd_zerot;
 shellbd_zerot *shellbd_zerot_alloc(const shellbd_network *net,
                                    const shellbd_zerot_params *p,
                                    shellbd_error *err);
+/* Frees the workspace and every SUNDIALS object it holds (not the network);
+ * NULL is a no-op. */
 void shellbd_zerot_free(shellbd_zerot *z);
 /* The parameters in use (a copy made at alloc). */
 const shellbd_zerot_params *shellbd_zerot_get_params(const shellbd_zerot *z);
