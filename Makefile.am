@@ -258,12 +258,14 @@ SHELL_TESTS += tests/io_faults.sh tests/numeric_faults.sh
 EXTRA_DIST += fuzz/run.sh fuzz/corpus tests/fuzz-regressions \
 	tests/sanitize.sh tests/valgrind.sh
 
-# make fuzz-smoke [FUZZ_SECONDS=60] [FUZZ_CC=clang]: every target for
-# FUZZ_SECONDS on its corpus (fuzz/run.sh; not part of `make check`).
+# make fuzz-smoke [FUZZ_SECONDS=60] [FUZZ_JOBS=1] [FUZZ_CC=clang]: every
+# target for FUZZ_SECONDS on its corpus, FUZZ_JOBS at a time (fuzz/run.sh;
+# not part of `make check`).
 FUZZ_CC = clang
 FUZZ_SECONDS = 60
+FUZZ_JOBS = 1
 fuzz-smoke:
-	FUZZ_CC='$(FUZZ_CC)' FUZZ_SECONDS='$(FUZZ_SECONDS)' \
+	FUZZ_CC='$(FUZZ_CC)' FUZZ_SECONDS='$(FUZZ_SECONDS)' FUZZ_JOBS='$(FUZZ_JOBS)' \
 	FUZZ_CPPFLAGS='$(DEFS) $(DEFAULT_INCLUDES) $(AM_CPPFLAGS) $(CPPFLAGS) -I$(top_srcdir)/fuzz -I$(top_srcdir)/src/cli' \
 	FUZZ_LIBS='$(GSL_LIBS) $(SUNDIALS_LDFLAGS) $(SUNDIALS_LIBS) $(LIBS) $(LIBM)' \
 	FUZZ_LIB_SOURCES='$(LIB_SOURCES)' FUZZ_CLI_SOURCES='$(FUZZ_CLI_SOURCES)' \
@@ -280,7 +282,13 @@ check-valgrind: all
 	VALGRIND='$(VALGRIND)' srcdir='$(srcdir)' \
 	$(SHELL) $(srcdir)/tests/valgrind.sh
 
-.PHONY: fuzz-smoke fuzz-clean check-valgrind
+# make check-programs: the Check unit tests and the verification programs
+# (fast tier) of `make check`, without its shell tests; what .ci/run runs
+# under ASan + UBSan (tests/sanitize.sh --programs).
+check-programs: all
+	$(MAKE) $(AM_MAKEFLAGS) check-TESTS TESTS='$(CHECK_TESTS) $(VERIFY_TESTS)'
+
+.PHONY: fuzz-smoke fuzz-clean check-valgrind check-programs
 
 # ---------------------------------------------------------------- validation
 # Other implementations (issue 8, docs/validating.md): exports to LAMMPS,

@@ -9,8 +9,9 @@
  *   floor    drawing the 3N Gaussians of one step alone
  *            (gsl_ran_gaussian_ziggurat, a generator of the same type): the
  *            cost no Euler-Maruyama step can avoid;
- *   forces   shellbd_forces_compute alone on a valid neighbour list (bonds,
- *            pairs, energy and the O(N) rebuild check);
+ *   forces   shellbd_forces_compute alone on a valid neighbour list, as
+ *            the step calls it (bonds, pairs and the O(N) rebuild check;
+ *            no energy);
  *   check    shellbd_neighbours_update on a valid list (the rebuild check);
  *   rebuild  one full rebuild of the list (invalidate + update);
  * each as ns per bead (per bead-step), the median over --repeats timed
@@ -248,7 +249,6 @@ static int measure_rng(const shellbd_network *net, const char *rng_name,
   double step[MAX_REPEATS], fl[MAX_REPEATS], ratio[MAX_REPEATS],
       forces[MAX_REPEATS], check[MAX_REPEATS], rebuild[MAX_REPEATS];
   double *f = buf; /* the force timing may overwrite the Gaussians */
-  shellbd_energy e;
   volatile double sink = 0;
   double per = 1e9 / ((double) n * (double) block);
   for (int rep = 0; rep < o->repeats; rep++) {
@@ -272,10 +272,10 @@ static int measure_rng(const shellbd_network *net, const char *rng_name,
       goto done;
     t = cpu_seconds();
     for (long s = 0; s < block; s++)
-      if (shellbd_forces_compute(net, r, 0.0, nl, f, &e) != SHELLBD_OK)
+      if (shellbd_forces_compute(net, r, 0.0, nl, f, NULL) != SHELLBD_OK)
         goto done;
     forces[rep] = (cpu_seconds() - t) * per;
-    sink += e.total;
+    sink += f[0];
 
     t = cpu_seconds();
     for (long s = 0; s < block; s++)

@@ -1,10 +1,12 @@
 /* bd.c: Euler-Maruyama integration of Eq. 2 (shellbd/bd.h),
  *   r(t + dt) = r(t) + (f(r) / zeta) dt + sqrt(2 kT dt / zeta) xi,
  * xi drawn coordinate by coordinate (x of every bead, then y, then z) with
- * gsl_ran_gaussian_ziggurat from the workspace's generator.  The new state is
- * written to a scratch array and copied back only when every coordinate is
- * finite and no bead moved farther than SHELLBD_BD_MAX_DISPLACEMENT, so a
- * failed step leaves r untouched. */
+ * gsl_ran_gaussian_ziggurat from the workspace's generator.  r(t) is kept
+ * in the workspace (start) while r is overwritten with r(t + dt); a step
+ * with a non-finite coordinate or a bead moved farther than
+ * SHELLBD_BD_MAX_DISPLACEMENT copies start back, so a failed step leaves r
+ * as it was.  The step computes forces only; the energy at start is
+ * computed when shellbd_bd_energy asks for it. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,8 +20,13 @@ struct shellbd_bd {
   size_t n;
   gsl_rng *rng;
   shellbd_neighbours *nl;
-  double *force;   /* 3n */
-  double *trial;   /* 3n */
+  double *force;   /* 3n, at start */
+  double *start;   /* 3n: r at the start of the last step */
+  /* of the last step, for its energy: the network, F, and whether energy
+   * already holds the energy at start */
+  const shellbd_network *net;
+  double tension;
+  int energy_known;
   shellbd_energy energy;
   unsigned long long steps;
 };
@@ -45,8 +52,8 @@ shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
   }
   bd->nl = shellbd_forces_neighbours_alloc(net, skin);
   bd->force = malloc(3 * bd->n * sizeof *bd->force);
-  bd->trial = malloc(3 * bd->n * sizeof *bd->trial);
-  if (bd->nl == NULL || bd->force == NULL || bd->trial == NULL) {
+  bd->start = malloc(3 * bd->n * sizeof *bd->start);
+  if (bd->nl == NULL || bd->force == NULL || bd->start == NULL) {
     shellbd_bd_free(bd);
     shellbd_error_set(err, SHELLBD_ENOMEM, "BD workspace: out of memory");
     return NULL;
@@ -62,7 +69,7 @@ void shellbd_bd_free(shellbd_bd *bd)
     gsl_rng_free(bd->rng);
   shellbd_neighbours_free(bd->nl);
   free(bd->force);
-  free(bd->trial);
+  free(bd->start);
   free(bd);
 }
 
@@ -86,8 +93,13 @@ int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
                     const shellbd_bd_params *p, shellbd_error *err)
 {
   size_t n = bd->n;
-  int status = shellbd_forces_compute(net, r, p->tension, bd->nl, bd->force,
-                                      &bd->energy);
+  double *start = bd->start;
+  memcpy(start, r, 3 * n * sizeof *start);
+  bd->net = net;
+  bd->tension = p->tension;
+  bd->energy_known = 0;
+  int status = shellbd_forces_compute(net, start, p->tension, bd->nl,
+                                      bd->force, NULL);
   if (status != SHELLBD_OK)
     return shellbd_error_set(err, status, "step %llu: %s", bd->steps + 1,
                              status == SHELLBD_EBLOWUP
@@ -95,22 +107,22 @@ int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
                                  : shellbd_strerror(status));
   double mobility_dt = p->dt / p->drag;
   double noise = sqrt(2 * p->kT * p->dt / p->drag);
-  double *trial = bd->trial;
   const double *force = bd->force;
   if (noise > 0) {
     for (size_t k = 0; k < 3 * n; k++)
-      trial[k] = r[k] + force[k] * mobility_dt
-                 + noise * gsl_ran_gaussian_ziggurat(bd->rng, 1.0);
+      r[k] = start[k] + force[k] * mobility_dt
+             + noise * gsl_ran_gaussian_ziggurat(bd->rng, 1.0);
   } else {
     for (size_t k = 0; k < 3 * n; k++)
-      trial[k] = r[k] + force[k] * mobility_dt;
+      r[k] = start[k] + force[k] * mobility_dt;
   }
   const double limit2 = SHELLBD_BD_MAX_DISPLACEMENT * SHELLBD_BD_MAX_DISPLACEMENT;
   for (size_t i = 0; i < n; i++) {
-    double dx = trial[i] - r[i], dy = trial[n + i] - r[n + i],
-           dz = trial[2 * n + i] - r[2 * n + i];
+    double dx = r[i] - start[i], dy = r[n + i] - start[n + i],
+           dz = r[2 * n + i] - start[2 * n + i];
     double d2 = dx * dx + dy * dy + dz * dz;
-    if (!(d2 <= limit2)) /* NaN fails too */
+    if (!(d2 <= limit2)) { /* NaN fails too */
+      memcpy(r, start, 3 * n * sizeof *r);
       return shellbd_error_set(
           err, SHELLBD_EBLOWUP,
           "step %llu: bead %zu %s (|f| = %g f0, dt = %g): unstable; reduce dt or the forces",
@@ -119,8 +131,8 @@ int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
           sqrt(force[i] * force[i] + force[n + i] * force[n + i]
                + force[2 * n + i] * force[2 * n + i]),
           p->dt);
+    }
   }
-  memcpy(r, trial, 3 * n * sizeof *r);
   bd->steps++;
   return SHELLBD_OK;
 }
@@ -140,7 +152,15 @@ const double *shellbd_bd_forces(const shellbd_bd *bd)
   return bd->force;
 }
 
-const shellbd_energy *shellbd_bd_energy(const shellbd_bd *bd)
+const shellbd_energy *shellbd_bd_energy(shellbd_bd *bd)
 {
+  if (bd->net == NULL)
+    return NULL;
+  if (!bd->energy_known) {
+    if (shellbd_forces_compute(bd->net, bd->start, bd->tension, bd->nl, NULL,
+                               &bd->energy) != SHELLBD_OK)
+      return NULL;
+    bd->energy_known = 1;
+  }
   return &bd->energy;
 }

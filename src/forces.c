@@ -21,6 +21,15 @@
 
 #include "shellbd/forces.h"
 
+/* The two passes below take a flag with_energy that is a constant at each
+ * call site; inlined there, the copy without it has no energy sum.  GCC
+ * and clang inline a function of two call sites only when told to. */
+#if defined(__GNUC__)
+#define KERNEL static inline __attribute__((always_inline))
+#else
+#define KERNEL static inline
+#endif
+
 /* Positions or forces in the layout of network.h: x, y, z blocks of n. */
 typedef struct {
   double *x, *y, *z;
@@ -60,8 +69,9 @@ static inline void add_central(coords f, size_t i, size_t j, double s,
 }
 
 /* Harmonic bonds (PULL: only stretched); f may be NULL.  Returns the
- * energy. */
-static double bond_terms(const shellbd_network *net, const double *r, double *f)
+ * energy, or 0 when with_energy is 0. */
+KERNEL double bond_terms(const shellbd_network *net, const double *r,
+                         double *f, const int with_energy)
 {
   const size_t n = net->n_beads, n_bonds = net->n_bonds;
   const size_t *bond_i = net->bond_i, *bond_j = net->bond_j;
@@ -77,7 +87,8 @@ static double bond_terms(const shellbd_network *net, const double *r, double *f)
     if (kind[b] == SHELLBD_BOND_PULL && stretch <= 0)
       continue;
     double k = stiffness[b];
-    energy += 0.5 * k * stretch * stretch;
+    if (with_energy)
+      energy += 0.5 * k * stretch * stretch;
     if (f != NULL && d > 0) /* coincident beads: no direction, no force */
       add_central(split(f, n), i, j, central_factor(k * stretch, d), dx, dy,
                   dz);
@@ -131,10 +142,10 @@ static inline double repulsion_pair(const shellbd_network *net,
 
 /* Eq. 1 over the neighbour list, bead by bead: for bead i, the run of its
  * partners j > i (the force on i is summed over the run in registers).  f
- * may be NULL.  Returns the energy. */
-static double repulsion_list(const shellbd_network *net, const pair_table *t,
+ * may be NULL.  Returns the energy (0 without with_energy, as bond_terms). */
+KERNEL double repulsion_list(const shellbd_network *net, const pair_table *t,
                              const double *r, const shellbd_neighbours *nl,
-                             double *f)
+                             double *f, const int with_energy)
 {
   const size_t n = net->n_beads, count = shellbd_neighbours_count(nl);
   const size_t *first = shellbd_neighbours_first(nl);
@@ -164,7 +175,9 @@ static double repulsion_list(const shellbd_network *net, const pair_table *t,
       if (d2 >= c * c)
         continue;
       double s;
-      energy += repulsion_term(t->k[si][sj], c, d2, &s);
+      double u = repulsion_term(t->k[si][sj], c, d2, &s);
+      if (with_energy)
+        energy += u;
       if (f != NULL && s != 0) {
         fxi += s * dx;
         fyi += s * dy;
@@ -184,12 +197,14 @@ static double repulsion_list(const shellbd_network *net, const pair_table *t,
 }
 
 static double repulsion_terms(const shellbd_network *net, const double *r,
-                              shellbd_neighbours *nl, double *f)
+                              shellbd_neighbours *nl, double *f,
+                              int with_energy)
 {
   pair_table table;
   fill_pair_table(net, &table);
   if (nl != NULL)
-    return repulsion_list(net, &table, r, nl, f);
+    return with_energy ? repulsion_list(net, &table, r, nl, f, 1)
+                       : repulsion_list(net, &table, r, nl, f, 0);
   double energy = 0;
   for (size_t i = 0; i < net->n_beads; i++)
     for (size_t j = i + 1; j < net->n_beads; j++)
@@ -209,8 +224,9 @@ int shellbd_forces_compute(const shellbd_network *net, const double *r,
   }
   if (f != NULL)
     memset(f, 0, 3 * n * sizeof *f);
-  double bond = bond_terms(net, r, f);
-  double repulsion = repulsion_terms(net, r, nl, f);
+  /* without e, the copies of the two passes that skip the energy */
+  double bond = e != NULL ? bond_terms(net, r, f, 1) : bond_terms(net, r, f, 0);
+  double repulsion = repulsion_terms(net, r, nl, f, e != NULL);
   double load = -tension * (r[net->pole_max] - r[net->pole_min]);
   if (f != NULL) {
     f[net->pole_max] += tension;

@@ -3,9 +3,14 @@
 # tier, the shell tests and the fuzz regressions) built with
 # AddressSanitizer and UndefinedBehaviorSanitizer, out of tree.
 #
-#   sh tests/sanitize.sh [BUILD_DIR]   (default: a new directory in $TMPDIR)
+#   sh tests/sanitize.sh [--programs] [BUILD_DIR]
 #
-# from the source tree, or anywhere with SRCDIR set.  Configures with
+# from the source tree, or anywhere with SRCDIR set; BUILD_DIR defaults to
+# a new directory in $TMPDIR.  --programs runs `make check-programs`
+# instead of `make check`: the Check unit tests (the fuzz regressions among
+# them) and the verification programs, without the shell tests, which run
+# the instrumented CLI for 15-25 minutes (what .ci/run does;
+# docs/robustness.md).  Configures with
 #   CFLAGS="-fsanitize=address,undefined,float-cast-overflow
 #           -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1"
 # and --disable-shared (no libtool wrapper between the sanitizer runtime and
@@ -14,6 +19,11 @@
 # LeakSanitizer is on (detect_leaks=1): a leak fails the test as well.
 set -eu
 
+target=check
+if [ "${1:-}" = "--programs" ]; then
+  target=check-programs
+  shift
+fi
 SRCDIR=${SRCDIR:-$(cd "$(dirname "$0")/.." && pwd)}
 BUILD=${1:-$(mktemp -d "${TMPDIR:-/tmp}/shellbd-sanitize.XXXXXX")}
 echo "sanitize: building in $BUILD"
@@ -43,7 +53,7 @@ cd "$BUILD/build"
   LDFLAGS="-fsanitize=address,undefined,float-cast-overflow" >configure.out \
   || { tail -n 20 config.log; exit 1; }
 make -j"$JOBS" >make.out 2>&1 || { tail -n 40 make.out; exit 1; }
-if ! make -j"$JOBS" check >check.out 2>&1; then
+if ! make -j"$JOBS" "$target" >check.out 2>&1; then
   grep -E '^(FAIL|ERROR)' check.out || true
   for log in tests/*.log verify/*.log; do
     [ -f "$log" ] || continue
@@ -55,5 +65,14 @@ if ! make -j"$JOBS" check >check.out 2>&1; then
   tail -n 30 check.out
   exit 1
 fi
-sed -n '/^Check summaries/,$p' check.out
-echo "sanitize: make check passed under -fsanitize=address,undefined,float-cast-overflow ($CC)"
+if [ "$target" = check ]; then
+  sed -n '/^Check summaries/,$p' check.out
+else
+  # the harness's summary: the counts of PASS, FAIL, ... over the programs
+  sed -n '/^# TOTAL:/,/^# ERROR:/p' check.out
+  for log in tests/check_*.log; do
+    printf '  %s: %s\n' "${log%.log}" \
+      "$(grep -E '[0-9]+%: Checks: [0-9]+' "$log" | tail -n 1)"
+  done
+fi
+echo "sanitize: make $target passed under -fsanitize=address,undefined,float-cast-overflow ($CC)"

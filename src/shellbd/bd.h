@@ -2,8 +2,9 @@
  *   zeta dr/dt = -grad U + eta(t),   <eta eta> = 2 zeta kT delta(t - t'),
  * in textbook form, one step of dt:
  *   r <- r + (f(r) / zeta) dt + sqrt(2 kT dt / zeta) xi,   xi ~ N(0, 1)^3N.
- * The workspace owns the generator, the force array and the neighbour list;
- * shellbd_bd_step allocates nothing and does no I/O. */
+ * The workspace owns the generator, the force array, the neighbour list and
+ * the step's starting positions; shellbd_bd_step allocates nothing and does
+ * no I/O. */
 #ifndef SHELLBD_BD_H
 #define SHELLBD_BD_H
 
@@ -30,6 +31,8 @@ typedef struct shellbd_bd shellbd_bd;
 shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
                              unsigned long seed, double skin,
                              shellbd_error *err);
+/* Frees the workspace (its generator, forces and neighbour list, never the
+ * network); NULL is a no-op. */
 void shellbd_bd_free(shellbd_bd *bd);
 
 /* SHELLBD_EINVAL for dt <= 0, drag <= 0, kT < 0 or non-finite values. */
@@ -45,8 +48,12 @@ int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
 /* Steps taken by this workspace; the generator (for checkpoints). */
 unsigned long long shellbd_bd_steps(const shellbd_bd *bd);
 gsl_rng *shellbd_bd_rng(shellbd_bd *bd);
-/* Forces and energy of the last step's starting point. */
+/* Forces and energy of the last step's starting point.  The step computes
+ * forces only: the energy is computed on the first call after a step (one
+ * more evaluation at that point), from the network the step was given,
+ * which must not have changed since.  NULL before the first step, or when
+ * the evaluation fails (out of memory). */
 const double *shellbd_bd_forces(const shellbd_bd *bd);
-const shellbd_energy *shellbd_bd_energy(const shellbd_bd *bd);
+const shellbd_energy *shellbd_bd_energy(shellbd_bd *bd);
 
 #endif

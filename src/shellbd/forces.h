@@ -25,7 +25,8 @@ typedef struct {
  * pole tension F.  nl: a neighbour list with cutoff >= the network's largest
  * contact distance, updated here; NULL selects the O(N^2) all-pairs sum (the
  * reference the cell list is tested against).  f may be NULL to get only the
- * energy.  Returns SHELLBD_OK or the status of the neighbour update. */
+ * energy; with e NULL the energy is not computed (about 10 % faster).
+ * Returns SHELLBD_OK or the status of the neighbour update. */
 int shellbd_forces_compute(const shellbd_network *net, const double *r,
                            double tension, shellbd_neighbours *nl, double *f,
                            shellbd_energy *e);

@@ -24,6 +24,7 @@ typedef struct shellbd_neighbours shellbd_neighbours;
  * or out of memory. */
 shellbd_neighbours *shellbd_neighbours_alloc(size_t n_beads, double cutoff,
                                              double skin);
+/* NULL is a no-op. */
 void shellbd_neighbours_free(shellbd_neighbours *nl);
 
 /* Makes the pair list valid for positions r (layout of network.h): rebuilds
@@ -33,7 +34,8 @@ int shellbd_neighbours_update(shellbd_neighbours *nl, const double *r);
 /* Forces a rebuild on the next update (after positions were replaced). */
 void shellbd_neighbours_invalidate(shellbd_neighbours *nl);
 
-/* The current pair list: pairs (first[k], second[k]), k < count. */
+/* The current pair list: pairs (first[k], second[k]), k < count, bead
+ * indices; the arrays are owned by nl and valid until its next update. */
 size_t shellbd_neighbours_count(const shellbd_neighbours *nl);
 const size_t *shellbd_neighbours_first(const shellbd_neighbours *nl);
 const size_t *shellbd_neighbours_second(const shellbd_neighbours *nl);
