@@ -11,8 +11,10 @@
  *     the separation on the segment at least d - h |w|:
  *       T_i = (h^2 / 6) sum_terms k l 3 |w|^3 / (d - h |w|)^3;
  *   round-off   each force component is a sum of terms of size |k (d - l)|
- *     and F, each computed to a few ulps: |delta f| <= 8 eps S_i, S_i the
- *     sum of those sizes, and the difference divides 2 |delta f| by 2 h:
+ *     and F, each computed to a few ulps, and each term also carries the
+ *     error k eps d of its computed distance (dominant near rest, d ~ l):
+ *     |delta f| <= 8 eps S_i, S_i the sum of k (|d - l| + d) over the terms
+ *     and F, and the difference divides 2 |delta f| by 2 h:
  *       R_i = 8 eps S_i / h,
  *   plus 4 eps sum_j |H_ij v_j| for the product itself.
  * The bound holds only when no term switches on or off on the segment
@@ -139,7 +141,8 @@ static void add_term(const shellbd_network *net, const double *r,
   double dmin = d - reach;
   double t = fd_step * fd_step / 6 * k * l * 3 * w * w * w
              / (dmin * dmin * dmin);
-  double s = fabs(k * (d - l));
+  /* plus the error k eps d of the computed distance (verify/forces_fd.c) */
+  double s = k * (fabs(d - l) + d);
   trunc[i] += t;
   trunc[j] += t;
   size[i] += s;

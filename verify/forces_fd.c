@@ -21,14 +21,18 @@
  *   component, within the bound derived in tests/check_hessian.c (one order
  *   higher: the unit vector's third derivative is at most 3 |w|^3 / d^3):
  *   T_i = (h^2 / 6) sum_terms k l 3 |w|^3 / (d - h |w|)^3 and round-off
- *   8 eps S_i / h + 4 eps sum_j |H_ij v_j|.
+ *   8 eps S_i / h + 4 eps sum_j |H_ij v_j|, S_i the sum over the terms on
+ *   bead i of k (|d - l| + d): a term's force k (d - l) u is computed to a
+ *   few ulps of its size plus the error k eps d of the distance itself,
+ *   which dominates for bonds near their rest length.
  * Both bounds need every term smooth on the segment: no contact (d = c)
  * and no pull-only bond (d = l) within h |w| of switching; a direction
  * that would cross one is redrawn (counted).
  * Balance.  Without load, sum_i f_i = 0 and sum_i r_i x f_i = 0 (pair
  * forces are equal, opposite and central); the sums of m addends err by at
  * most m eps S (and m eps sum_i S_i |r_i| for the torque), S_i the sum of
- * the sizes |k (d - l)| of the terms acting on bead i, S = sum_i S_i + 2F:
+ * the sizes k (|d - l| + d) of the terms acting on bead i, S = sum_i S_i +
+ * 2F:
  * the forces of a balanced shell are small differences of large terms, so
  * the terms, not the net forces, set the round-off.  With the load the
  * total force still vanishes (+F and -F on the poles).
@@ -176,7 +180,9 @@ static int compare(const shellbd_network *net, const double *r, double F,
       double dmin = d - fd_step * w, kl = t.k[q] * t.l[q], w3 = w * w * w;
       T += fd_step * fd_step / 6 * kl * (2 / sqrt(3.0)) * w3 / (dmin * dmin);
       double th = fd_step * fd_step / 6 * kl * 3 * w3 / (dmin * dmin * dmin);
-      double s = fabs(t.k[q] * (d - t.l[q]));
+      /* the term's force k (d - l) u carries the absolute error k eps d of
+       * the computed distance d, which dominates near rest (d ~ l) */
+      double s = t.k[q] * (fabs(d - t.l[q]) + d);
       trunc[i] += th;
       trunc[j] += th;
       size[i] += s;
