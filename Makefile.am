@@ -373,10 +373,12 @@ verify: all $(VERIFY_TESTS)
 
 # docs/verification.md from the newest results: the full tier when every
 # group has run in it, else the fast tier of the last `make check`.
-verify-report:
-	srcdir='$(srcdir)' $(SHELL) $(srcdir)/verify/report.sh \
+verify-report: shellbd$(EXEEXT)
+	srcdir='$(srcdir)' SHELLBD='$(abs_top_builddir)/shellbd' \
+	  $(SHELL) $(srcdir)/verify/report.sh \
 	  '$(abs_top_builddir)/verify-results' \
 	  '$(VERIFY_TESTS) $(VERIFY_SHELL_TESTS) tests/sweep_invariance.sh' \
+	  '$(srcdir)/docs/figures/verification' \
 	  > '$(srcdir)/docs/verification.md.tmp' \
 	  || { rm -f '$(srcdir)/docs/verification.md.tmp'; exit 1; }
 	mv '$(srcdir)/docs/verification.md.tmp' '$(srcdir)/docs/verification.md'

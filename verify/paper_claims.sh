@@ -46,10 +46,16 @@ else
   protocol="--shells 3 --tau-build 10 --tau-zero 2 --tau-sim 5 --window 10"
 fi
 mkdir -p "$work" || exit 1
+# Run inside the work directory with relative file names, so that the
+# provenance the commands record ("# command = ...") names no path of this
+# machine: the kept data go into the report.
+case $SHELLBD in /*) ;; *) SHELLBD=$(pwd)/$SHELLBD ;; esac
+case ${SHELLBD_VERIFY_DIR:-} in ''|/*) ;; *) SHELLBD_VERIFY_DIR=$(pwd)/$SHELLBD_VERIFY_DIR ;; esac
+cd "$work" || exit 1
 die() { echo "FAIL: $*"; [ -f "$tmp/err" ] && cat "$tmp/err"; echo "0 passed, 1 failed"; exit 1; }
 
 for preset in $presets; do
-  curve=$work/curve-$preset.csv
+  curve=curve-$preset.csv
   method="sweep --radius $radii --density 20 --force 0..100 (18) --kT 1e-3 --preset $preset $protocol"
   if [ ! -f "$curve" ]; then
     resume=""
@@ -58,15 +64,15 @@ for preset in $presets; do
       --preset $preset $protocol --jobs ${SHELLBD_VERIFY_JOBS:-2} --quiet $resume \
       -o "$curve" > "$tmp/out" 2> "$tmp/err" || die "sweep ($preset)"
   fi
-  "$SHELLBD" fit "$curve" --skip-refused -o "$tmp/fits-$preset.csv" > "$tmp/fit.out" 2> "$tmp/err" \
+  "$SHELLBD" fit "$curve" --skip-refused -o "fits-$preset.csv" > "$tmp/fit.out" 2> "$tmp/err" \
     || die "fit ($preset)"
   cat "$tmp/err"
-  nfits=$(grep -v '^#' "$tmp/fits-$preset.csv" | awk 'END { print NR - 1 }')
+  nfits=$(grep -v '^#' "fits-$preset.csv" | awk 'END { print NR - 1 }')
   verify_info "$preset: Eq. 3 fitted on $nfits of the radii $radii"
 
   # 7, 8, 9: the power laws (rows of scaling.csv: quantity, points,
   # exponent, exponent_se, ci_low, ci_high, ...)
-  if [ "$nfits" -ge 3 ] && "$SHELLBD" scaling "$tmp/fits-$preset.csv" -o "$tmp/scaling.csv" \
+  if [ "$nfits" -ge 3 ] && "$SHELLBD" scaling "fits-$preset.csv" -o "$tmp/scaling.csv" \
        > "$tmp/out" 2> "$tmp/err"; then
     for law in "k1_scaled 7 -1 Eq._6:_k1/(sigma_sqrt(kbond))_~_R^-1" \
                "k2_scaled 8 -0.25 Eq._7:_k2/kbond_~_R^-0.25" \
@@ -89,7 +95,7 @@ for preset in $presets; do
     done
   fi
   # l2 / l1, weighted mean over radii (SE of each ratio from the two SEs)
-  set -- $(grep -v '^#' "$tmp/fits-$preset.csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  set -- $(grep -v '^#' "fits-$preset.csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { r = $c["l2"] / $c["l1"]; se = r * sqrt(($c["l2_se"] / $c["l2"]) ^ 2 + ($c["l1_se"] / $c["l1"]) ^ 2)
       w = 1 / (se * se); S += w; Sy += w * r }
     END { if (S > 0) printf "%.4g %.3g\n", Sy / S, 1 / sqrt(S); else print "none -" }')
@@ -120,5 +126,15 @@ for preset in $presets; do
     "a first-order strain jump in the tension-strain curve of the largest shell ($preset preset)" "$method" \
     0 "Fig. 2 C" 3 "3 SE, paired over shells" "$z" - "SE"
 done
+# The data behind the report's figures (verify/report.sh): the curves, the
+# per-shell tables and the fits, kept beside the results.
+if [ -n "${SHELLBD_VERIFY_DIR:-}" ]; then
+  keep="$SHELLBD_VERIFY_DIR/paper_claims.data"
+  mkdir -p "$keep" || exit 1
+  for preset in $presets; do
+    cp "curve-$preset.csv" "curve-$preset-shells.csv" "fits-$preset.csv" \
+       "$keep/" || exit 1
+  done
+fi
 verify_end
 exit $?

@@ -9,6 +9,7 @@
 # Exit status 1 when a group has no results in either tier.
 results=$1
 groups=$2
+figures=${3:-}    # a directory for the figures, drawn with $SHELLBD plot
 srcdir=${srcdir:-$(dirname "$0")/..}
 findings="$srcdir/verify/findings.txt"
 rows=$(mktemp "${TMPDIR:-/tmp}/report.XXXXXX") || exit 1
@@ -94,3 +95,41 @@ END {
   for (i = 1; i <= n; i++)
     printf "- `%s` (%s): %s\n", f[i, 1], f[i, 2], cell(f[i, 15])
 }' "$rows"
+
+# Figures named after the paper's, from the data paper_claims.sh kept (the
+# paper preset), when a figure directory and $SHELLBD are given.  A figure
+# that cannot be drawn (too few fits for the scaling plot, no gnuplot) is
+# named with the reason instead.
+[ -n "$figures" ] && [ -n "${SHELLBD:-}" ] || exit 0
+data=""
+for t in full fast; do
+  if [ -f "$results/$t/paper_claims.data/curve-paper.csv" ]; then
+    data="$results/$t/paper_claims.data"; tier=$t; break
+  fi
+done
+[ -n "$data" ] || exit 0
+mkdir -p "$figures" || exit 1
+# the data go beside the figures, and plot runs there, so that the scripts
+# and data files name each other by relative paths only
+cp "$data/curve-paper.csv" "$data/curve-paper-shells.csv" "$data/fits-paper.csv" \
+   "$figures/" || exit 1
+echo ""
+echo "## Figures"
+echo ""
+echo "From the $tier tier of \`paper_claims\` (paper preset), drawn by \`shellbd plot\`."
+echo ""
+rel=$(basename "$(dirname "$figures")")/$(basename "$figures")
+draw() {  # name title kind input
+  if (cd "$figures" && "$SHELLBD" plot "$3" "$4" -o "$1" > "$1.log" 2>&1); then
+    echo "- $2: ![$2]($rel/$1.png)"
+  else
+    echo "- $2: not drawn ($(tail -n 1 "$figures/$1.log"))"
+  fi
+  rm -f "$figures/$1.log"
+}
+echo "The data: [curve]($rel/curve-paper.csv), [per shell]($rel/curve-paper-shells.csv), [fits]($rel/fits-paper.csv)."
+echo ""
+draw fig1a "Fig. 1A, tension-strain curves with Eq. 3 fits" curve curve-paper.csv
+draw fig1bcd "Fig. 1B-D, l1, l2, k1, k2 against R" scaling fits-paper.csv
+draw fig2bd "Fig. 2B, D, transverse strain and normalised modes" buckling curve-paper.csv
+
