@@ -199,21 +199,33 @@ else
     || bad "a filled shell file in an empty work directory: wrong message"
 fi
 # Stopped mid-task and resumed (as above); a checkpoint whose interior line
-# says otherwise is refused.
+# says otherwise is refused.  The whole study takes a few seconds, its
+# shells' construction a good part of it, so a signal may land where no
+# checkpoint is written (exit 3: resumed and signalled again) or after the
+# last task (exit 0: the study is started afresh); any other exit status is
+# a failure.  The delays vary over twelve attempts, so that some land
+# inside a task's Brownian dynamics whatever the speed of the machine.
 resume_flag=
 stopped=0
 checkpoints=0
-for attempt in 1 2 3 4; do
+attempt=0
+for delay in 1 1.5 2 0.7 1.2 1.7 2.2 0.9 1.4 1.9 2.4 1.1; do
+  attempt=$((attempt + 1))
   $SHELLBD sweep $nargs $resume_flag -o "$tmp/nres/curve.csv" > /dev/null 2>&1 &
   pid=$!
-  sleep 1
+  sleep $delay
   kill -INT $pid 2> /dev/null
   wait $pid
   stopped=$?
-  resume_flag=--resume
-  checkpoints=$(ls "$tmp/nres/curve.csv.work" | grep -c '^checkpoint-')
+  checkpoints=$(ls "$tmp/nres/curve.csv.work" 2> /dev/null | grep -c '^checkpoint-')
   [ $stopped -eq 3 ] && [ "$checkpoints" -ge 1 ] && break
+  if [ $stopped -eq 0 ]; then
+    rm -rf "$tmp/nres/curve.csv.work" "$tmp/nres/curve.csv" "$tmp/nres/curve-shells.csv"
+    resume_flag=
+    continue
+  fi
   [ $stopped -ne 3 ] && break
+  resume_flag=--resume
 done
 if [ $stopped -eq 3 ] && [ "$checkpoints" -ge 1 ]; then
   ok "nucleus: SIGINT mid-task leaves a checkpoint"
