@@ -67,6 +67,8 @@ struct shellbd_zerot {
   double beta;                   /* gauge and border scale, f0/a */
   const shellbd_network *net;    /* of the current call */
   double tension;                /* of the current call */
+  double jacobian_shift;         /* added to H's diagonal in Newton's
+                                    Jacobian: 0, or floppy_shift on retry */
   int failure;                   /* status behind a fatal callback return */
   shellbd_neighbours *nl;
   shellbd_hessian *h;
@@ -111,7 +113,8 @@ void shellbd_zerot_params_default(shellbd_zerot_params *p)
     .rtol = 1e-6, .atol = 1e-8, .nonlin_coef = 0.01, .t_max = 1e10, .max_steps = 200000,
     .max_newton = 12, .newton_from = 1e-4, .max_tension_step = 0.1,
     .eigen_shift = 1.0, .eigen_tol = 1e-10,
-    .eigen_max_iter = 400, .escape = 1e-3
+    .eigen_max_iter = 400, .escape = 1e-3,
+    .floppy_shift = 1e-6, .floppy_share = 1e-6
   };
 }
 
@@ -158,6 +161,12 @@ int shellbd_zerot_params_check(const shellbd_zerot_params *p,
                              p->eigen_tol);
   if (!positive(p->escape))
     return shellbd_error_set(err, SHELLBD_EINVAL, fmt, "escape", p->escape);
+  if (!positive(p->floppy_shift))
+    return shellbd_error_set(err, SHELLBD_EINVAL, fmt, "floppy_shift",
+                             p->floppy_shift);
+  if (!positive(p->floppy_share))
+    return shellbd_error_set(err, SHELLBD_EINVAL, fmt, "floppy_share",
+                             p->floppy_share);
   return SHELLBD_OK;
 }
 
@@ -360,7 +369,7 @@ static int fill_pinned_jacobian(const shellbd_zerot *z, SUNMatrix a)
     }
     for (size_t k = row_ptr[row]; k < row_ptr[row + 1]; k++) {
       ai[e] = (sunindextype) col[k];
-      ax[e++] = val[k];
+      ax[e++] = val[k] + (col[k] == row ? z->jacobian_shift : 0.0);
     }
   }
   ap[z->dim] = (sunindextype) e;
@@ -1023,10 +1032,21 @@ static int relax_to(shellbd_zerot *z, double *r, double threshold,
   if (residual > threshold) {
     if ((status = cvode_start(z, z->p.t_max, err)) != SHELLBD_OK)
       return status;
-    long steps = 0, restarts = 0;
+    long steps = 0, restarts = 0, failures = 0;
     double window_start = residual;
     for (;;) {
       int flag = CVode(z->cvode, z->p.t_max, z->yv, &t, CV_ONE_STEP);
+      /* A failed step (the corrector or the error test failing at a
+       * contact kink: the Hessian of Eq. 1 jumps where a pair reaches its
+       * contact distance) restarts from the last accepted state, whose
+       * time and position CVode returned, with a fresh history. */
+      if ((flag == CV_CONV_FAILURE || flag == CV_ERR_FAILURE)
+          && failures < 10) {
+        failures++;
+        if (CVodeReInit(z->cvode, t, z->yv) != CV_SUCCESS)
+          return solver_failure(z, err, "CVodeReInit", -1);
+        continue;
+      }
       if (flag < 0) {
         cvode_stats(z, s);
         return solver_failure(z, err, "CVODE", flag);
@@ -1104,8 +1124,8 @@ int shellbd_zerot_integrate(shellbd_zerot *z, const shellbd_network *net,
 
 /* ---- KINSOL ------------------------------------------------------------------ */
 
-static int newton(shellbd_zerot *z, double *r, shellbd_zerot_stats *s,
-                  shellbd_error *err)
+static int newton_attempt(shellbd_zerot *z, double *r,
+                          shellbd_zerot_stats *s, shellbd_error *err)
 {
   size_t dim = z->dim;
   memcpy(z->r0, r, dim * sizeof *r);
@@ -1137,6 +1157,26 @@ static int newton(shellbd_zerot *z, double *r, shellbd_zerot_stats *s,
   s->energy = energy;
   memcpy(r, z->u, dim * sizeof *r);
   return SHELLBD_OK;
+}
+
+/* Newton with the Jacobian H; when that fails, once more with H +
+ * floppy_shift I (Levenberg-Marquardt): H is singular off the gauge when
+ * the network has floppy modes (the nucleus polymer at rest length), and
+ * the shifted step converges at the rate floppy_shift / lambda on the
+ * stiff modes while the residual has no component on the floppy ones at a
+ * solution.  The first attempt leaves every rigid network's solution as it
+ * was. */
+static int newton(shellbd_zerot *z, double *r, shellbd_zerot_stats *s,
+                  shellbd_error *err)
+{
+  z->jacobian_shift = 0.0;
+  int status = newton_attempt(z, r, s, err);
+  if (status == SHELLBD_OK || status == SHELLBD_ENOMEM)
+    return status;
+  z->jacobian_shift = z->p.floppy_shift;
+  status = newton_attempt(z, r, s, err);
+  z->jacobian_shift = 0.0;
+  return status;
 }
 
 int shellbd_zerot_newton(shellbd_zerot *z, const shellbd_network *net,
@@ -1397,22 +1437,56 @@ int shellbd_zerot_lambda_min(shellbd_zerot *z, const shellbd_network *net,
                                     lambda, vector, err);
 }
 
-static int compliance(shellbd_zerot *z, const double *r, double *c,
-                      double *response, shellbd_error *err)
+/* x = (H_g + shift I)^-1 e and *c = e.x, e the pole load direction
+ * (z->load). */
+static int shifted_response(shellbd_zerot *z, const double *r, double shift,
+                            double *x, double *c, shellbd_error *err)
 {
-  int status = factor_bordered(z, r, 0.0,
+  int status = factor_bordered(z, r, shift,
                                shellbd_hessian_symmetries(z->tension), err);
   if (status != SHELLBD_OK)
     return status;
-  double *e = z->trial, *x = z->vec;
+  double *e = z->load;
   memset(e, 0, z->dim * sizeof *e);
   e[z->net->pole_max] += 1.0;
   e[z->net->pole_min] -= 1.0;
   if ((status = bordered_solve(z, e, x, err)) != SHELLBD_OK)
     return status;
   *c = dot(z->dim, e, x);
+  return SHELLBD_OK;
+}
+
+/* The compliance from two shifted solves, never factorising H_g itself
+ * (singular beyond the symmetry modes for a network with floppy modes,
+ * e.g. a polymer chain at rest length, even where the load does not touch
+ * them).  With a_m = (e.v_m)^2 over the eigenpairs off the symmetry modes,
+ * c(s) = sum_m a_m / (lambda_m + s), and with
+ * g_m = 2 s^2 / ((lambda_m + s)(lambda_m + 2 s)):
+ *   share = s (c(s) - c(2s))  = sum_m a_m g_m / 2   (|e|^2 = 2),
+ *   c     = 2 c(s) - c(2s)    = sum_m (a_m / lambda_m)(1 - g_m),
+ * so the share counts the load on modes with lambda_m << s, and the
+ * Richardson value c is e.H_g^+ e to a relative 2 (s / lambda_m)^2 (below
+ * 1e-8 for s = 1e-6 f0/a and lambda_m >= 0.01 f0/a).  A share above
+ * floppy_share makes c = +INFINITY: the load moves a mechanism.
+ * response (may be NULL) receives 2 x(s) - x(2s), or 0 when floppy. */
+static int compliance(shellbd_zerot *z, const double *r, double *c,
+                      double *response, double *share, shellbd_error *err)
+{
+  double s = z->p.floppy_shift, c1 = 0, c2 = 0;
+  double *x1 = z->vec, *x2 = z->trial;
+  int status = shifted_response(z, r, s, x1, &c1, err);
+  if (status == SHELLBD_OK)
+    status = shifted_response(z, r, 2 * s, x2, &c2, err);
+  if (status != SHELLBD_OK)
+    return status;
+  double w = s * (c1 - c2);
+  if (share != NULL)
+    *share = w;
+  int floppy = w > z->p.floppy_share;
+  *c = floppy ? INFINITY : 2 * c1 - c2;
   if (response != NULL)
-    memcpy(response, x, z->dim * sizeof *x);
+    for (size_t e = 0; e < z->dim; e++)
+      response[e] = floppy ? 0.0 : 2 * x1[e] - x2[e];
   return SHELLBD_OK;
 }
 
@@ -1424,7 +1498,19 @@ int shellbd_zerot_compliance(shellbd_zerot *z, const shellbd_network *net,
   if (status != SHELLBD_OK)
     return status;
   begin_call(z, net, tension);
-  return compliance(z, r, c, response, err);
+  return compliance(z, r, c, response, NULL, err);
+}
+
+int shellbd_zerot_floppy_load(shellbd_zerot *z, const shellbd_network *net,
+                              const double *r, double tension, double *share,
+                              shellbd_error *err)
+{
+  int status = check_size(z, net, err);
+  if (status != SHELLBD_OK)
+    return status;
+  begin_call(z, net, tension);
+  double c = 0;
+  return compliance(z, r, &c, NULL, share, err);
 }
 
 /* ---- geometry ----------------------------------------------------------------- */
@@ -1474,15 +1560,21 @@ static int unstable_count(shellbd_zerot *z, const double *r, int *negative,
                           shellbd_zerot_stats *s, shellbd_error *err)
 {
   int status = inertia(z, r, negative, err);
-  if (status != SHELLBD_OK || *negative >= 0)
+  if (status != SHELLBD_OK || *negative == 0)
     return status;
+  /* Negative pivots (or an inconclusive count, -1): lambda_min decides.
+   * A floppy mode (lambda = 0, zerot.h) has a pivot of round-off size and
+   * either sign; an eigenvalue above -floppy_shift is one of those, not an
+   * instability to escape along. */
   double lambda = 0;
   long it = 0;
   status = lambda_min(z, r, shellbd_hessian_symmetries(z->tension), &lambda,
                       &it, err);
   s->lanczos_iters += it;
   if (status == SHELLBD_OK)
-    *negative = lambda < 0 ? 1 : 0;
+    *negative = lambda >= -z->p.floppy_shift ? 0
+                : *negative > 0                ? *negative
+                                               : 1;
   return status;
 }
 
@@ -1736,13 +1828,13 @@ int shellbd_zerot_k1(shellbd_zerot *z, const shellbd_network *net,
   shellbd_zerot_align(net, state);
   begin_call(z, net, 0.0);
   double c = 0;
-  if ((status = compliance(z, state, &c, NULL, err)) != SHELLBD_OK)
+  if ((status = compliance(z, state, &c, NULL, NULL, err)) != SHELLBD_OK)
     return status;
   if (!(c > 0))
     return shellbd_error_set(err, SHELLBD_ENOCONV,
                              "zerot: k1: compliance %g <= 0 (unstable state)",
                              c);
-  *k1 = 1.0 / c;
+  *k1 = 1.0 / c;   /* 0 for a floppy shell (c = +inf) */
   if (equilibrium != NULL)
     memcpy(equilibrium, state, z->dim * sizeof *state);
   return SHELLBD_OK;

@@ -396,6 +396,70 @@ START_TEST(test_k1_is_the_slope)
 }
 END_TEST
 
+/* A square of side l (corners 0, 1, 2, 3; bonds k along the sides, rest l)
+ * pulled at the opposite corners 0 and 2 has, at F = 0, two zero modes off
+ * the rigid motions (12 - 6 coordinates, 4 bonds): the rhombus, which
+ * moves the poles apart, and the fold about a diagonal.  A bond k_d across
+ * the other diagonal 1-3 stops the rhombus only: the fold stays, with e.v
+ * = 0 (it moves the poles out of the plane), so H is still singular off
+ * the modes while the load sees a rigid structure.  Pulling 0 and 2 apart
+ * by 2u and letting 1 and 3 in by v each: U = k (u - v)^2 + 2 k_d v^2 -
+ * F 2u, minimal at u - v = F/k, v = F/(2 k_d), so the compliance is
+ * c = d(2u)/dF = 2/k + 1/k_d.  The Richardson value's error is
+ * 2 (s/lambda)^2 relative (zerot.c), s = 1e-6 against lambda >= k_d/2 here:
+ * 1e-12 covers it with round-off. */
+START_TEST(test_floppy_square)
+{
+  const double l = 3.0, k = 100.0, k_d = 40.0, d = l / sqrt(2.0);
+  const double x[4] = { d, 0, -d, 0 }, y[4] = { 0, d, 0, -d };
+  for (int diagonal = 0; diagonal < 2; diagonal++) {
+    shellbd_network *net = shellbd_network_alloc(4);
+    for (size_t i = 0; i < 4; i++) {
+      net->r[i] = x[i];
+      net->r[4 + i] = y[i];
+      net->r[8 + i] = 0.0;
+    }
+    for (size_t i = 0; i < 4; i++)
+      ck_assert_int_eq(shellbd_network_add_bond(net, i, (i + 1) % 4, l, k,
+                                                SHELLBD_BOND_HARMONIC,
+                                                SHELLBD_ORIGIN_SHELL),
+                       SHELLBD_OK);
+    if (diagonal)
+      ck_assert_int_eq(shellbd_network_add_bond(net, 1, 3, 2 * d, k_d,
+                                                SHELLBD_BOND_HARMONIC,
+                                                SHELLBD_ORIGIN_SHELL),
+                       SHELLBD_OK);
+    net->pole_min = 2;
+    net->pole_max = 0;
+    shellbd_zerot *z = workspace(net, NULL);
+    shellbd_error err = { 0 };
+    double c = 0, share = -1, k1 = -1;
+    ck_assert_msg(shellbd_zerot_floppy_load(z, net, net->r, 0.0, &share,
+                                            &err) == SHELLBD_OK, "%s",
+                  err.message);
+    ck_assert_msg(shellbd_zerot_compliance(z, net, net->r, 0.0, &c, NULL,
+                                           &err) == SHELLBD_OK, "%s",
+                  err.message);
+    ck_assert_msg(shellbd_zerot_k1(z, net, net->r, &k1, NULL, NULL, &err)
+                      == SHELLBD_OK, "%s", err.message);
+    if (diagonal) {
+      /* the fold carries no load: share ~ 2 (s/lambda)^2 or round-off */
+      ck_assert_msg(share < 1e-10, "share %g", share);
+      ck_assert_close(c, 2 / k + 1 / k_d, 1e-12 * (2 / k + 1 / k_d));
+      ck_assert_close(k1, 1 / (2 / k + 1 / k_d), 1e-10 * k1);
+    } else {
+      /* the rhombus: (e.v)^2 / |e|^2 = 1/2 for v the rhombus mode
+       * (0 and 2 out along x, 1 and 3 in along y, normalised) */
+      ck_assert_close(share, 0.5, 1e-6);
+      ck_assert(isinf(c) && c > 0);
+      ck_assert(k1 == 0.0);
+    }
+    shellbd_zerot_free(z);
+    shellbd_network_free(net);
+  }
+}
+END_TEST
+
 /* ---- continuation ------------------------------------------------------------------ */
 
 START_TEST(test_follow_up_and_down)
@@ -573,6 +637,7 @@ static Suite *zerot_suite(void)
   TCase *response = tcase_create("response");
   tcase_set_timeout(response, 120);
   tcase_add_test(response, test_k1_is_the_slope);
+  tcase_add_test(response, test_floppy_square);
   tcase_add_test(response, test_follow_up_and_down);
   suite_add_tcase(s, response);
   TCase *errors = tcase_create("errors");

@@ -379,7 +379,8 @@ static int visit(sweep *w, const tension_list *l, int reverse, double *r,
 /* ---- provenance ---------------------------------------------------------------- */
 
 static int describe(const solve_options *o, const tension_list *l,
-                    const char *command, double k1, shellbd_meta *m)
+                    const char *command, double k1, double floppy,
+                    shellbd_meta *m)
 {
   const shellbd_zerot_params *p = &o->zp;
   int s = cli_meta_provenance(m, command);
@@ -412,6 +413,8 @@ static int describe(const solve_options *o, const tension_list *l,
                                                       "KLU");
   if (!s) s = shellbd_meta_set(m, "sundials", shellbd_zerot_sundials_version());
   if (!s && o->stiffness) s = shellbd_meta_set_double(m, "k1", k1);
+  if (!s && o->stiffness)
+    s = shellbd_meta_set_double(m, "k1_floppy_share", floppy);
   if (!s) s = shellbd_meta_set(m, "units", "length a, force f0, stiffness "
                                "f0/a, energy f0 a");
   return s;
@@ -488,15 +491,28 @@ static int run_sweep(const solve_options *o, const tension_list *l,
       goto done;
     }
   }
-  double k1 = NAN;
+  double k1 = NAN, floppy = NAN;
   if (o->stiffness) {
     shellbd_zerot_stats s;
-    if (shellbd_zerot_k1(w.z, net, net->r, &k1, NULL, &s, &err)) {
+    double *equilibrium = malloc(3 * net->n_beads * sizeof *equilibrium);
+    if (equilibrium == NULL) {
+      rc = cli_runtime_error(cmd, "out of memory");
+      goto done;
+    }
+    int status = shellbd_zerot_k1(w.z, net, net->r, &k1, equilibrium, &s,
+                                  &err);
+    /* k1 = 0 says the load moves a mechanism; the share says how much of
+     * it does (zerot.h), for a rigid shell a number near round-off. */
+    if (status == SHELLBD_OK)
+      status = shellbd_zerot_floppy_load(w.z, net, equilibrium, 0.0, &floppy,
+                                         &err);
+    free(equilibrium);
+    if (status != SHELLBD_OK) {
       rc = cli_runtime_error(cmd, "--stiffness: %s", err.message);
       goto done;
     }
   }
-  if (describe(o, l, command, k1, meta) != SHELLBD_OK) {
+  if (describe(o, l, command, k1, floppy, meta) != SHELLBD_OK) {
     rc = cli_runtime_error(cmd, "out of memory");
     goto done;
   }
@@ -532,7 +548,7 @@ static int run_sweep(const solve_options *o, const tension_list *l,
   printf("rows: %zu\nkinsol: %zu\ncvode: %zu\nmax_residual: %.3g\n", w.rows,
          w.kinsol_rows, w.cvode_rows, w.max_residual);
   if (o->stiffness)
-    printf("k1: %.10g\n", k1);
+    printf("k1: %.10g\nk1_floppy_share: %.3g\n", k1, floppy);
   printf("cpu_seconds: %.3g\n", (double) (clock() - started) / CLOCKS_PER_SEC);
 done:
   shellbd_output_abort(out);

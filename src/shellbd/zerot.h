@@ -92,6 +92,11 @@ typedef struct {
   double escape;           /* relax: largest bead displacement along the
                               unstable eigenvector to leave a saddle, a
                               (1e-3) */
+  /* floppy modes (shellbd_zerot_floppy_load) */
+  double floppy_shift;     /* s, f0/a: modes with lambda << s count as
+                              floppy (1e-6) */
+  double floppy_share;     /* above this share of the load on them the
+                              compliance is infinite (1e-6) */
 } shellbd_zerot_params;
 
 /* The defaults above. */
@@ -192,19 +197,35 @@ int shellbd_zerot_unstable_modes(shellbd_zerot *z, const shellbd_network *net,
                                  const double *r, double tension,
                                  int *negative, shellbd_error *err);
 
+/* The share of the pole load on the floppy modes at r: the zero-stiffness
+ * directions of H off the symmetry modes, which a network with fewer bonds
+ * than degrees of freedom (the nucleus shells, z = 4) has at F = 0.
+ *   share = sum_m (e.v_m)^2 g(lambda_m / s) / |e|^2,
+ * g(x) = 2 / ((1 + x)(2 + x)): 1 for lambda_m << s, 2 (s/lambda_m)^2 for
+ * lambda_m >> s; s = floppy_shift.  From two shifted solves (no
+ * eigenvectors).  A rigid state gives at most 2 (s/lambda_soft)^2 (for
+ * the defaults and the shells of N = 250-1000, below 1e-10; docs/zerot.md);
+ * a floppy one, the load's share on the null space, 0.01-0.1 for the
+ * nucleus shells. */
+int shellbd_zerot_floppy_load(shellbd_zerot *z, const shellbd_network *net,
+                              const double *r, double tension, double *share,
+                              shellbd_error *err);
+
 /* The compliance c = e . H_g^+ e (a/f0) at r: the change of
  * x_pole_max - x_pole_min per unit change of F along the branch, H_g^+ the
  * inverse of H compressed to the complement of the symmetry modes at this
  * tension, e = +1 on x of pole_max and -1 on x of pole_min (not normalised:
  * the load is F e).  The local stiffness is 1 / c.  response (3N, may be
  * NULL) receives H_g^+ e = dr/dF.  Meaningful at a stable equilibrium whose
- * pole axis is along x (where e is orthogonal to the modes). */
+ * pole axis is along x (where e is orthogonal to the modes).  +INFINITY
+ * (response 0) when the floppy share exceeds floppy_share: the load then
+ * moves the shell along a mechanism and the linear stiffness 1/c is 0. */
 int shellbd_zerot_compliance(shellbd_zerot *z, const shellbd_network *net,
                              const double *r, double tension, double *c,
                              double *response, shellbd_error *err);
 
 /* k1 = 1 / (e . H^+ e) at F = 0 (Eq. 3's small-tension spring constant, a
- * deterministic linear response): the steady state at F = 0 from r (r is
+ * deterministic linear response; 0 for a floppy state): the steady state at F = 0 from r (r is
  * not modified), rotated so that its pole axis is along x, then
  * 1 / compliance.  equilibrium (3N, may be NULL) receives that state. */
 int shellbd_zerot_k1(shellbd_zerot *z, const shellbd_network *net,
