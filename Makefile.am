@@ -322,7 +322,7 @@ bench_bench_zerot_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 # verify-results/<tier>/; `make verify-report` turns the newest tier present
 # into docs/verification.md.
 VERIFY_TESTS = verify/zerot_crosscheck verify/em_exact verify/weak_order \
-	verify/forces_fd
+	verify/forces_fd verify/nucleus_t0
 VERIFY_SHELL_TESTS = verify/units.sh verify/tzero_limit.sh \
 	verify/paper_claims.sh
 VERIFY_COMMON = verify/verify.c verify/verify.h
@@ -336,6 +336,8 @@ verify_weak_order_SOURCES = verify/weak_order.c $(VERIFY_COMMON)
 verify_weak_order_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 verify_forces_fd_SOURCES = verify/forces_fd.c $(VERIFY_COMMON)
 verify_forces_fd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+verify_nucleus_t0_SOURCES = verify/nucleus_t0.c $(VERIFY_COMMON)
+verify_nucleus_t0_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 SHELL_TESTS += $(VERIFY_SHELL_TESTS)
 AM_TESTS_ENVIRONMENT += \
 	SHELLBD_VERIFY_TIER=fast; export SHELLBD_VERIFY_TIER; \
@@ -426,3 +428,5 @@ man-update: shellbd$(EXEEXT)
 # (VERIFY_SHELL_TESTS: a name ending in _SCRIPTS is an automake primary.)
 VERIFY_SHELL_TESTS += verify/nucleus_fig4.sh
 EXTRA_DIST += verify/nucleus_fig4.sh
+VERIFY_SHELL_TESTS += verify/buckling_t0.sh
+EXTRA_DIST += verify/buckling_t0.sh

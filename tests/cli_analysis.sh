@@ -322,6 +322,53 @@ new_case_dir
 expect_usage "plot: unknown kind" "bogus" "$SHELLBD" plot bogus "$good/curve.csv" -o "$dir/f"
 new_case_dir
 expect_usage "plot: missing -o" "--output" "$SHELLBD" plot curve "$good/curve.csv"
+# several curve files in one figure (Fig. 4B, D: filled against empty):
+# each file's branch titled by its file's stem; the merged modes are those
+# of each file drawn alone
+cp "$good/curve.csv" "$work/smooth.csv"
+cp "$jumpy/curve.csv" "$work/jumpy.csv"
+new_case_dir
+expect_success "plot curve, two files" "$SHELLBD" plot curve "$work/smooth.csv" \
+  "$work/jumpy.csv" --no-render -o "$dir/two"
+check "plot curve, two files: one block each, titled by file" \
+  test "$(grep -c '^# smooth$\|^# jumpy$' "$dir/two.dat")" -eq 2
+# a fitted branch has a line of 201 points, a refused one the point "0 0"
+check "plot curve, two files: both fitted" \
+  test "$(grep -c '^# smooth: Eq. 3$\|^# jumpy: Eq. 3$' "$dir/two-fit.dat")" -eq 2 \
+  -a "$(grep -c '^[0-9]' "$dir/two-fit.dat")" -eq 402
+check "plot curve, two files: the key names them" \
+  grep -q "index 1 using 1:2:3 .* title 'jumpy'" "$dir/two.gp"
+check "plot curve, two files: not titled Fig. 1A" \
+  grep -q "^set title 'Tension-strain relations with Eq. 3 fits'$" "$dir/two.gp"
+expect_success "plot buckling, two files" "$SHELLBD" plot buckling \
+  "$work/smooth.csv" "$work/jumpy.csv" --no-render -o "$dir/two"
+check "plot buckling, two files: a modes panel each" \
+  test "$(grep -c "^set title 'D: normalised Fourier modes (Eq. 8), \(smooth\|jumpy\)'$" "$dir/two.gp")" -eq 4 \
+  -a "$(grep -c '^set multiplot layout 1,3$' "$dir/two.gp")" -eq 2
+check "plot buckling, two files: one scale for the modes panels" \
+  test "$(grep '^set yrange' "$dir/two.gp" | sort -u | wc -l)" -eq 1
+expect_success "plot buckling, one file" "$SHELLBD" plot buckling \
+  "$work/jumpy.csv" --no-render -o "$dir/one"
+grep -v '^#' "$dir/one-modes.dat" >"$work/modes.one"
+awk '/^$/ { blank++ } blank >= 2 && !/^#/ && !/^$/' "$dir/two-modes.dat" >"$work/modes.two"
+check "plot buckling, two files: the second file's modes as drawn alone" \
+  cmp -s "$work/modes.one" "$work/modes.two"
+check "plot buckling, one file: no index in the modes panel" \
+  test "$(grep -c "one-modes.dat' index" "$dir/one.gp")" -eq 0
+new_case_dir
+expect_usage "plot: a missing second file" "missing.csv" \
+  "$SHELLBD" plot curve "$work/smooth.csv" "$work/missing.csv" -o "$dir/f"
+new_case_dir
+expect_usage "plot buckling: --branch beyond a file's branches" "smooth.csv has 1 branch" \
+  "$SHELLBD" plot buckling "$work/smooth.csv" "$work/jumpy.csv" --branch 2 -o "$dir/f"
+new_case_dir
+expect_usage "plot scaling: one file only" "unexpected argument" \
+  "$SHELLBD" plot scaling "$work/fits.csv" "$work/fits.csv" -o "$dir/f"
+new_case_dir
+expect_usage "plot curve: at most 8 files" "unexpected argument" \
+  "$SHELLBD" plot curve "$work/smooth.csv" "$work/smooth.csv" "$work/smooth.csv" \
+  "$work/smooth.csv" "$work/smooth.csv" "$work/smooth.csv" "$work/smooth.csv" \
+  "$work/smooth.csv" "$work/jumpy.csv" -o "$dir/f"
 if command -v gnuplot >/dev/null 2>&1; then
   out="$work/figs"
   mkdir "$out"
@@ -329,7 +376,11 @@ if command -v gnuplot >/dev/null 2>&1; then
   expect_success "plot scaling" "$SHELLBD" plot scaling "$work/fits.csv" -o "$out/f1bcd"
   expect_success "plot buckling" "$SHELLBD" plot buckling "$jumpy/curve.csv" -o "$out/f2bd"
   expect_success "plot experiment" "$SHELLBD" plot experiment "$work/exp.csv" -o "$out/f4a"
-  for f in f1a f1bcd f2bd f4a; do
+  expect_success "plot curve, two files" "$SHELLBD" plot curve "$work/smooth.csv" \
+    "$work/jumpy.csv" -o "$out/f4b"
+  expect_success "plot buckling, two files" "$SHELLBD" plot buckling \
+    "$work/smooth.csv" "$work/jumpy.csv" -o "$out/f4d"
+  for f in f1a f1bcd f2bd f4a f4b f4d; do
     check "plot $f: PNG and SVG" test -s "$out/$f.png" -a -s "$out/$f.svg"
     check "plot $f: no temporaries" test ! -e "$out/$f.png.part" -a ! -e "$out/$f.gnuplot.log"
   done

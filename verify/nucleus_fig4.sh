@@ -9,9 +9,8 @@
 #   2. `shellbd fit` (Eq. 3) of both curves: k1, k2 with their SEs;
 #   3. `shellbd buckling` of both curves with the per-shell tables: the
 #      largest strain jump (paired SE over shells) and the modes F_n (Eq. 8);
-#   4. `shellbd solve --stiffness` on a built nucleus: the T = 0 k1 by the
-#      Hessian against the finite-difference slope of the same solver's
-#      force balance (a correctness check).
+# The T = 0 reference of the same shells (k1 at T = 0, which is 0 for both
+# interiors: the z = 4 shells are floppy) is verify/nucleus_t0.c.
 # Claims (replication: REPRODUCED / NOT REPRODUCED, never a failure):
 #   (a) k1 filled - k1 empty > 3 SE (Fig. 4B: chromatin stiffens the
 #       small-tension response);
@@ -53,7 +52,6 @@ if [ "$verify_tier" = full ]; then
   shells=11
   forces=0,1,2,5,10,20,50,100,200,300,400,500,600
   stages="--tau-zero 1000 --tau-sim 7500 --window 2500"
-  cap=3600
 else
   work=$(mktemp -d "${TMPDIR:-/tmp}/nucleus_fig4.XXXXXX") || exit 1
   trap 'rm -rf "$work"' EXIT
@@ -61,7 +59,6 @@ else
   shells=3
   forces=0,0.25,0.5,1,2,4,8,16,32,60
   stages="--tau-zero 10 --tau-sim 5 --window 10"
-  cap=20
 fi
 trap 'exit 1' HUP INT TERM
 verify_info "tier $verify_tier: $shells shells, tensions $forces f0, $stages," \
@@ -157,6 +154,30 @@ for preset in paper authors-code; do
       -o "$out-modes.csv" > "$out.buckling.log" 2>&1 \
       || verify_info "$preset $interior: buckling failed: $(tail -n 1 "$out.buckling.log")"
   done
+  # The data behind the report's Fig. 4B, D (verify/report.sh): both
+  # curves, their fits and modes tables, kept beside the results.  The
+  # preset's old copies go first, so that a failed study leaves no stale
+  # file to be drawn beside a fresh one.  The commands ran on names under
+  # $work, which their provenance headers ("# command = ...") record: that
+  # prefix is cut (literally, by index(): $work may hold regex characters)
+  # so that what is kept names no path of this machine.
+  if [ -n "${SHELLBD_VERIFY_DIR:-}" ]; then
+    keep="$SHELLBD_VERIFY_DIR/nucleus_fig4.data"
+    mkdir -p "$keep" || exit 1
+    for interior in empty filled; do
+      for table in "" -fit -modes; do
+        name=$preset-$interior$table.csv
+        rm -f "$keep/$name"
+        # a refused fit leaves an empty file, a failed buckling none
+        [ $ok = 1 ] && [ -s "$work/$name" ] || continue
+        prefix="$work/" awk '{
+            while ((i = index($0, ENVIRON["prefix"])) > 0)
+              $0 = substr($0, 1, i - 1) substr($0, i + length(ENVIRON["prefix"]))
+            print }' "$work/$name" > "$keep/$name.tmp" \
+          && mv "$keep/$name.tmp" "$keep/$name" || exit 1
+      done
+    done
+  fi
   [ $ok = 1 ] || continue
   e="$work/$preset-empty"
   f="$work/$preset-filled"
@@ -210,31 +231,6 @@ for preset in paper authors-code; do
     "3 SE of the difference; SEs of the ensemble means (shells) in quadrature over modes, tensions and studies" \
     "$d" "$s" "1/a"
 
-  # T = 0: the solver's k1 by the Hessian (--stiffness) on the built nucleus
-  # of shell 0, against the slope dF/dD of its own force balance at F = 0
-  # and F = 0.01 (D: the pole-to-pole distance, the coordinate conjugate to
-  # the pole forces).  Capped at $cap CPU seconds.
-  net="$f.work/shell-p0-s0.net"
-  if ( ulimit -t $cap; "$SHELLBD" solve "$net" --force 0,0.01 --stiffness \
-         --preset "$preset" -o "$f-t0.csv" ) > "$f.solve.log" 2>&1; then
-    k1h=$(awk '/^k1: / { print $2 }' "$f.solve.log")
-    kfd=$(grep -v '^#' "$f-t0.csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-      { F[NR] = $c["force"]; D[NR] = $c["pole_distance"] }
-      END { if (D[3] != D[2]) printf "%.6g\n", (F[3] - F[2]) / (D[3] - D[2]) }')
-    verify_info "$preset filled, T = 0: k1 (Hessian) $k1h f0/a = $(nn_um "$k1h") nN/um; finite difference $kfd f0/a"
-    tol=$(awk -v k="$k1h" 'BEGIN { printf "%.6g\n", 0.02 * (k < 0 ? -k : k) }')
-    verify_report "nucleus-t0-k1-$preset" 12 correctness within \
-      "$preset: the T = 0 solver's k1 of the filled shell equals the slope of its force balance" \
-      "shellbd solve --stiffness (1/(e.H+e)) vs (0.01 f0)/(D(0.01) - D(0)) on the built nucleus" \
-      "$k1h" "the Hessian's linear response" "$tol" \
-      "2 % of k1: the secant over dF = 0.01 f0 departs from the tangent by ~dF/F1* ~ 1 % (F1* >= 1 f0 in the fits); the solver's residual 1e-9 f0 is negligible" \
-      "$kfd" - "f0/a"
-  else
-    verify_info "$preset filled, T = 0: shellbd solve --stiffness gave no k1 (within $cap CPU s):" \
-      "$(tail -n 1 "$f.solve.log" | grep . || echo "stopped at the CPU cap")" \
-      "-- the Hessian of the filled shell is singular in the polymer's floppy modes (chain angles" \
-      "cost nothing; pull-only links slack): the T = 0 reference is not available; check skipped"
-  fi
 done
 
 verify_end

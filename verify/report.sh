@@ -96,40 +96,83 @@ END {
     printf "- `%s` (%s): %s\n", f[i, 1], f[i, 2], cell(f[i, 15])
 }' "$rows"
 
-# Figures named after the paper's, from the data paper_claims.sh kept (the
-# paper preset), when a figure directory and $SHELLBD are given.  A figure
-# that cannot be drawn (too few fits for the scaling plot, no gnuplot) is
-# named with the reason instead.
+# Figures named after the paper's, from the data paper_claims.sh (the
+# empty shell, paper preset) and nucleus_fig4.sh (filled against empty, both
+# presets) kept, each from its newest tier, when a figure directory and
+# $SHELLBD are given.  A figure that cannot be drawn (too few fits for the
+# scaling plot, no gnuplot) is named with the reason instead.
 [ -n "$figures" ] && [ -n "${SHELLBD:-}" ] || exit 0
-data=""
-for t in full fast; do
-  if [ -f "$results/$t/paper_claims.data/curve-paper.csv" ]; then
-    data="$results/$t/paper_claims.data"; tier=$t; break
-  fi
-done
-[ -n "$data" ] || exit 0
+# newest TABLE: the tier (full, else fast) whose results hold TABLE
+newest() {
+  for t in full fast; do
+    if [ -f "$results/$t/$1" ]; then echo $t; return; fi
+  done
+}
+claims_tier=$(newest paper_claims.data/curve-paper.csv)
+nucleus_tier=$(newest nucleus_fig4.data/paper-filled.csv)
+[ -n "$claims_tier$nucleus_tier" ] || exit 0
 mkdir -p "$figures" || exit 1
 # the data go beside the figures, and plot runs there, so that the scripts
-# and data files name each other by relative paths only
-cp "$data/curve-paper.csv" "$data/curve-paper-shells.csv" "$data/fits-paper.csv" \
-   "$figures/" || exit 1
+# and data files name each other by relative paths only; each copy is
+# renamed into place, so that an interrupted report leaves no torn table
+keep() {  # directory file...
+  from=$1
+  shift
+  for file in "$@"; do
+    cp "$from/$file" "$figures/$file.tmp" && mv "$figures/$file.tmp" "$figures/$file" \
+      || { rm -f "$figures/$file.tmp"; exit 1; }
+  done
+}
 echo ""
 echo "## Figures"
 echo ""
-echo "From the $tier tier of \`paper_claims\` (paper preset), drawn by \`shellbd plot\`."
-echo ""
 rel=$(basename "$(dirname "$figures")")/$(basename "$figures")
-draw() {  # name title kind input
-  if (cd "$figures" && "$SHELLBD" plot "$3" "$4" -o "$1" > "$1.log" 2>&1); then
-    echo "- $2: ![$2]($rel/$1.png)"
+draw() {  # name title kind input...
+  name=$1 title=$2
+  shift 2
+  if (cd "$figures" && "$SHELLBD" plot "$@" -o "$name" > "$name.log" 2>&1); then
+    echo "- $title: ![$title]($rel/$name.png)"
   else
-    echo "- $2: not drawn ($(tail -n 1 "$figures/$1.log"))"
+    echo "- $title: not drawn ($(tail -n 1 "$figures/$name.log"))"
   fi
-  rm -f "$figures/$1.log"
+  rm -f "$figures/$name.log"
 }
-echo "The data: [curve]($rel/curve-paper.csv), [per shell]($rel/curve-paper-shells.csv), [fits]($rel/fits-paper.csv)."
-echo ""
-draw fig1a "Fig. 1A, tension-strain curves with Eq. 3 fits" curve curve-paper.csv
-draw fig1bcd "Fig. 1B-D, l1, l2, k1, k2 against R" scaling fits-paper.csv
-draw fig2bd "Fig. 2B, D, transverse strain and normalised modes" buckling curve-paper.csv
-
+if [ -n "$claims_tier" ]; then
+  keep "$results/$claims_tier/paper_claims.data" curve-paper.csv \
+    curve-paper-shells.csv fits-paper.csv
+  echo "From the $claims_tier tier of \`paper_claims\` (paper preset), drawn by \`shellbd plot\`."
+  echo ""
+  echo "The data: [curve]($rel/curve-paper.csv), [per shell]($rel/curve-paper-shells.csv), [fits]($rel/fits-paper.csv)."
+  echo ""
+  draw fig1a "Fig. 1A, tension-strain curves with Eq. 3 fits" curve curve-paper.csv
+  draw fig1bcd "Fig. 1B-D, l1, l2, k1, k2 against R" scaling fits-paper.csv
+  draw fig2bd "Fig. 2B, D, transverse strain and normalised modes" buckling curve-paper.csv
+fi
+if [ -n "$nucleus_tier" ]; then
+  data="$results/$nucleus_tier/nucleus_fig4.data"
+  [ -z "$claims_tier" ] || echo ""
+  echo "From the $nucleus_tier tier of \`nucleus_fig4\`: shells filled with a tethered"
+  echo "cross-linked polymer (the nucleus model) against the same shells empty,"
+  echo "drawn by \`shellbd plot\` with both curve files in one figure."
+  for preset in paper authors-code; do
+    [ -f "$data/$preset-filled.csv" ] && [ -f "$data/$preset-empty.csv" ] || continue
+    # the fits and modes tables are absent when the fit or buckling refused
+    links="[filled]($rel/$preset-filled.csv), [empty]($rel/$preset-empty.csv)"
+    keep "$data" "$preset-filled.csv" "$preset-empty.csv"
+    for table in filled-fit empty-fit filled-modes empty-modes; do
+      if [ -f "$data/$preset-$table.csv" ]; then
+        keep "$data" "$preset-$table.csv"
+        links="$links, [${table%-*} ${table#*-}]($rel/$preset-$table.csv)"
+      fi
+    done
+    suffix=""
+    [ "$preset" = paper ] || suffix=-$preset
+    echo ""
+    echo "The data ($preset preset): $links."
+    echo ""
+    draw "fig4b$suffix" "Fig. 4B, tension-strain curves of filled and empty shells with Eq. 3 fits ($preset preset)" \
+      curve "$preset-filled.csv" "$preset-empty.csv"
+    draw "fig4d$suffix" "Fig. 4D with its inset, normalised modes and transverse strain, filled and empty ($preset preset)" \
+      buckling "$preset-filled.csv" "$preset-empty.csv"
+  done
+fi

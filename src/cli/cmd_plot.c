@@ -1,11 +1,13 @@
 /* cli/cmd_plot.c: `shellbd plot KIND INPUT -o PREFIX`, the paper's figures
  * drawn by gnuplot as PREFIX.png and PREFIX.svg:
- *   curve curve.csv        tension-strain with the Eq. 3 fits (Fig. 1A)
+ *   curve curve.csv...     tension-strain with the Eq. 3 fits (Fig. 1A;
+ *                          filled against empty shells, Fig. 4B)
  *   scaling fits.csv       l1, l2, k1/(sigma sqrt(kbond)), k2/kbond against
  *                          R on log-log axes with the fitted power laws
  *                          (Fig. 1 B-D)
- *   buckling curve.csv     transverse strain and the normalised Fourier
- *                          modes of Eq. 8 against tension (Fig. 2 B, D)
+ *   buckling curve.csv...  transverse strain and the normalised Fourier
+ *                          modes of Eq. 8 against tension (Fig. 2 B, D;
+ *                          filled against empty, Fig. 4D and its inset)
  *   network shell.net      a shell state with its bonds, side and end-on
  *                          (Fig. 2A)
  *   experiment data.csv    force against extension with the short- and
@@ -14,7 +16,10 @@
  * always written first (atomically), so the figure can be redrawn or
  * restyled without shellbd; then gnuplot renders, into temporary names
  * renamed only when it succeeded.  Without gnuplot the command says so and
- * exits with status 1, the data and script in place. */
+ * exits with status 1, the data and script in place.
+ * curve and buckling take several curve files, to compare studies in one
+ * figure (Fig. 4B, D: the same shells with and without a nucleus): their
+ * branches are drawn together, each titled by its file's name. */
 #include <errno.h>
 #include <fcntl.h>
 #include <getopt.h>
@@ -38,8 +43,14 @@ static const char cmd[] = "plot";
 
 enum { M = SHELLBD_N_MODES };
 
+/* Curve files of one figure: beyond a few, neither the key nor the
+ * default line colours tell them apart. */
+enum { MAX_INPUTS = 8 };
+
 typedef struct {
   const char *kind, *input, *prefix, *gnuplot, *zero_t;
+  const char *inputs[MAX_INPUTS];   /* input == inputs[0] */
+  size_t n_inputs;
   size_t branch;        /* buckling: the branch whose modes are drawn (1..) */
   int render;
 } plot_options;
@@ -58,7 +69,7 @@ static const struct option long_options[] = {
 
 static void print_help(void)
 {
-  printf("usage: shellbd plot KIND INPUT -o PREFIX [options]\n"
+  printf("usage: shellbd plot KIND INPUT... -o PREFIX [options]\n"
          "\n"
          "kinds:\n"
          "  curve curve.csv      tension-strain with Eq. 3 fits (Fig. 1A)\n"
@@ -73,6 +84,14 @@ static void print_help(void)
          "  experiment data.csv  force vs extension with the two regimes "
          "(Fig. 4A)\n"
          "\n"
+         "curve and buckling take up to 8 curve files, drawn in one figure "
+         "(filled vs\n"
+         "empty shells: Fig. 4B, 4D), each file's branches titled by its "
+         "name without\n"
+         "directory and .csv; buckling then draws the modes of each file "
+         "in a panel\n"
+         "of its own, on a common scale.\n"
+         "\n"
          "Writes PREFIX.dat (and PREFIX-*.dat), the gnuplot script PREFIX.gp,"
          " then\nrenders PREFIX.png and PREFIX.svg with gnuplot.\n"
          "\n"
@@ -81,7 +100,8 @@ static void print_help(void)
          " or gnuplot)\n"
          "  --no-render          write the data and the script only\n"
          "  --branch K           buckling: the branch whose modes are drawn "
-         "(default 1)\n"
+         "(default 1),\n"
+         "                       of each file\n"
          "  --zero-t FILE        curve: also draw, as a line, a curve with "
          "columns force\n"
          "                       and strain, or the output of 'shellbd solve' "
@@ -130,10 +150,15 @@ static int parse_options(int argc, char **argv, plot_options *o)
                            "buckling, network, experiment)", o->kind);
   if (optind + 1 >= argc)
     return cli_usage_error(cmd, "%s: missing the input file", o->kind);
-  int rc = cli_no_extra_arguments(cmd, argc, argv, optind, 2);
+  const int several = strcmp(o->kind, "curve") == 0
+                      || strcmp(o->kind, "buckling") == 0;
+  int rc = cli_no_extra_arguments(cmd, argc, argv, optind,
+                                  several ? 1 + MAX_INPUTS : 2);
   if (rc != CLI_EXIT_OK)
     return rc;
-  o->input = argv[optind + 1];
+  for (int k = optind + 1; k < argc; k++)
+    o->inputs[o->n_inputs++] = argv[k];
+  o->input = o->inputs[0];
   if (o->prefix == NULL)
     return cli_missing(cmd, "--output");
   if (strpbrk(o->prefix, "\n\r") != NULL || o->prefix[0] == '\0')
@@ -223,6 +248,80 @@ static void gp_string(FILE *f, const char *text)
   fputc('\'', f);
 }
 
+/* ---- several curve files ----------------------------------------------------- */
+
+/* The legend title of a file: its name without directory and ".csv". */
+static void file_stem(const char *path, char *stem, size_t size)
+{
+  const char *base = strrchr(path, '/');
+  base = base != NULL ? base + 1 : path;
+  size_t n = strlen(base);
+  if (n > 4 && strcmp(base + n - 4, ".csv") == 0)
+    n -= 4;
+  if (n >= size)
+    n = size - 1;
+  memcpy(stem, base, n);
+  stem[n] = '\0';
+}
+
+/* Reads o->inputs into one set: the branches of file k are
+ * curve[first[k] .. first[k + 1] - 1], first[] of o->n_inputs + 1 entries.
+ * One file is read as is; with several, each branch is titled by its file
+ * (the stem alone when the file has one branch, "stem: label" else), so
+ * that the key tells the files apart.  The merged set owns the branches'
+ * arrays; its table and path are the first file's. */
+static int read_curve_inputs(const plot_options *o, unsigned what,
+                             cli_curve_set **out, size_t *first)
+{
+  cli_curve_set *sets[MAX_INPUTS] = { NULL };
+  int rc = CLI_EXIT_OK;
+  size_t total = 0;
+  first[0] = 0;
+  for (size_t k = 0; rc == CLI_EXIT_OK && k < o->n_inputs; k++) {
+    rc = cli_curves_read(cmd, o->inputs[k], what, &sets[k]);
+    if (rc == CLI_EXIT_OK) {
+      total += sets[k]->n;
+      first[k + 1] = total;
+    }
+  }
+  if (rc == CLI_EXIT_OK && o->n_inputs == 1) {
+    *out = sets[0];
+    return CLI_EXIT_OK;
+  }
+  cli_curve *curve = rc == CLI_EXIT_OK ? malloc(total * sizeof *curve) : NULL;
+  if (rc == CLI_EXIT_OK && curve == NULL)
+    rc = cli_runtime_error(cmd, "out of memory");
+  if (rc != CLI_EXIT_OK) {
+    for (size_t k = 0; k < o->n_inputs; k++)
+      cli_curves_free(sets[k]);
+    return rc;
+  }
+  for (size_t k = 0; k < o->n_inputs; k++) {
+    char stem[sizeof curve->label];
+    file_stem(o->inputs[k], stem, sizeof stem);
+    for (size_t b = 0; b < sets[k]->n; b++) {
+      cli_curve *c = &curve[first[k] + b];
+      *c = sets[k]->curve[b];
+      char title[sizeof c->label];
+      /* a title cut short still names the file first */
+      if (sets[k]->n == 1
+          || snprintf(title, sizeof title, "%s: %s", stem, c->label) < 0)
+        snprintf(title, sizeof title, "%s", stem);
+      memcpy(c->label, title, sizeof title);
+    }
+    /* the arrays now belong to curve[]: the set gives up its branches */
+    if (k > 0) {
+      sets[k]->n = 0;
+      cli_curves_free(sets[k]);
+    }
+  }
+  free(sets[0]->curve);
+  sets[0]->curve = curve;
+  sets[0]->n = total;
+  *out = sets[0];
+  return CLI_EXIT_OK;
+}
+
 /* ---- the script ------------------------------------------------------------ */
 
 typedef void (*body_fn)(FILE *f, const void *context);
@@ -232,8 +331,10 @@ typedef void (*body_fn)(FILE *f, const void *context);
 static void write_script(FILE *f, const plot_options *o, int width,
                          int height, body_fn body, const void *context)
 {
-  fprintf(f, "# %s: shellbd plot %s %s (data beside this script)\n",
-          o->prefix, o->kind, o->input);
+  fprintf(f, "# %s: shellbd plot %s", o->prefix, o->kind);
+  for (size_t k = 0; k < o->n_inputs; k++)
+    fprintf(f, " %s", o->inputs[k]);
+  fprintf(f, " (data beside this script)\n");
   fprintf(f, "# rerun with: gnuplot <this file>; the figures go to *.part\n");
   static const char *terms[] = { "pngcairo", "svg" };
   static const char *exts[] = { ".png.part", ".svg.part" };
@@ -343,9 +444,11 @@ typedef struct {
 static void curve_body(FILE *f, const void *context)
 {
   const curve_context *c = context;
-  fputs("set xlabel 'tension F (f0)'\nset ylabel 'strain dL/L'\n"
-        "set title 'Tension-strain relation with Eq. 3 fits (Fig. 1A)'\n"
-        "plot ", f);
+  /* several files are a comparison of studies (Fig. 4B), not Fig. 1A */
+  fprintf(f, "set xlabel 'tension F (f0)'\nset ylabel 'strain dL/L'\n"
+          "set title 'Tension-strain relation%s with Eq. 3 fits%s'\n"
+          "plot ", c->o->n_inputs > 1 ? "s" : "",
+          c->o->n_inputs > 1 ? "" : " (Fig. 1A)");
   const char *sep = "";
   for (size_t b = 0; b < c->set->n; b++) {
     fprintf(f, "%s", sep);
@@ -424,7 +527,8 @@ static int zero_t_strains(const shellbd_table *zero, const char *path,
 static int plot_curve(const plot_options *o, plot_files *files)
 {
   cli_curve_set *set = NULL;
-  int rc = cli_curves_read(cmd, o->input, CLI_CURVE_STRAIN, &set);
+  size_t first[MAX_INPUTS + 1];
+  int rc = read_curve_inputs(o, CLI_CURVE_STRAIN, &set, first);
   if (rc != CLI_EXIT_OK)
     return rc;
   shellbd_table *zero = NULL;
@@ -593,20 +697,22 @@ static int plot_scaling(const plot_options *o, plot_files *files)
   return rc;
 }
 
-/* ---- buckling (Fig. 2 B, D) ------------------------------------------------- */
+/* ---- buckling (Fig. 2 B, D; Fig. 4D) ----------------------------------------- */
 
 typedef struct {
   const cli_curve_set *set;
-  size_t branch;
+  const size_t *shown;   /* the branch whose modes each file shows */
+  size_t n_shown;
+  double lo, hi;         /* several files: the modes panels' common range */
   const char *data, *modes;
 } buckling_context;
 
 static void buckling_body(FILE *f, const void *context)
 {
   const buckling_context *c = context;
-  fputs("set multiplot layout 1,2\nset xlabel 'tension F (f0)'\n"
-        "set title 'B: transverse strain'\nset ylabel 'dL_perp / L'\n"
-        "set key bottom left\nplot ", f);
+  fprintf(f, "set multiplot layout 1,%zu\nset xlabel 'tension F (f0)'\n"
+          "set title 'B: transverse strain'\nset ylabel 'dL_perp / L'\n"
+          "set key bottom left\nplot ", 1 + c->n_shown);
   const char *sep = "";
   for (size_t b = 0; b < c->set->n; b++) {
     fputs(sep, f);
@@ -616,27 +722,35 @@ static void buckling_body(FILE *f, const void *context)
     gp_string(f, c->set->curve[b].label);
     sep = ", \\\n     ";
   }
-  fputs("\nset title ", f);
-  char title[220];
-  snprintf(title, sizeof title, "D: normalised Fourier modes (Eq. 8), %s",
-           c->set->curve[c->branch].label);
-  gp_string(f, title);
-  fputs("\nset ylabel 'F_n = f_n(F) / (L_perp(F) f_n(0))  (1/a)'\n"
-        "set key outside right top\nplot ", f);
   /* the colours of Fig. 2D: n = 0 red, 2 orange, 3 yellow, 4 light green,
    * 5 dark green, 6 turquoise, 7 blue, 8 purple */
   static const char *colour[M] = { "#d62728", "", "#ff7f0e", "#e5c100",
                                    "#7fd34e", "#1a7f37", "#17becf",
                                    "#1f4fd6", "#8e44ad" };
-  sep = "";
-  for (int k = 0; k < M; k++) {
-    if (k == 1)
-      continue;   /* a translation of the centre of mass: not drawn (Fig. 2D) */
-    fputs(sep, f);
-    gp_string(f, c->modes);
-    fprintf(f, " using 1:%d:%d with yerrorlines pt 7 ps 0.6 lc rgb '%s' "
-            "title 'n = %d'", 2 + 2 * k, 3 + 2 * k, colour[k], k);
-    sep = ", \\\n     ";
+  for (size_t i = 0; i < c->n_shown; i++) {
+    fputs("\nset title ", f);
+    char title[220];
+    snprintf(title, sizeof title, "D: normalised Fourier modes (Eq. 8), %s",
+             c->set->curve[c->shown[i]].label);
+    gp_string(f, title);
+    fputs("\nset ylabel 'F_n = f_n(F) / (L_perp(F) f_n(0))  (1/a)'\n"
+          "set key outside right top\n", f);
+    /* one scale for all files, so that their modes compare by eye */
+    if (c->n_shown > 1 && c->lo < c->hi)
+      fprintf(f, "set yrange [%.10g:%.10g]\n", c->lo, c->hi);
+    fputs("plot ", f);
+    sep = "";
+    for (int k = 0; k < M; k++) {
+      if (k == 1)
+        continue;   /* a translation of the centre of mass: not drawn (Fig. 2D) */
+      fputs(sep, f);
+      gp_string(f, c->modes);
+      if (c->n_shown > 1)
+        fprintf(f, " index %zu", i);
+      fprintf(f, " using 1:%d:%d with yerrorlines pt 7 ps 0.6 lc rgb '%s' "
+              "title 'n = %d'", 2 + 2 * k, 3 + 2 * k, colour[k], k);
+      sep = ", \\\n     ";
+    }
   }
   fputc('\n', f);
 }
@@ -644,17 +758,26 @@ static void buckling_body(FILE *f, const void *context)
 static int plot_buckling(const plot_options *o, plot_files *files)
 {
   cli_curve_set *set = NULL;
-  int rc = cli_curves_read(cmd, o->input, CLI_CURVE_STRAIN | CLI_CURVE_SHAPE,
-                           &set);
+  size_t first[MAX_INPUTS + 1];
+  int rc = read_curve_inputs(o, CLI_CURVE_STRAIN | CLI_CURVE_SHAPE, &set,
+                             first);
   if (rc != CLI_EXIT_OK)
     return rc;
-  if (o->branch > set->n)
-    rc = cli_usage_error(cmd, "--branch: %zu, but %s has %zu branch%s",
-                         o->branch, o->input, set->n, set->n == 1 ? "" : "es");
+  size_t shown[MAX_INPUTS];
+  for (size_t k = 0; rc == CLI_EXIT_OK && k < o->n_inputs; k++) {
+    size_t n = first[k + 1] - first[k];
+    if (o->branch > n)
+      rc = cli_usage_error(cmd, "--branch: %zu, but %s has %zu branch%s",
+                           o->branch, o->inputs[k], n, n == 1 ? "" : "es");
+    shown[k] = first[k] + o->branch - 1;
+  }
   FILE *data = NULL, *modes = NULL, *script = NULL;
   if (rc == CLI_EXIT_OK) rc = open_file(files, ".dat", &data);
   if (rc == CLI_EXIT_OK) rc = open_file(files, "-modes.dat", &modes);
   if (rc == CLI_EXIT_OK) rc = open_file(files, ".gp", &script);
+  buckling_context ctx = { set, shown, o->n_inputs, INFINITY, -INFINITY, NULL,
+                           NULL };
+  size_t next = 0;   /* the file whose shown branch comes next */
   for (size_t b = 0; rc == CLI_EXIT_OK && b < set->n; b++) {
     const cli_curve *c = &set->curve[b];
     fprintf(data, "# %s\n# force transverse_strain transverse_strain_se\n",
@@ -663,8 +786,9 @@ static int plot_buckling(const plot_options *o, plot_files *files)
       fprintf(data, "%.17g %.17g %.17g\n", c->force[j], c->transverse_strain[j],
               c->transverse_strain_se[j]);
     fputs("\n\n", data);
-    if (b + 1 != o->branch)
+    if (next == o->n_inputs || b != shown[next])
       continue;
+    const size_t file = next++;
     double *Fn = malloc(2 * c->n * M * sizeof *Fn);
     if (Fn == NULL) {
       rc = cli_runtime_error(cmd, "out of memory");
@@ -680,24 +804,37 @@ static int plot_buckling(const plot_options *o, plot_files *files)
     shellbd_error err = { 0 };
     int status = shellbd_buckling_normalise(&bc, Fn, Fn + c->n * M, &err);
     if (status != SHELLBD_OK) {
-      rc = cli_usage_error(cmd, "%s: %s: %s", o->input, c->label, err.message);
+      rc = cli_usage_error(cmd, "%s: %s: %s", o->inputs[file], c->label,
+                           err.message);
     } else {
+      /* one index block per file, as the script reads them */
+      if (file > 0)
+        fputs("\n\n", modes);
       fprintf(modes, "# %s\n# force F0 F0_se F1 F1_se ... F8 F8_se (Eq. 8, "
               "1/a)\n", c->label);
       for (size_t j = 0; j < c->n; j++) {
         fprintf(modes, "%.17g", c->force[j]);
-        for (int k = 0; k < M; k++)
-          fprintf(modes, " %.17g %.17g", Fn[j * M + k],
-                  Fn[c->n * M + j * M + k]);
+        for (int k = 0; k < M; k++) {
+          const double v = Fn[j * M + k], se = Fn[c->n * M + j * M + k];
+          fprintf(modes, " %.17g %.17g", v, se);
+          if (k != 1 && isfinite(v) && isfinite(se)) {
+            ctx.lo = fmin(ctx.lo, v - se);
+            ctx.hi = fmax(ctx.hi, v + se);
+          }
+        }
         fputc('\n', modes);
       }
     }
     free(Fn);
   }
   if (rc == CLI_EXIT_OK) {
-    buckling_context ctx = { set, o->branch - 1, files->path[0],
-                             files->path[1] };
-    write_script(script, o, 1400, 600, buckling_body, &ctx);
+    const double pad = 0.05 * (ctx.hi - ctx.lo);
+    ctx.lo -= pad;
+    ctx.hi += pad;
+    ctx.data = files->path[0];
+    ctx.modes = files->path[1];
+    write_script(script, o, 700 * (int) (1 + o->n_inputs), 600, buckling_body,
+                 &ctx);
   }
   cli_curves_free(set);
   return rc;
