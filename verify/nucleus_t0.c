@@ -225,9 +225,11 @@ int main(void)
         verify_info(run, "%s %s, T = 0, F = 0: %zu beads, k1 = %.6g f0/a; "
                     "%zu zero modes (|lambda| < 1e-6 f0/a) of %zu "
                     "coordinates off the rigid motions; Maxwell count "
-                    "3N - 6 - acting bonds - unbonded contacts = %zu",
+                    "3N - 6 - acting bonds - unbonded contacts = %zu; "
+                    "floppy share sparse - dense = %.3g (tolerance %.3g)",
                     name, filled ? "filled" : "empty", net->n_beads, t->k1,
-                    t->zero_modes, t->dim_free, t->maxwell);
+                    t->zero_modes, t->dim_free, t->maxwell,
+                    t->share_sparse - t->share_dense, t->tolerance);
         char claim[160];
         snprintf(claim, sizeof claim,
                  "%s %s shell at T = 0, F = 0: the share of the pole load on "
