@@ -164,29 +164,35 @@ static int collect_bonds(shellbd_hessian *h, const shellbd_network *net,
   return SHELLBD_OK;
 }
 
-/* Eq. 1 for one pair: the conditions of repulsion_pair() in forces.c. */
+/* Eq. 1 for one pair: the conditions of repulsion_pair() in forces.c; and
+ * with margin > 0 a pair with c <= d < c + margin adds the normal
+ * stiffness k u u^T it will have once it touches (the model of
+ * shellbd_hessian_compute_model). */
 static int collect_pair(shellbd_hessian *h, const shellbd_network *net,
                         const double (*kt)[SHELLBD_MAX_SPECIES],
                         const double (*ct)[SHELLBD_MAX_SPECIES],
-                        const double *r, size_t i, size_t j)
+                        const double *r, size_t i, size_t j, double margin)
 {
   size_t n = net->n_beads;
   int si = net->species[i], sj = net->species[j];
-  double c = ct[si][sj];
+  double c = ct[si][sj], reach = c + margin;
   double dx = r[i] - r[j], dy = r[n + i] - r[n + j],
          dz = r[2 * n + i] - r[2 * n + j];
   double d2 = dx * dx + dy * dy + dz * dz;
-  if (d2 >= c * c || d2 == 0)
+  if (d2 >= reach * reach || d2 == 0)
     return SHELLBD_OK;
   double k = kt[si][sj];
   if (k == 0)
     return SHELLBD_OK;
   double d = sqrt(d2);
+  if (d >= c)
+    return add_block(h, i, j, k, 0.0, dx, dy, dz, d);
   return add_block(h, i, j, k, k * (d - c) / d, dx, dy, dz, d);
 }
 
 static int collect_repulsion(shellbd_hessian *h, const shellbd_network *net,
-                             const double *r, shellbd_neighbours *nl)
+                             const double *r, shellbd_neighbours *nl,
+                             double margin)
 {
   double kt[SHELLBD_MAX_SPECIES][SHELLBD_MAX_SPECIES];
   double ct[SHELLBD_MAX_SPECIES][SHELLBD_MAX_SPECIES];
@@ -197,7 +203,8 @@ static int collect_repulsion(shellbd_hessian *h, const shellbd_network *net,
     for (size_t i = 0; i < net->n_beads; i++)
       for (size_t j = i + 1; j < net->n_beads; j++)
         if (collect_pair(h, net, (const double (*)[SHELLBD_MAX_SPECIES]) kt,
-                         (const double (*)[SHELLBD_MAX_SPECIES]) ct, r, i, j))
+                         (const double (*)[SHELLBD_MAX_SPECIES]) ct, r, i, j,
+                         margin))
           return SHELLBD_ENOMEM;
     return SHELLBD_OK;
   }
@@ -207,7 +214,7 @@ static int collect_repulsion(shellbd_hessian *h, const shellbd_network *net,
   for (size_t p = 0; p < count; p++)
     if (collect_pair(h, net, (const double (*)[SHELLBD_MAX_SPECIES]) kt,
                      (const double (*)[SHELLBD_MAX_SPECIES]) ct, r, first[p],
-                     second[p]))
+                     second[p], margin))
       return SHELLBD_ENOMEM;
   return SHELLBD_OK;
 }
@@ -337,9 +344,9 @@ static int expand_csr(shellbd_hessian *h)
   return SHELLBD_OK;
 }
 
-int shellbd_hessian_compute(shellbd_hessian *h, const shellbd_network *net,
-                            const double *r, shellbd_neighbours *nl,
-                            shellbd_error *err)
+static int assemble(shellbd_hessian *h, const shellbd_network *net,
+                    const double *r, shellbd_neighbours *nl, double margin,
+                    shellbd_error *err)
 {
   if (net->n_beads != h->n)
     return shellbd_error_set(err, SHELLBD_EINVAL,
@@ -353,12 +360,30 @@ int shellbd_hessian_compute(shellbd_hessian *h, const shellbd_network *net,
   }
   h->n_raw = 0;
   if (collect_bonds(h, net, r) != SHELLBD_OK
-      || collect_repulsion(h, net, r, nl) != SHELLBD_OK)
+      || collect_repulsion(h, net, r, nl, margin) != SHELLBD_OK)
     return shellbd_error_set(err, SHELLBD_ENOMEM, "hessian: out of memory");
   sort_and_merge(h);
   if (build_adjacency(h) != SHELLBD_OK || expand_csr(h) != SHELLBD_OK)
     return shellbd_error_set(err, SHELLBD_ENOMEM, "hessian: out of memory");
   return SHELLBD_OK;
+}
+
+int shellbd_hessian_compute(shellbd_hessian *h, const shellbd_network *net,
+                            const double *r, shellbd_neighbours *nl,
+                            shellbd_error *err)
+{
+  return assemble(h, net, r, nl, 0.0, err);
+}
+
+int shellbd_hessian_compute_model(shellbd_hessian *h,
+                                  const shellbd_network *net, const double *r,
+                                  shellbd_neighbours *nl, double margin,
+                                  shellbd_error *err)
+{
+  if (!(margin >= 0) || !isfinite(margin))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "hessian: margin must be >= 0, got %g", margin);
+  return assemble(h, net, r, nl, margin, err);
 }
 
 size_t shellbd_hessian_dim(const shellbd_hessian *h) { return h->dim; }

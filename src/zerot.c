@@ -90,7 +90,10 @@ struct shellbd_zerot {
   double *t_d, *t_e, *t_z, *t_work;
   double *start, *trial, *saved; /* 3N state copies of the drivers */
   double *vec;                   /* 3N eigenvector / response */
-  double *tangent, *load;        /* 3N: continuation predictor dr/dF, e */
+  double *tangent, *load;        /* 3N: continuation predictor dr/dF, e;
+                                    minimize's step and right-hand side */
+  double *min_force, *min_next;  /* 3N: minimize's forces at the iterate,
+                                    its candidate */
   int inertia_current;           /* lsp holds the factor of `accepted` */
   double *accepted;              /* 3N: the last state the drivers accepted */
   double accepted_tension;
@@ -114,7 +117,9 @@ void shellbd_zerot_params_default(shellbd_zerot_params *p)
     .max_newton = 12, .newton_from = 1e-4, .max_tension_step = 0.1,
     .eigen_shift = 1.0, .eigen_tol = 1e-10,
     .eigen_max_iter = 400, .escape = 1e-3,
-    .floppy_shift = 1e-6, .floppy_share = 1e-6
+    .floppy_shift = 1e-6, .floppy_share = 1e-6,
+    .descent = SHELLBD_ZEROT_DESCENT_FLOW, .max_move = 0.1,
+    .max_minimize = 20000
   };
 }
 
@@ -167,6 +172,18 @@ int shellbd_zerot_params_check(const shellbd_zerot_params *p,
   if (!positive(p->floppy_share))
     return shellbd_error_set(err, SHELLBD_EINVAL, fmt, "floppy_share",
                              p->floppy_share);
+  if (p->descent != SHELLBD_ZEROT_DESCENT_FLOW
+      && p->descent != SHELLBD_ZEROT_DESCENT_MINIMIZE)
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "zerot: descent must be flow or minimize, got %d",
+                             p->descent);
+  if (!positive(p->max_move))
+    return shellbd_error_set(err, SHELLBD_EINVAL, fmt, "max_move",
+                             p->max_move);
+  if (p->max_minimize < 1)
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "zerot: max_minimize must be >= 1, got %ld",
+                             p->max_minimize);
   return SHELLBD_OK;
 }
 
@@ -175,6 +192,7 @@ const char *shellbd_zerot_method_name(int method)
   switch (method) {
   case SHELLBD_ZEROT_KINSOL: return "kinsol";
   case SHELLBD_ZEROT_CVODE: return "cvode";
+  case SHELLBD_ZEROT_MINIMIZE: return "minimize";
   default: return "none";
   }
 }
@@ -237,6 +255,8 @@ static void stats_add(shellbd_zerot_stats *to, const shellbd_zerot_stats *s)
   to->newton_rejected += s->newton_rejected;
   to->substeps += s->substeps;
   to->escapes += s->escapes;
+  to->min_steps += s->min_steps;
+  to->min_factorisations += s->min_factorisations;
   to->lanczos_iters += s->lanczos_iters;
 }
 
@@ -376,9 +396,10 @@ static int fill_pinned_jacobian(const shellbd_zerot *z, SUNMatrix a)
   return 0;
 }
 
-/* The symmetric matrix of the inertia test: H restricted to the free
- * coordinates, beta on the pinned diagonal (a positive pivot each). */
-static int fill_pinned_symmetric(const shellbd_zerot *z, SUNMatrix a)
+/* The symmetric matrix of the inertia test: H + shift I restricted to the
+ * free coordinates, beta on the pinned diagonal (a positive pivot each). */
+static int fill_pinned_symmetric(const shellbd_zerot *z, SUNMatrix a,
+                                 double shift)
 {
   const shellbd_hessian *h = z->h;
   if (ensure_capacity(a, shellbd_hessian_nnz(h)) != 0)
@@ -401,7 +422,7 @@ static int fill_pinned_symmetric(const shellbd_zerot *z, SUNMatrix a)
       if (z->pinned[col[k]])
         continue;
       ai[e] = (sunindextype) col[k];
-      ax[e++] = val[k];
+      ax[e++] = val[k] + (col[k] == row ? shift : 0.0);
     }
   }
   ap[z->dim] = (sunindextype) e;
@@ -748,7 +769,10 @@ static int alloc_arrays(shellbd_zerot *z)
   z->tangent = malloc(dim * sizeof *z->tangent);
   z->load = malloc(dim * sizeof *z->load);
   z->accepted = malloc(dim * sizeof *z->accepted);
-  if (z->tangent == NULL || z->load == NULL || z->accepted == NULL)
+  z->min_force = malloc(dim * sizeof *z->min_force);
+  z->min_next = malloc(dim * sizeof *z->min_next);
+  if (z->tangent == NULL || z->load == NULL || z->accepted == NULL
+      || z->min_force == NULL || z->min_next == NULL)
     return -1;
   if (z->f == NULL || z->y == NULL || z->u == NULL || z->ones == NULL
       || z->r0 == NULL || z->modes == NULL || z->pinned == NULL
@@ -964,6 +988,8 @@ void shellbd_zerot_free(shellbd_zerot *z)
   free(z->tangent);
   free(z->load);
   free(z->accepted);
+  free(z->min_force);
+  free(z->min_next);
   free(z);
 }
 
@@ -1195,38 +1221,31 @@ int shellbd_zerot_newton(shellbd_zerot *z, const shellbd_network *net,
 
 /* ---- inertia --------------------------------------------------------------- */
 
-/* The number of negative eigenvalues of H on the complement of the symmetry
- * modes at r (the free coordinates of the gauge chosen at r) into
- * *negative, or -1 when KLU had to take an off-diagonal pivot (the pivot
- * signs then say nothing). */
-static int inertia(shellbd_zerot *z, const double *r, int *negative,
-                   shellbd_error *err)
+/* Factorises H + shift I on the free coordinates of the current gauge
+ * (z->h computed, pins selected) into lsp and counts its non-positive
+ * pivots into *negative: Sylvester's inertia when KLU kept to the diagonal,
+ * else -1 (the pivot signs then say nothing; also for a zero pivot, which
+ * KLU refuses: exactly singular). */
+static int factor_pinned(shellbd_zerot *z, double shift, int *negative,
+                         shellbd_error *err)
 {
-  int status = shellbd_hessian_compute(z->h, z->net, r, z->nl, err);
-  if (status != SHELLBD_OK)
-    return status;
-  select_gauge(z, r, shellbd_hessian_symmetries(z->tension));
   z->inertia_current = 0;
   int changed = pattern_update(&z->pp, z->h, z->pins, z->n_pins);
-  if (changed < 0 || fill_pinned_symmetric(z, z->jp) != 0)
+  if (changed < 0 || fill_pinned_symmetric(z, z->jp, shift) != 0)
     return shellbd_error_set(err, SHELLBD_ENOMEM, "zerot: out of memory");
   if (changed
       && SUNLinSol_KLUReInit(z->lsp, z->jp,
                              (sunindextype) shellbd_hessian_nnz(z->h),
                              SUNKLU_REINIT_PARTIAL) != 0)
     return solver_failure(z, err, "SUNLinSol_KLUReInit", -1);
-  if (klu_setup(z->lsp, z->jp) != 0) {
-    /* A singular matrix (a zero pivot): exactly at a fold. */
-    *negative = -1;
+  *negative = -1;
+  if (klu_setup(z->lsp, z->jp) != 0)
     return SHELLBD_OK;
-  }
   const sun_klu_common *common = SUNLinSol_KLUGetCommon(z->lsp);
   const sun_klu_numeric *numeric = SUNLinSol_KLUGetNumeric(z->lsp);
   if (common == NULL || numeric == NULL || common->noffdiag != 0
-      || numeric->nblocks != 1) {
-    *negative = -1;
+      || numeric->nblocks != 1)
     return SHELLBD_OK;
-  }
   const double *pivot = numeric->Udiag;
   int count = 0;
   for (size_t k = 0; k < z->dim; k++)
@@ -1234,6 +1253,19 @@ static int inertia(shellbd_zerot *z, const double *r, int *negative,
       count++;
   *negative = count;
   return SHELLBD_OK;
+}
+
+/* The number of negative eigenvalues of H on the complement of the symmetry
+ * modes at r (the free coordinates of the gauge chosen at r) into
+ * *negative, or -1 when undetermined (factor_pinned). */
+static int inertia(shellbd_zerot *z, const double *r, int *negative,
+                   shellbd_error *err)
+{
+  int status = shellbd_hessian_compute(z->h, z->net, r, z->nl, err);
+  if (status != SHELLBD_OK)
+    return status;
+  select_gauge(z, r, shellbd_hessian_symmetries(z->tension));
+  return factor_pinned(z, 0.0, negative, err);
 }
 
 int shellbd_zerot_unstable_modes(shellbd_zerot *z, const shellbd_network *net,
@@ -1245,6 +1277,138 @@ int shellbd_zerot_unstable_modes(shellbd_zerot *z, const shellbd_network *net,
     return status;
   begin_call(z, net, tension);
   return inertia(z, r, negative, err);
+}
+
+/* ---- minimize: damped Newton on U ----------------------------------------- */
+
+/* From r until max |f_i| <= threshold by Levenberg-Marquardt steps on the
+ * energy (zerot.h, "minimize"); r updated only on success.  Each step
+ * solves (H_free + mu I) p = f_free with the pins held (p = 0 there).  H
+ * is the model of shellbd_hessian_compute_model: pairs within `margin` of
+ * contact count with their contact stiffness.  H + mu I must be positive
+ * definite on the free coordinates (checked by its pivots), and no bead
+ * may move more than max_move.  The quadratic model predicts the fall
+ *   pred = f.p - p.H.p / 2 = (f.p + mu |p|^2) / 2    (as (H + mu I) p = f);
+ * the step is taken when U falls by at least pred / 10 (the ratio test of
+ * Nocedal & Wright's Algorithm 4.1, mu in the role of the radius); mu
+ * shrinks by 3 after a fall of at least 3 pred / 4 and grows by 4 after a
+ * refused step or an indefinite or singular factorisation.  Near the
+ * minimum pred sinks below the round-off of U (ENERGY_ROUNDOFF |U|: sums
+ * of O(N) terms); the fall is then measured by the trapezoidal rule on the
+ * forces, (f(x) + f(x + p)).p / 2, exact for a quadratic U and free of the
+ * cancellation.  The last steps are Newton's (mu at its floor
+ * floppy_shift): quadratic convergence on the stiff modes, the rate
+ * floppy_shift / lambda on a soft mode of stiffness lambda. */
+#define ENERGY_ROUNDOFF 1e-10
+static int minimize_to(shellbd_zerot *z, double *r, double threshold,
+                       shellbd_zerot_stats *s, shellbd_error *err)
+{
+  size_t dim = z->dim, n = z->n;
+  double *x = z->y, *force = z->min_force, *next = z->min_next;
+  double *step = z->tangent, *rhs = z->load;
+  memcpy(x, r, dim * sizeof *r);
+  if (z->tension > 0)
+    shellbd_zerot_align(z->net, x);
+  double residual = 0, energy = 0;
+  int status = evaluate(z, x, &residual, &energy, err);
+  if (status != SHELLBD_OK)
+    return status;
+  memcpy(force, z->f, dim * sizeof *force);
+  /* From 1e-3 beta: a first step close to Newton's on every mode stiffer
+   * than a thousandth of the stiffest spring, damped on the softer ones. */
+  double mu = 1e-3 * z->beta, mu_floor = z->p.floppy_shift;
+  double mu_ceiling = 1e12 * z->beta;
+  int fresh = 0;  /* z->h holds the model at x */
+  /* Pairs within this of contact enter the model with their contact
+   * stiffness (shellbd_hessian_compute_model): twice the last step's
+   * largest bead displacement, the most by which a pair can close in a
+   * step like it; it shrinks with the steps, so that the last steps are
+   * Newton's on H itself. */
+  double margin = z->p.max_move;
+  long taken = 0;
+  while (residual > threshold) {
+    if (taken >= z->p.max_minimize || mu > mu_ceiling) {
+      status = shellbd_error_set(err, SHELLBD_ENOCONV,
+                                 "zerot: minimize: max |f| = %g > %g f0 "
+                                 "after %ld steps (mu = %g f0/a)",
+                                 residual, threshold, taken, mu);
+      break;
+    }
+    if (!fresh) {
+      if ((status = shellbd_hessian_compute_model(z->h, z->net, x, z->nl,
+                                                  margin, err))
+          != SHELLBD_OK)
+        break;
+      select_gauge(z, x, shellbd_hessian_symmetries(z->tension));
+      fresh = 1;
+    }
+    int negative = -1;
+    if ((status = factor_pinned(z, mu, &negative, err)) != SHELLBD_OK)
+      break;
+    s->min_factorisations++;
+    if (negative != 0) {
+      mu *= 4;
+      continue;
+    }
+    for (size_t k = 0; k < dim; k++)
+      rhs[k] = z->pinned[k] ? 0.0 : force[k];
+    if (SUNLinSolSolve(z->lsp, z->jp, z->tv, z->lv, 0.0) != 0) {
+      mu *= 4;
+      continue;
+    }
+    double largest = 0;
+    for (size_t i = 0; i < n; i++) {
+      double d2 = step[i] * step[i] + step[n + i] * step[n + i]
+                  + step[2 * n + i] * step[2 * n + i];
+      if (d2 > largest || !isfinite(d2))
+        largest = d2;
+    }
+    if (!(largest <= z->p.max_move * z->p.max_move)) {
+      mu *= 4;
+      continue;
+    }
+    for (size_t k = 0; k < dim; k++)
+      next[k] = x[k] + step[k];
+    double next_residual = 0, next_energy = 0;
+    if ((status = evaluate(z, next, &next_residual, &next_energy, err))
+        != SHELLBD_OK)
+      break;
+    double pred = 0.5 * (dot(dim, force, step) + mu * dot(dim, step, step));
+    double fall = energy - next_energy;
+    if (pred <= ENERGY_ROUNDOFF * fmax(1.0, fabs(energy)))
+      fall = 0.5 * (dot(dim, force, step) + dot(dim, z->f, step));
+    if (!(fall >= 0.1 * pred)) {
+      mu *= 4;
+      continue;
+    }
+    if (fall >= 0.75 * pred)
+      mu = fmax(mu / 3, mu_floor);
+    memcpy(x, next, dim * sizeof *x);
+    memcpy(force, z->f, dim * sizeof *force);
+    margin = fmin(2 * sqrt(largest), z->p.max_move);
+    residual = next_residual;
+    energy = next_energy;
+    fresh = 0;
+    taken++;
+  }
+  s->min_steps += taken;
+  z->inertia_current = 0;
+  if (status != SHELLBD_OK)
+    return status;
+  s->method = SHELLBD_ZEROT_MINIMIZE;
+  s->residual = residual;
+  s->energy = energy;
+  memcpy(r, x, dim * sizeof *r);
+  return SHELLBD_OK;
+}
+
+/* The descent of p.descent from r until max |f_i| <= threshold. */
+static int descend(shellbd_zerot *z, double *r, double threshold,
+                   shellbd_zerot_stats *s, shellbd_error *err)
+{
+  return z->p.descent == SHELLBD_ZEROT_DESCENT_MINIMIZE
+             ? minimize_to(z, r, threshold, s, err)
+             : relax_to(z, r, threshold, s, err);
 }
 
 /* ---- bordered solves: lambda_min and linear response ------------------------- */
@@ -1586,13 +1750,13 @@ static void mark_accepted(shellbd_zerot *z, const double *r)
   z->inertia_current = 1;
 }
 
-/* Relaxes to force_tol; an unstable end (the flow stalled at a saddle) is
+/* Descends to force_tol; an unstable end (stalled at a saddle) is
  * left along the unstable eigenvector, displaced by `escape` at most per
  * bead, and the flow resumed, at most four times. */
 static int relax_stable(shellbd_zerot *z, double *r, shellbd_zerot_stats *s,
                         shellbd_error *err)
 {
-  int status = relax_to(z, r, z->p.force_tol, s, err);
+  int status = descend(z, r, z->p.force_tol, s, err);
   for (int escape = 0; status == SHELLBD_OK; escape++) {
     int negative = -1;
     if ((status = unstable_count(z, r, &negative, s, err)) != SHELLBD_OK)
@@ -1620,7 +1784,7 @@ static int relax_stable(shellbd_zerot *z, double *r, shellbd_zerot_stats *s,
     for (size_t e = 0; e < z->dim; e++)
       r[e] += step * z->vec[e];
     s->escapes++;
-    status = relax_to(z, r, z->p.force_tol, s, err);
+    status = descend(z, r, z->p.force_tol, s, err);
   }
   return status;
 }
@@ -1673,10 +1837,13 @@ static int newton_accept(shellbd_zerot *z, double *trial, double e_from,
 }
 
 /* From any state: the flow until max |f| <= newton_from, Newton polish,
- * else the flow on to force_tol.  state is updated only on success. */
+ * else the flow on to force_tol; or the minimiser to force_tol (its own
+ * Newton polish).  state is updated only on success. */
 static int settle(shellbd_zerot *z, double *state, shellbd_zerot_stats *s,
                   shellbd_error *err)
 {
+  if (z->p.descent == SHELLBD_ZEROT_DESCENT_MINIMIZE)
+    return relax_stable(z, state, s, err);
   double threshold = fmax(z->p.newton_from, z->p.force_tol);
   int status = relax_to(z, state, threshold, s, err);
   if (status != SHELLBD_OK)
@@ -1767,7 +1934,7 @@ int shellbd_zerot_follow(shellbd_zerot *z, const shellbd_network *net,
   if (!(z->inertia_current && z->accepted_tension == tension_from
         && memcmp(z->accepted, r, z->dim * sizeof *r) == 0))
     z->inertia_current = 0;
-  int any_cvode = 0;
+  int any_descent = 0;  /* any sub-step settled by the descent */
   for (long k = 1; k <= steps; k++) {
     /* F_k by multiplication, not accumulation: the last is tension_to. */
     double f_k = k == steps ? tension_to
@@ -1797,7 +1964,7 @@ int shellbd_zerot_follow(shellbd_zerot *z, const shellbd_network *net,
     /* Not the continued branch (a fold: the snap-through), or Newton
      * failed: the gradient flow from the previous state decides. */
     s->newton_rejected++;
-    any_cvode = 1;
+    any_descent = 1;
     shellbd_zerot_stats cs;
     stats_clear(&cs);
     status = settle(z, state, &cs, err);
@@ -1808,7 +1975,10 @@ int shellbd_zerot_follow(shellbd_zerot *z, const shellbd_network *net,
     s->energy = cs.energy;
     s->unstable = cs.unstable;
   }
-  s->method = any_cvode ? SHELLBD_ZEROT_CVODE : SHELLBD_ZEROT_KINSOL;
+  s->method = !any_descent ? SHELLBD_ZEROT_KINSOL
+              : z->p.descent == SHELLBD_ZEROT_DESCENT_MINIMIZE
+                  ? SHELLBD_ZEROT_MINIMIZE
+                  : SHELLBD_ZEROT_CVODE;
   memcpy(r, state, z->dim * sizeof *r);
   return SHELLBD_OK;
 }

@@ -335,8 +335,9 @@ END_TEST
 
 /* Two beads along x at separation d; returns H's (0,0) entry (x of bead 0
  * with itself) and (N, N) (y of bead 0). */
-static void two_beads(double d, int bond_kind, double rest, int bonded,
-                      double *hxx, double *hyy, size_t *pairs)
+static void two_beads_model(double d, int bond_kind, double rest, int bonded,
+                            double margin, double *hxx, double *hyy,
+                            size_t *pairs)
 {
   shellbd_network *net = shellbd_network_alloc(2);
   net->species_table[0].k_exc = 100;
@@ -347,8 +348,13 @@ static void two_beads(double d, int bond_kind, double rest, int bonded,
                                               bond_kind, SHELLBD_ORIGIN_SHELL),
                      SHELLBD_OK);
   shellbd_hessian *h = shellbd_hessian_alloc(2);
-  ck_assert_int_eq(shellbd_hessian_compute(h, net, net->r, NULL, NULL),
-                   SHELLBD_OK);
+  if (margin == 0)
+    ck_assert_int_eq(shellbd_hessian_compute(h, net, net->r, NULL, NULL),
+                     SHELLBD_OK);
+  else
+    ck_assert_int_eq(shellbd_hessian_compute_model(h, net, net->r, NULL,
+                                                   margin, NULL),
+                     SHELLBD_OK);
   double a[36];
   shellbd_hessian_to_dense(h, a);
   *hxx = a[0];
@@ -356,6 +362,12 @@ static void two_beads(double d, int bond_kind, double rest, int bonded,
   *pairs = shellbd_hessian_pairs(h);
   shellbd_hessian_free(h);
   shellbd_network_free(net);
+}
+
+static void two_beads(double d, int bond_kind, double rest, int bonded,
+                      double *hxx, double *hyy, size_t *pairs)
+{
+  two_beads_model(d, bond_kind, rest, bonded, 0.0, hxx, hyy, pairs);
 }
 
 START_TEST(test_contact_limits)
@@ -389,6 +401,59 @@ START_TEST(test_contact_limits)
   ck_assert_close(hxx, 61.5 + 100.0, 1e-12);
   ck_assert_close(hyy, 61.5 * (0.8 - 0.9) / 0.8 + 100.0 * (0.8 - 1.0) / 0.8,
                   1e-12);
+}
+END_TEST
+
+/* The minimiser's model (shellbd_hessian_compute_model): a pair at or just
+ * beyond contact, within the margin, adds the stiffness k u u^T it has
+ * once it touches (nothing across u: no tension at contact); beyond the
+ * margin nothing; inside contact and for bonds, exactly H. */
+START_TEST(test_model_margin)
+{
+  double hxx, hyy;
+  size_t pairs;
+  two_beads_model(1.0, 0, 0, 0, 0.05, &hxx, &hyy, &pairs);
+  ck_assert_uint_eq(pairs, 1);
+  ck_assert(hxx == 100.0 && hyy == 0.0);
+  two_beads_model(1.04, 0, 0, 0, 0.05, &hxx, &hyy, &pairs);
+  ck_assert_uint_eq(pairs, 1);
+  ck_assert(hxx == 100.0 && hyy == 0.0);
+  two_beads_model(1.06, 0, 0, 0, 0.05, &hxx, &hyy, &pairs);
+  ck_assert_uint_eq(pairs, 0);
+  two_beads_model(0.75, 0, 0, 0, 0.05, &hxx, &hyy, &pairs);
+  ck_assert_close(hxx, 100.0, 1e-13);
+  ck_assert_close(hyy, 100.0 * (0.75 - 1.0) / 0.75, 1e-13);
+  two_beads_model(1.3, SHELLBD_BOND_PULL, 1.1, 1, 0.05, &hxx, &hyy, &pairs);
+  ck_assert_close(hxx, 61.5, 1e-13);
+  ck_assert_close(hyy, 61.5 * (1.3 - 1.1) / 1.3, 1e-13);
+  /* margin 0 is H, entry for entry, on a built shell under tension */
+  shellbd_network *net = built_shell(80, 5);
+  deform(net, 7.5, 200);
+  shellbd_hessian *h = shellbd_hessian_alloc(net->n_beads);
+  shellbd_hessian *m = shellbd_hessian_alloc(net->n_beads);
+  shellbd_error err = { 0 };
+  ck_assert_int_eq(shellbd_hessian_compute(h, net, net->r, NULL, &err),
+                   SHELLBD_OK);
+  ck_assert_int_eq(shellbd_hessian_compute_model(m, net, net->r, NULL, 0.0,
+                                                 &err), SHELLBD_OK);
+  ck_assert_uint_eq(shellbd_hessian_nnz(h), shellbd_hessian_nnz(m));
+  ck_assert(memcmp(shellbd_hessian_val(h), shellbd_hessian_val(m),
+                   shellbd_hessian_nnz(h) * sizeof(double)) == 0);
+  ck_assert(memcmp(shellbd_hessian_col(h), shellbd_hessian_col(m),
+                   shellbd_hessian_nnz(h) * sizeof(size_t)) == 0);
+  /* a positive margin adds the pairs just out of contact (a sheared
+   * shell has unbonded second neighbours within 0.8 a of contact) */
+  ck_assert_int_eq(shellbd_hessian_compute_model(m, net, net->r, NULL, 0.8,
+                                                 &err), SHELLBD_OK);
+  ck_assert(shellbd_hessian_pairs(m) > shellbd_hessian_pairs(h));
+  ck_assert_int_eq(shellbd_hessian_compute_model(m, net, net->r, NULL, -0.1,
+                                                 &err), SHELLBD_EINVAL);
+  ck_assert(strstr(err.message, "margin") != NULL);
+  ck_assert_int_eq(shellbd_hessian_compute_model(m, net, net->r, NULL, NAN,
+                                                 &err), SHELLBD_EINVAL);
+  shellbd_hessian_free(h);
+  shellbd_hessian_free(m);
+  shellbd_network_free(net);
 }
 END_TEST
 
@@ -647,6 +712,7 @@ static Suite *hessian_suite(void)
   tcase_add_test(structure, test_symmetric_sorted_diagonal);
   tcase_add_test(structure, test_neighbour_list_identical);
   tcase_add_test(structure, test_contact_limits);
+  tcase_add_test(structure, test_model_margin);
   suite_add_tcase(s, structure);
   TCase *modes = tcase_create("modes");
   tcase_add_test(modes, test_rigid_modes);

@@ -128,7 +128,21 @@ START_TEST(test_params)
   ck_assert_int_eq(shellbd_zerot_params_check(&q, &err), SHELLBD_EINVAL);
   ck_assert_str_eq(shellbd_zerot_method_name(SHELLBD_ZEROT_KINSOL), "kinsol");
   ck_assert_str_eq(shellbd_zerot_method_name(SHELLBD_ZEROT_CVODE), "cvode");
+  ck_assert_str_eq(shellbd_zerot_method_name(SHELLBD_ZEROT_MINIMIZE),
+                   "minimize");
   ck_assert_str_eq(shellbd_zerot_method_name(99), "none");
+  ck_assert_int_eq(p.descent, SHELLBD_ZEROT_DESCENT_FLOW);
+  q = p;
+  q.descent = 2;
+  ck_assert_int_eq(shellbd_zerot_params_check(&q, &err), SHELLBD_EINVAL);
+  ck_assert(strstr(err.message, "descent") != NULL);
+  q = p;
+  q.max_move = 0;
+  ck_assert_int_eq(shellbd_zerot_params_check(&q, &err), SHELLBD_EINVAL);
+  ck_assert(strstr(err.message, "max_move") != NULL);
+  q = p;
+  q.max_minimize = 0;
+  ck_assert_int_eq(shellbd_zerot_params_check(&q, &err), SHELLBD_EINVAL);
   ck_assert(strlen(shellbd_zerot_sundials_version()) > 0);
 }
 END_TEST
@@ -219,6 +233,61 @@ START_TEST(test_kinsol_cvode_agree)
   free(a);
   free(b);
   shellbd_zerot_free(z);
+  shellbd_network_free(net);
+}
+END_TEST
+
+/* The minimiser (damped Newton on U) and the flow-then-Newton path from the
+ * same start end at the same equilibrium, to the bound of
+ * test_kinsol_cvode_agree: two states within force_tol of one stable
+ * balance differ by at most sqrt(N) (res_a + res_b) / lambda_min.  And the
+ * minimiser goes only down in energy. */
+START_TEST(test_minimize_agrees)
+{
+  double tension = _i == 0 ? 0.0 : 0.85;
+  shellbd_network *net = built_shell(60, 6);
+  shellbd_zerot_params p;
+  shellbd_zerot_params_default(&p);
+  p.descent = SHELLBD_ZEROT_DESCENT_MINIMIZE;
+  shellbd_zerot *flow = workspace(net, NULL), *minimize = workspace(net, &p);
+  double *a = copy_positions(net), *b = copy_positions(net);
+  shellbd_energy e0;
+  shellbd_forces_compute(net, b, tension, NULL, NULL, &e0);
+  shellbd_zerot_stats sa, sb;
+  shellbd_error err = { 0 };
+  ck_assert_int_eq(shellbd_zerot_steady_state(flow, net, a, tension, &sa,
+                                              &err), SHELLBD_OK);
+  ck_assert_msg(shellbd_zerot_steady_state(minimize, net, b, tension, &sb,
+                                           &err) == SHELLBD_OK, "%s",
+                err.message);
+  ck_assert_int_eq(sb.method, SHELLBD_ZEROT_MINIMIZE);
+  ck_assert(sb.min_steps > 0 && sb.min_factorisations >= sb.min_steps);
+  ck_assert(sb.cv_steps == 0 && sb.kin_solves == 0);
+  ck_assert(sb.residual <= 1e-9 && residual(net, b, tension) <= 1e-9);
+  ck_assert_int_eq(sb.unstable, 0);
+  ck_assert(sb.energy < e0.total);
+  double lambda = 0;
+  ck_assert_int_eq(shellbd_zerot_lambda_min(flow, net, a, tension, &lambda,
+                                            NULL, &err), SHELLBD_OK);
+  double bound = sqrt((double) net->n_beads) * (sa.residual + sb.residual)
+                 / lambda;
+  ck_assert_close(max_bond_length_difference(net, a, b), 0.0, 2 * bound);
+  ck_assert_close(pole_distance(net, a), pole_distance(net, b), 2 * bound);
+  ck_assert_close(sa.energy, sb.energy, 1e-10 * fabs(sa.energy));
+  /* A budget of one step is not enough from the built state: an error
+   * naming the minimiser, and the positions left as they were. */
+  shellbd_zerot_free(minimize);
+  p.max_minimize = 1;
+  minimize = workspace(net, &p);
+  memcpy(b, net->r, 3 * net->n_beads * sizeof *b);
+  ck_assert_int_eq(shellbd_zerot_relax(minimize, net, b, tension, &sb, &err),
+                   SHELLBD_ENOCONV);
+  ck_assert(strstr(err.message, "minimize") != NULL);
+  ck_assert(memcmp(b, net->r, 3 * net->n_beads * sizeof *b) == 0);
+  free(a);
+  free(b);
+  shellbd_zerot_free(flow);
+  shellbd_zerot_free(minimize);
   shellbd_network_free(net);
 }
 END_TEST
@@ -627,6 +696,7 @@ static Suite *zerot_suite(void)
   tcase_add_test(core, test_relax_reaches_tolerance);
   tcase_add_loop_test(core, test_newton_returns_to_equilibrium, 0, 2);
   tcase_add_loop_test(core, test_kinsol_cvode_agree, 0, 2);
+  tcase_add_loop_test(core, test_minimize_agrees, 0, 2);
   tcase_add_test(core, test_integrate_and_align);
   suite_add_tcase(s, core);
   TCase *stability = tcase_create("stability");

@@ -262,6 +262,24 @@ else
   fail "short run: the --final network lacks run.steps"
 fi
 
+# ---------------------------------------------------------------- solve --descent
+new_case_dir
+expect_usage "solve --descent unknown" "--descent" \
+  "$SHELLBD" solve "$net" --force 0 --descent bogus -o "$dir/c.csv"
+# The minimiser settles F = 0 (method minimize), continuation's Newton the
+# next tension; the summary counts minimize rows and the header records it.
+if "$SHELLBD" solve "$net" --force 0,1 --descent minimize -o "$work/m.csv" \
+     >"$work/m.out" 2>"$work/m.err" \
+   && grep -q '^minimize: [1-9]' "$work/m.out" \
+   && ! grep -q '^cvode:' "$work/m.out" \
+   && grep -q '^# descent = minimize' "$work/m.csv" \
+   && grep -v '^#' "$work/m.csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        $c["method"] == "minimize" { m++ } END { exit m < 1 }'; then
+  pass
+else
+  fail "solve --descent minimize: $(cat "$work/m.err") $(cat "$work/m.out")"
+fi
+
 # ---------------------------------------------------------------- help, version
 for command in build info run demo; do
   if "$SHELLBD" "$command" --help >"$work/help.out" 2>&1 \

@@ -11,13 +11,18 @@
  * --down the tensions are then visited again in reverse order from the
  * last state, so that hysteresis shows as two rows at one tension.  With
  * --independent each tension starts from the network's state instead (the
- * paper's protocol, a zero-temperature stage per tension).
+ * paper's protocol, a zero-temperature stage per tension).  --descent
+ * minimize replaces the gradient flow by the damped-Newton minimiser of
+ * zerot.h: a local minimum of U, not necessarily the flow's, found in
+ * seconds where the flow crawls (the filled shells of the nucleus model,
+ * docs/nucleus.md).
  *
  * One CSV row per visited tension: the observables of shellbd_observe,
  *   lambda_min   smallest eigenvalue of H off the symmetry modes (f0/a):
  *                the stability of the state, zero at a fold;
  *   residual     max_i |f_i| (f0), at most --tol;
- *   method       kinsol, or cvode when the gradient flow was needed;
+ *   method       kinsol, or cvode when the gradient flow was needed
+ *                (minimize with --descent minimize);
  *   direction    up (the list), down (--down's return);
  *   lambda_shape smallest eigenvalue off all six rigid modes (the shape's
  *                stiffness with the orientation held);
@@ -54,7 +59,7 @@ typedef struct {
 
 enum {
   OPT_FORCE = 256, OPT_DOWN, OPT_PRESET, OPT_TOL, OPT_MAX_STEP, OPT_SKIN,
-  OPT_INDEPENDENT, OPT_STIFFNESS, OPT_EIGEN, OPT_FINAL, OPT_RTOL
+  OPT_INDEPENDENT, OPT_STIFFNESS, OPT_EIGEN, OPT_FINAL, OPT_RTOL, OPT_DESCENT
 };
 
 static const struct option long_options[] = {
@@ -68,6 +73,7 @@ static const struct option long_options[] = {
   { "independent", no_argument, NULL, OPT_INDEPENDENT },
   { "stiffness", no_argument, NULL, OPT_STIFFNESS },
   { "eigen", required_argument, NULL, OPT_EIGEN },
+  { "descent", required_argument, NULL, OPT_DESCENT },
   { "final", required_argument, NULL, OPT_FINAL },
   { "output", required_argument, NULL, 'o' },
   { "help", no_argument, NULL, 'h' },
@@ -99,6 +105,10 @@ static void print_help(const shellbd_zerot_params *d)
          "drag 1\n"
          "                      at zero temperature (default paper)\n"
          "  --eigen M           lanczos (sparse, default) | dense (LAPACK)\n"
+         "  --descent D         flow (CVODE gradient flow, default) | "
+         "minimize\n"
+         "                      (damped Newton on the energy: floppy "
+         "networks)\n"
          "  --stiffness         print k1 = 1/(e.H+e) at F = 0 (and record "
          "it)\n"
          "  --final FILE        also write the last state as a network\n"
@@ -133,6 +143,15 @@ static int parse_option(int c, solve_options *o)
     else
       return cli_usage_error(cmd, "--eigen: '%s': expected lanczos or dense",
                              optarg);
+    return CLI_EXIT_OK;
+  case OPT_DESCENT:
+    if (strcmp(optarg, "flow") == 0)
+      o->zp.descent = SHELLBD_ZEROT_DESCENT_FLOW;
+    else if (strcmp(optarg, "minimize") == 0)
+      o->zp.descent = SHELLBD_ZEROT_DESCENT_MINIMIZE;
+    else
+      return cli_usage_error(cmd, "--descent: '%s': expected flow or "
+                             "minimize", optarg);
     return CLI_EXIT_OK;
   case OPT_FINAL: o->final = optarg; return CLI_EXIT_OK;
   case 'o': o->output = optarg; return CLI_EXIT_OK;
@@ -279,7 +298,7 @@ typedef struct {
   shellbd_hessian_eigen *dense;
   double *modes;
   FILE *csv;
-  size_t rows, kinsol_rows, cvode_rows;
+  size_t rows, kinsol_rows, cvode_rows, minimize_rows;
   double max_residual;
 } sweep;
 
@@ -335,6 +354,8 @@ static int write_row(sweep *w, const double *r, double tension,
   w->rows++;
   if (s->method == SHELLBD_ZEROT_KINSOL)
     w->kinsol_rows++;
+  else if (s->method == SHELLBD_ZEROT_MINIMIZE)
+    w->minimize_rows++;
   else
     w->cvode_rows++;
   if (s->residual > w->max_residual)
@@ -402,6 +423,10 @@ static int describe(const solve_options *o, const tension_list *l,
   if (!s) s = shellbd_meta_set_double(m, "cvode_rtol", p->rtol);
   if (!s) s = shellbd_meta_set_double(m, "cvode_atol", p->atol);
   if (!s) s = shellbd_meta_set_double(m, "newton_from", p->newton_from);
+  if (!s) s = shellbd_meta_set(m, "descent",
+                               p->descent == SHELLBD_ZEROT_DESCENT_MINIMIZE
+                                   ? "minimize: damped Newton on U"
+                                   : "flow: CVODE gradient flow");
   if (!s) s = shellbd_meta_set_double(m, "skin", p->skin);
   if (!s) s = shellbd_meta_set(m, "gauge",
                                "pinned coordinates blocking the symmetry "
@@ -545,8 +570,12 @@ static int run_sweep(const solve_options *o, const tension_list *l,
     rc = cli_runtime_error(cmd, "%s", err.message);
     goto done;
   }
-  printf("rows: %zu\nkinsol: %zu\ncvode: %zu\nmax_residual: %.3g\n", w.rows,
-         w.kinsol_rows, w.cvode_rows, w.max_residual);
+  printf("rows: %zu\nkinsol: %zu\n", w.rows, w.kinsol_rows);
+  if (o->zp.descent == SHELLBD_ZEROT_DESCENT_MINIMIZE)
+    printf("minimize: %zu\n", w.minimize_rows);
+  else
+    printf("cvode: %zu\n", w.cvode_rows);
+  printf("max_residual: %.3g\n", w.max_residual);
   if (o->stiffness)
     printf("k1: %.10g\nk1_floppy_share: %.3g\n", k1, floppy);
   printf("cpu_seconds: %.3g\n", (double) (clock() - started) / CLOCKS_PER_SEC);

@@ -50,6 +50,21 @@ int shellbd_hessian_compute(shellbd_hessian *h, const shellbd_network *net,
                             const double *r, shellbd_neighbours *nl,
                             shellbd_error *err);
 
+/* A model of H for a minimiser's step (zerot.c, minimize): H plus, for
+ * every pair with c <= d < c + margin, the normal stiffness k_ij u u^T it
+ * will have once the pair touches.  Eq. 1 has no force at contact, so a
+ * relaxed packing has pairs at d = c (to round-off), where H jumps by k_ij:
+ * H alone is the model on the opening side only, and a step that closes
+ * such a pair meets a stiffness H does not know.  margin = 0 is H.  With
+ * a neighbour list the extra pairs are those it holds (all within
+ * c + margin right after a rebuild when margin <= skin, possibly fewer
+ * later: a model, not an exact matrix).  SHELLBD_EINVAL for a negative or
+ * non-finite margin, else as shellbd_hessian_compute. */
+int shellbd_hessian_compute_model(shellbd_hessian *h,
+                                  const shellbd_network *net, const double *r,
+                                  shellbd_neighbours *nl, double margin,
+                                  shellbd_error *err);
+
 /* The CSR arrays of the last assembly, owned by h, valid until the next
  * compute: dim() = 3N rows and columns, row_ptr[dim + 1], col[nnz],
  * val[nnz]. */

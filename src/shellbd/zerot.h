@@ -27,11 +27,23 @@
  *          determine a rigid motion uniquely), so f(r) = 0 on every
  *          coordinate: a true balance.  beta, the network's largest
  *          stiffness, puts both kinds of rows on one scale.
+ *  minimize  the alternative descent for floppy networks (the nucleus):
+ *          damped Newton on U, (H_free + mu I) p = f_free on the free
+ *          coordinates of newton's gauge, mu > 0 adapted on the energy
+ *          (Levenberg-Marquardt; Nocedal & Wright, Numerical Optimization,
+ *          2nd ed., Sec. 4.1 and 10.3).  It ends in a local minimum of U,
+ *          which is the end of the flow (1) from the same start when the
+ *          two stay in one basin, not necessarily otherwise: past a fold
+ *          the flow, not the minimiser, decides which branch the shell
+ *          snaps to, so the flow is the default.  The filled shells'
+ *          polymer makes the flow crawl (docs/nucleus.md).
  *  steady_state  relax until max |f_i| <= newton_from, rotate the pole
  *          axis onto x (F > 0), then newton; the Newton result is accepted
  *          only if converged, stable and not higher in energy than its
  *          start (the flow only descends), else relax continues to
- *          force_tol.  The `--zero-t-stage solver` of `run`.
+ *          force_tol.  The `--zero-t-stage solver` of `run`.  With
+ *          descent MINIMIZE: minimize to force_tol (its last steps are
+ *          Newton's, mu -> floppy_shift).
  *  follow  natural-parameter continuation in F along the branch of
  *          quasi-static loading: sub-steps of at most max_tension_step;
  *          each starts Newton from the previous solution plus the tangent
@@ -65,7 +77,11 @@
 #include "shellbd/status.h"
 
 /* Which solver produced a state. */
-enum { SHELLBD_ZEROT_NONE = 0, SHELLBD_ZEROT_KINSOL = 1, SHELLBD_ZEROT_CVODE = 2 };
+enum { SHELLBD_ZEROT_NONE = 0, SHELLBD_ZEROT_KINSOL = 1, SHELLBD_ZEROT_CVODE = 2,
+       SHELLBD_ZEROT_MINIMIZE = 3 };
+
+/* How relax and steady_state descend (shellbd_zerot_params.descent). */
+enum { SHELLBD_ZEROT_DESCENT_FLOW = 0, SHELLBD_ZEROT_DESCENT_MINIMIZE = 1 };
 
 typedef struct {
   double drag;             /* zeta, f0 tau / a (1) */
@@ -97,6 +113,12 @@ typedef struct {
                               floppy (1e-6) */
   double floppy_share;     /* above this share of the load on them the
                               compliance is infinite (1e-6) */
+  /* descent (relax, steady_state, follow's fallback) */
+  int descent;             /* SHELLBD_ZEROT_DESCENT_FLOW: CVODE along (1)
+                              (default); _MINIMIZE: damped Newton on U */
+  double max_move;         /* minimize: largest bead displacement of one
+                              step, a (0.1) */
+  long max_minimize;       /* minimize: steps at most (20000) */
 } shellbd_zerot_params;
 
 /* The defaults above. */
@@ -107,7 +129,8 @@ int shellbd_zerot_params_check(const shellbd_zerot_params *p,
 
 typedef struct {
   int method;              /* SHELLBD_ZEROT_*: what produced the state
-                              (follow: CVODE when any sub-step needed it) */
+                              (follow: the descent's, CVODE or
+                              MINIMIZE, when any sub-step needed it) */
   double residual;         /* max_i |f_i| at the returned state, f0 */
   double energy;           /* U at the returned state, f0 a */
   int unstable;            /* negative eigenvalues of H off the symmetry
@@ -122,6 +145,9 @@ typedef struct {
   long newton_rejected;    /* Newton results refused */
   long substeps;           /* follow: continuation sub-steps */
   long escapes;            /* saddles left along the unstable direction */
+  long min_steps;          /* minimize: steps accepted */
+  long min_factorisations; /* minimize: KLU factorisations (rejected
+                              steps and mu increases included) */
   long lanczos_iters;      /* Lanczos vectors built */
 } shellbd_zerot_stats;
 
@@ -149,7 +175,8 @@ int shellbd_zerot_integrate(shellbd_zerot *z, const shellbd_network *net,
                             double *r, double tension, double t_end,
                             shellbd_zerot_stats *stats, shellbd_error *err);
 
-/* CVODE from r along (1) until max_i |f_i| <= force_tol; an unstable end
+/* The descent from r (CVODE along (1), or the minimiser, per
+ * p.descent) until max_i |f_i| <= force_tol; an unstable end
  * (a saddle the flow stalled at) is left along its unstable eigenvector
  * and the flow resumed, up to four times. */
 int shellbd_zerot_relax(shellbd_zerot *z, const shellbd_network *net,
