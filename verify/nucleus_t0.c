@@ -28,7 +28,11 @@
  *      the count either way by a few modes;
  *   4. k1 (0 when the share exceeds floppy_share: the load moves a
  *      mechanism), and the replication check of Fig. 4B at T = 0: k1
- *      filled - k1 empty > 0.
+ *      filled - k1 empty > 0;
+ *   5. the same F = 0 steady state by the minimiser (descent minimize,
+ *      zerot.h), which the T = 0 curves of the filled shells need: the
+ *      same energy as the flow's, a correctness check (the derivation is
+ *      beside it).
  *
  * Tolerance of 2 (G: the Gershgorin bound of H, eps: DBL_EPSILON).  The
  * shifted KLU solves are backward stable: x(s) solves (H + sI + dH) x = e
@@ -61,6 +65,8 @@
 
 typedef struct {
   double k1, share_sparse, share_dense, tolerance;
+  double energy_flow, energy_minimize;
+  long minimize_steps;
   size_t zero_modes, maxwell, dim_free;
 } t0_result;
 
@@ -127,8 +133,28 @@ static int analyse(const shellbd_network *net, t0_result *out,
       shellbd_error_set(err, SHELLBD_ENOMEM, "out of memory");
     goto done;
   }
-  if ((status = shellbd_zerot_k1(z, net, net->r, &out->k1, r, NULL, err)))
+  shellbd_zerot_stats stats;
+  if ((status = shellbd_zerot_k1(z, net, net->r, &out->k1, r, &stats, err)))
     goto done;
+  out->energy_flow = stats.energy;
+  /* The same F = 0 steady state by the minimiser (zerot.h, "minimize"),
+   * in a workspace of its own, from the same built state. */
+  {
+    shellbd_zerot_params pm = p;
+    pm.descent = SHELLBD_ZEROT_DESCENT_MINIMIZE;
+    shellbd_zerot *zm = shellbd_zerot_alloc(net, &pm, err);
+    if (zm == NULL) {
+      status = err->status != SHELLBD_OK ? err->status : SHELLBD_ENOMEM;
+      goto done;
+    }
+    memcpy(vectors, net->r, dim * sizeof *vectors);
+    status = shellbd_zerot_steady_state(zm, net, vectors, 0.0, &stats, err);
+    shellbd_zerot_free(zm);
+    if (status != SHELLBD_OK)
+      goto done;
+    out->energy_minimize = stats.energy;
+    out->minimize_steps = stats.min_steps;
+  }
   if ((status = shellbd_zerot_floppy_load(z, net, r, 0.0, &out->share_sparse,
                                           err)))
     goto done;
@@ -251,6 +277,33 @@ int main(void)
           .unit = "",
           .expected = t->share_dense, .tolerance = t->tolerance,
           .measured = t->share_sparse, .se = NAN });
+        snprintf(id, sizeof id, "nucleus-t0-minimize-%s-%s", name,
+                 filled ? "filled" : "empty");
+        snprintf(claim, sizeof claim,
+                 "%s %s shell at T = 0, F = 0: the minimiser reaches the "
+                 "flow's minimum (same energy)", name,
+                 filled ? "filled" : "empty");
+        verify_info(run, "%s %s: minimiser %ld steps, U = %.12g f0 a; flow "
+                    "and Newton U = %.12g f0 a", name,
+                    filled ? "filled" : "empty", t->minimize_steps,
+                    t->energy_minimize, t->energy_flow);
+        verify_report(run, &(verify_check) {
+          .id = id, .item = "12", .kind = VERIFY_CORRECTNESS,
+          .compare = VERIFY_WITHIN, .claim = claim,
+          .method = "shellbd_zerot_steady_state at F = 0 from the built "
+                    "state, descent minimize (damped Newton on U) against "
+                    "the default (CVODE flow, KINSOL polish)",
+          .source = "the flow's steady state",
+          .derivation = "both within force_tol = 1e-9 f0 of one minimum "
+                        "set: they differ in U by at most N force_tol^2 / "
+                        "(2 lambda_+) (< 1e-12 f0 a for lambda_+ >= 1e-6 "
+                        "f0/a) plus the summation round-off of U, bounded "
+                        "by 1e-10 |U| (the drivers' energy round-off)",
+          .unit = "f0 a",
+          .expected = t->energy_flow,
+          .tolerance = 1e-10 * fabs(t->energy_flow)
+                       + (double) net->n_beads * 1e-18 / (2 * 1e-6),
+          .measured = t->energy_minimize, .se = NAN });
       }
       shellbd_network_free(net);
     }
