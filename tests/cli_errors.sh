@@ -279,6 +279,27 @@ if "$SHELLBD" solve "$net" --force 0,1 --descent minimize -o "$work/m.csv" \
 else
   fail "solve --descent minimize: $(cat "$work/m.err") $(cat "$work/m.out")"
 fi
+# The default, auto, keeps the flow for a shell without polymer beads.
+if "$SHELLBD" solve "$net" --force 0 -o "$work/a.csv" >"$work/a.out" 2>"$work/a.err" \
+   && grep -q '^cvode: ' "$work/a.out" \
+   && grep -q '^# descent = flow' "$work/a.csv" \
+   && grep -q '^# descent_chosen_by = auto' "$work/a.csv"; then
+  pass
+else
+  fail "solve --descent auto on a shell: $(cat "$work/a.err")"
+fi
+new_case_dir
+expect_usage "relax --method unknown" "--method" \
+  "$SHELLBD" relax "$net" --force 0 --method bogus -o "$dir/r.net"
+if "$SHELLBD" relax "$net" --force 0.5 --method minimize -o "$work/r.net" \
+     >"$work/r.out" 2>"$work/r.err" \
+   && grep -q '^method: minimize$' "$work/r.out" \
+   && grep -q '^minimize_steps: [0-9]' "$work/r.out" \
+   && "$SHELLBD" info "$work/r.net" 2>/dev/null | grep -q '^meta.relax.method: minimize$'; then
+  pass
+else
+  fail "relax --method minimize: $(cat "$work/r.err")"
+fi
 
 # ---------------------------------------------------------------- help, version
 for command in build info run demo; do

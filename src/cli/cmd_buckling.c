@@ -60,6 +60,8 @@ static void print_help(void)
          "snap-throughs\n"
          "                      and its largest jump, compared with the "
          "curve's\n"
+         "                      (a nucleus by the minimiser of solve "
+         "--descent)\n"
          "  -o, --output FILE   write the modes table: branch key, force, "
          "strain(_se),\n"
          "                      transverse_strain(_se), transverse(_se), "
@@ -149,6 +151,7 @@ static int zero_t_branch(const buckling_options *o, const cli_curve *c,
   const size_t n = c->n, dim = 3 * net->n_beads;
   shellbd_zerot_params zp;
   shellbd_zerot_params_default(&zp);
+  zp.descent = cli_auto_descent(net);
   shellbd_zerot *z = shellbd_zerot_alloc(net, &zp, &err);
   double *r = malloc(dim * sizeof *r);
   double *buf = malloc((4 * n + 2 * n * M) * sizeof *buf);

@@ -6,7 +6,10 @@
  *                     polish, CVODE on when Newton is refused (default);
  *   --method cvode    CVODE alone, to --tol;
  *   --method kinsol   KINSOL alone from the network's state (any
- *                     equilibrium, stable or not: its inertia is printed).
+ *                     equilibrium, stable or not: its inertia is printed);
+ *   --method minimize the damped-Newton minimiser of U to --tol (zerot.h:
+ *                     a local minimum, for floppy networks such as the
+ *                     nucleus, where the flow crawls).
  *
  * Writes the state as a network file (atomic) with the run's parameters
  * added to its metadata as relax.<key>, and prints the solver statistics. */
@@ -24,8 +27,10 @@ int shellbd_cli_relax(int argc, char **argv);
 
 static const char cmd[] = "relax";
 
-enum { METHOD_STEADY, METHOD_CVODE, METHOD_KINSOL };
-static const char *const method_names[] = { "steady", "cvode", "kinsol" };
+enum { METHOD_STEADY, METHOD_CVODE, METHOD_KINSOL, METHOD_MINIMIZE,
+       N_METHODS };
+static const char *const method_names[] = { "steady", "cvode", "kinsol",
+                                            "minimize" };
 
 typedef struct {
   const char *network, *output;
@@ -58,7 +63,9 @@ static void print_help(const shellbd_zerot_params *d)
          "  --force F           tension on each pole, f0 (required)\n"
          "  --method M          steady (CVODE, then KINSOL polish; default) |"
          "\n"
-         "                      cvode | kinsol\n"
+         "                      cvode | kinsol | minimize (damped Newton on "
+         "the\n"
+         "                      energy: floppy networks, the nucleus)\n"
          "  --tol F             largest force at the solution, f0 (default "
          "%g)\n"
          "  --newton-from F     steady: hand over to Newton below this force"
@@ -76,13 +83,13 @@ static int parse_option(int c, relax_options *o)
   case OPT_FORCE:
     return cli_finite_double(cmd, "--force", optarg, &o->tension);
   case OPT_METHOD:
-    for (int m = 0; m < 3; m++)
+    for (int m = 0; m < N_METHODS; m++)
       if (strcmp(optarg, method_names[m]) == 0) {
         o->method = m;
         return CLI_EXIT_OK;
       }
-    return cli_usage_error(cmd, "--method: '%s': expected steady, cvode or "
-                           "kinsol", optarg);
+    return cli_usage_error(cmd, "--method: '%s': expected steady, cvode, "
+                           "kinsol or minimize", optarg);
   case OPT_TOL:
     return cli_positive_double(cmd, "--tol", optarg, &o->zp.force_tol);
   case OPT_NEWTON_FROM:
@@ -150,7 +157,10 @@ static int solve(const relax_options *o, shellbd_network *net,
                  const char *command)
 {
   shellbd_error err = { 0 };
-  shellbd_zerot *z = shellbd_zerot_alloc(net, &o->zp, &err);
+  shellbd_zerot_params zp = o->zp;
+  if (o->method == METHOD_MINIMIZE)
+    zp.descent = SHELLBD_ZEROT_DESCENT_MINIMIZE;
+  shellbd_zerot *z = shellbd_zerot_alloc(net, &zp, &err);
   if (z == NULL)
     return cli_library_error(cmd, err.status, &err);
   clock_t started = clock();
@@ -158,6 +168,7 @@ static int solve(const relax_options *o, shellbd_network *net,
   int status;
   switch (o->method) {
   case METHOD_CVODE:
+  case METHOD_MINIMIZE:
     status = shellbd_zerot_relax(z, net, net->r, o->tension, &s, &err);
     break;
   case METHOD_KINSOL:
@@ -203,9 +214,13 @@ static int solve(const relax_options *o, shellbd_network *net,
          s.time, s.cv_steps, s.cv_rhs_evals, s.cv_jac_evals, s.cv_lin_setups,
          s.cv_nonlin_iters, s.cv_nonlin_fails, s.cv_err_fails);
   printf("kinsol_solves: %ld\nkinsol_iters: %ld\nkinsol_jac_evals: %ld\n"
-         "kinsol_backtracks: %ld\nnewton_rejected: %ld\ncpu_seconds: %.3g\n",
+         "kinsol_backtracks: %ld\nnewton_rejected: %ld\n",
          s.kin_solves, s.kin_iters, s.kin_jac_evals, s.kin_backtracks,
-         s.newton_rejected, cpu);
+         s.newton_rejected);
+  if (o->method == METHOD_MINIMIZE)
+    printf("minimize_steps: %ld\nminimize_factorisations: %ld\n",
+           s.min_steps, s.min_factorisations);
+  printf("cpu_seconds: %.3g\n", cpu);
   return CLI_EXIT_OK;
 }
 

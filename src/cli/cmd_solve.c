@@ -14,8 +14,9 @@
  * paper's protocol, a zero-temperature stage per tension).  --descent
  * minimize replaces the gradient flow by the damped-Newton minimiser of
  * zerot.h: a local minimum of U, not necessarily the flow's, found in
- * seconds where the flow crawls (the filled shells of the nucleus model,
- * docs/nucleus.md).
+ * minutes where the flow crawls for hours (the filled shells of the
+ * nucleus model, docs/nucleus.md); the default, auto, takes it for a
+ * network with beads of any species but the shell's.
  *
  * One CSV row per visited tension: the observables of shellbd_observe,
  *   lambda_min   smallest eigenvalue of H off the symmetry modes (f0/a):
@@ -54,6 +55,7 @@ static const char columns[] =
 typedef struct {
   const char *network, *forces, *output, *final;
   int down, independent, stiffness, dense, preset;
+  int descent_auto;  /* --descent auto (the default): chosen per network */
   shellbd_zerot_params zp;
 } solve_options;
 
@@ -105,10 +107,12 @@ static void print_help(const shellbd_zerot_params *d)
          "drag 1\n"
          "                      at zero temperature (default paper)\n"
          "  --eigen M           lanczos (sparse, default) | dense (LAPACK)\n"
-         "  --descent D         flow (CVODE gradient flow, default) | "
-         "minimize\n"
-         "                      (damped Newton on the energy: floppy "
-         "networks)\n"
+         "  --descent D         auto (default: minimize for a network with "
+         "polymer\n"
+         "                      beads, a nucleus; else flow) | flow (CVODE "
+         "gradient\n"
+         "                      flow) | minimize (damped Newton on the "
+         "energy)\n"
          "  --stiffness         print k1 = 1/(e.H+e) at F = 0 (and record "
          "it)\n"
          "  --final FILE        also write the last state as a network\n"
@@ -145,13 +149,16 @@ static int parse_option(int c, solve_options *o)
                              optarg);
     return CLI_EXIT_OK;
   case OPT_DESCENT:
-    if (strcmp(optarg, "flow") == 0)
+    o->descent_auto = strcmp(optarg, "auto") == 0;
+    if (o->descent_auto)
+      o->zp.descent = SHELLBD_ZEROT_DESCENT_FLOW;
+    else if (strcmp(optarg, "flow") == 0)
       o->zp.descent = SHELLBD_ZEROT_DESCENT_FLOW;
     else if (strcmp(optarg, "minimize") == 0)
       o->zp.descent = SHELLBD_ZEROT_DESCENT_MINIMIZE;
     else
-      return cli_usage_error(cmd, "--descent: '%s': expected flow or "
-                             "minimize", optarg);
+      return cli_usage_error(cmd, "--descent: '%s': expected auto, flow "
+                             "or minimize", optarg);
     return CLI_EXIT_OK;
   case OPT_FINAL: o->final = optarg; return CLI_EXIT_OK;
   case 'o': o->output = optarg; return CLI_EXIT_OK;
@@ -164,6 +171,7 @@ static int parse_options(int argc, char **argv, solve_options *o)
 {
   memset(o, 0, sizeof *o);
   o->preset = SHELLBD_PRESET_PAPER;
+  o->descent_auto = 1;
   shellbd_zerot_params_default(&o->zp);
   optind = 1;
   opterr = 0;
@@ -427,6 +435,10 @@ static int describe(const solve_options *o, const tension_list *l,
                                p->descent == SHELLBD_ZEROT_DESCENT_MINIMIZE
                                    ? "minimize: damped Newton on U"
                                    : "flow: CVODE gradient flow");
+  if (!s) s = shellbd_meta_set(m, "descent_chosen_by",
+                               o->descent_auto ? "auto (polymer beads: "
+                                                 "minimize; else flow)"
+                                               : "--descent");
   if (!s) s = shellbd_meta_set_double(m, "skin", p->skin);
   if (!s) s = shellbd_meta_set(m, "gauge",
                                "pinned coordinates blocking the symmetry "
@@ -609,6 +621,8 @@ int shellbd_cli_solve(int argc, char **argv)
     rc = cli_check_output(cmd, "--final", o.final);
   if (rc == CLI_EXIT_OK)
     rc = load_network(o.network, &net);
+  if (rc == CLI_EXIT_OK && o.descent_auto)
+    o.zp.descent = cli_auto_descent(net);
   if (rc == CLI_EXIT_OK)
     rc = run_sweep(&o, &l, command, net);
   shellbd_network_free(net);

@@ -312,6 +312,14 @@ int cli_print_network_summary(FILE *stream, const shellbd_network *net)
   return SHELLBD_OK;
 }
 
+int cli_auto_descent(const shellbd_network *net)
+{
+  for (size_t i = 0; i < net->n_beads; i++)
+    if (net->species[i] != SHELLBD_SPECIES_SHELL)
+      return SHELLBD_ZEROT_DESCENT_MINIMIZE;
+  return SHELLBD_ZEROT_DESCENT_FLOW;
+}
+
 const char *cli_mixing_name(int mixing)
 {
   switch (mixing) {

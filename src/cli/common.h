@@ -148,6 +148,12 @@ int cli_build_network(const char *cmd, const shellbd_build_params *p,
 /* The library's name for a mixing rule ("code", "paper"). */
 const char *cli_mixing_name(int mixing);
 
+/* The zero-temperature descent for net (SHELLBD_ZEROT_DESCENT_*): the
+ * minimiser when it holds beads of any species but the shell's (a
+ * nucleus, whose polymer makes the gradient flow crawl: docs/nucleus.md),
+ * else the flow. */
+int cli_auto_descent(const shellbd_network *net);
+
 /* ---- the sampled BD loop -------------------------------------------------- */
 
 /* One sample: the state after `step` steps (time = step * dt). */
