@@ -32,7 +32,8 @@
  *   5. the same F = 0 steady state by the minimiser (descent minimize,
  *      zerot.h), which the T = 0 curves of the filled shells need: the
  *      same energy as the flow's, a correctness check (the derivation is
- *      beside it).
+ *      beside it); fast tier only: in the full tier the minimiser alone
+ *      gives the F = 0 state of steps 1-4.
  *
  * Tolerance of 2 (G: the Gershgorin bound of H, eps: DBL_EPSILON).  The
  * shifted KLU solves are backward stable: x(s) solves (H + sI + dH) x = e
@@ -49,7 +50,7 @@
  * Tiers: fast, the quarter-size nucleus of verify/nucleus_fig4.sh (N = 250
  * shell beads at the paper's density, N_p = 69, N_c = nc / 8, N_s = 10,
  * tether margin 1), seed 1; full, the paper's sizes (N = 1000, N_p = 552;
- * the dense spectrum of 3957 coordinates takes a few minutes and 130 MB).
+ * dense spectra of up to 4650 coordinates: 910 CPU s and 612 MB in all).
  * Last line "N passed, M failed". */
 #include <float.h>
 #include <math.h>
@@ -113,11 +114,17 @@ static size_t contacts(const shellbd_network *net, const double *r)
   return count;
 }
 
-static int analyse(const shellbd_network *net, t0_result *out,
+/* with_flow: the F = 0 steady state by the flow (then again by the
+ * minimiser, for the comparison of item 5); else by the minimiser only
+ * (the full tier: at N = 1552 the flow had not finished after 27 CPU
+ * minutes, the minimiser takes about 80 s). */
+static int analyse(const shellbd_network *net, t0_result *out, int with_flow,
                    shellbd_error *err)
 {
   shellbd_zerot_params p;
   shellbd_zerot_params_default(&p);
+  if (!with_flow)
+    p.descent = SHELLBD_ZEROT_DESCENT_MINIMIZE;
   size_t n = net->n_beads, dim = 3 * n;
   int status = SHELLBD_ENOMEM;
   shellbd_zerot *z = shellbd_zerot_alloc(net, &p, err);
@@ -136,10 +143,12 @@ static int analyse(const shellbd_network *net, t0_result *out,
   shellbd_zerot_stats stats;
   if ((status = shellbd_zerot_k1(z, net, net->r, &out->k1, r, &stats, err)))
     goto done;
-  out->energy_flow = stats.energy;
+  out->energy_flow = with_flow ? stats.energy : NAN;
+  out->energy_minimize = stats.energy;
+  out->minimize_steps = stats.min_steps;
   /* The same F = 0 steady state by the minimiser (zerot.h, "minimize"),
    * in a workspace of its own, from the same built state. */
-  {
+  if (with_flow) {
     shellbd_zerot_params pm = p;
     pm.descent = SHELLBD_ZEROT_DESCENT_MINIMIZE;
     shellbd_zerot *zm = shellbd_zerot_alloc(net, &pm, err);
@@ -239,7 +248,7 @@ int main(void)
       int status = filled ? shellbd_build_nucleus(&np, &net, &err)
                           : shellbd_build_shell(&np.shell, &net, &err);
       if (status == SHELLBD_OK)
-        status = analyse(net, &res[filled], &err);
+        status = analyse(net, &res[filled], !full, &err);
       char id[64];
       snprintf(id, sizeof id, "nucleus-t0-floppy-%s-%s", name,
                filled ? "filled" : "empty");
@@ -287,23 +296,27 @@ int main(void)
                     "and Newton U = %.12g f0 a", name,
                     filled ? "filled" : "empty", t->minimize_steps,
                     t->energy_minimize, t->energy_flow);
-        verify_report(run, &(verify_check) {
-          .id = id, .item = "12", .kind = VERIFY_CORRECTNESS,
-          .compare = VERIFY_WITHIN, .claim = claim,
-          .method = "shellbd_zerot_steady_state at F = 0 from the built "
-                    "state, descent minimize (damped Newton on U) against "
-                    "the default (CVODE flow, KINSOL polish)",
-          .source = "the flow's steady state",
-          .derivation = "both within force_tol = 1e-9 f0 of one minimum "
-                        "set: they differ in U by at most N force_tol^2 / "
-                        "(2 lambda_+) (< 1e-12 f0 a for lambda_+ >= 1e-6 "
-                        "f0/a) plus the summation round-off of U, bounded "
-                        "by 1e-10 |U| (the drivers' energy round-off)",
-          .unit = "f0 a",
-          .expected = t->energy_flow,
-          .tolerance = 1e-10 * fabs(t->energy_flow)
-                       + (double) net->n_beads * 1e-18 / (2 * 1e-6),
-          .measured = t->energy_minimize, .se = NAN });
+        if (isnan(t->energy_flow))
+          verify_info(run, "%s: not checked in the full tier (the flow "
+                      "does not finish at this size in a session)", id);
+        else
+          verify_report(run, &(verify_check) {
+            .id = id, .item = "12", .kind = VERIFY_CORRECTNESS,
+            .compare = VERIFY_WITHIN, .claim = claim,
+            .method = "shellbd_zerot_steady_state at F = 0 from the built "
+                      "state, descent minimize (damped Newton on U) against "
+                      "the default (CVODE flow, KINSOL polish)",
+            .source = "the flow's steady state",
+            .derivation = "both within force_tol = 1e-9 f0 of one minimum "
+                          "set: they differ in U by at most N force_tol^2 / "
+                          "(2 lambda_+) (< 1e-12 f0 a for lambda_+ >= 1e-6 "
+                          "f0/a) plus the summation round-off of U, bounded "
+                          "by 1e-10 |U| (the drivers' energy round-off)",
+            .unit = "f0 a",
+            .expected = t->energy_flow,
+            .tolerance = 1e-10 * fabs(t->energy_flow)
+                         + (double) net->n_beads * 1e-18 / (2 * 1e-6),
+            .measured = t->energy_minimize, .se = NAN });
       }
       shellbd_network_free(net);
     }
