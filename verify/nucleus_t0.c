@@ -307,11 +307,14 @@ int main(void)
                       "state, descent minimize (damped Newton on U) against "
                       "the default (CVODE flow, KINSOL polish)",
             .source = "the flow's steady state",
-            .derivation = "both within force_tol = 1e-9 f0 of one minimum "
-                          "set: they differ in U by at most N force_tol^2 / "
-                          "(2 lambda_+) (< 1e-12 f0 a for lambda_+ >= 1e-6 "
-                          "f0/a) plus the summation round-off of U, bounded "
-                          "by 1e-10 |U| (the drivers' energy round-off)",
+            .derivation = "both within force_tol = 1e-9 f0 per bead of "
+                          "one minimum set: they differ in U by at most "
+                          "N force_tol^2 / (2 lambda_+), N 5e-13 f0 a for "
+                          "modes stiffer than lambda_+ = floppy_shift = "
+                          "1e-6 f0/a (softer ones are the flat floppy "
+                          "directions), plus the summation round-off of U, "
+                          "bounded by 1e-10 |U| (the drivers' energy "
+                          "round-off)",
             .unit = "f0 a",
             .expected = t->energy_flow,
             .tolerance = 1e-10 * fabs(t->energy_flow)
