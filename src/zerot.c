@@ -1726,10 +1726,26 @@ static int unstable_count(shellbd_zerot *z, const double *r, int *negative,
   int status = inertia(z, r, negative, err);
   if (status != SHELLBD_OK || *negative == 0)
     return status;
-  /* Negative pivots (or an inconclusive count, -1): lambda_min decides.
-   * A floppy mode (lambda = 0, zerot.h) has a pivot of round-off size and
-   * either sign; an eigenvalue above -floppy_shift is one of those, not an
-   * instability to escape along. */
+  /* Negative pivots (or an inconclusive count, -1).  A floppy mode
+   * (lambda = 0, zerot.h) has a pivot of round-off size and either sign;
+   * an eigenvalue above -floppy_shift is one of those, not an instability
+   * to escape along.  The inertia of H_free + floppy_shift I says so when
+   * it is positive definite (every eigenvalue of H_free above -s): one
+   * factorisation, where Lanczos meets a cluster of hundreds of floppy
+   * eigenvalues that tension has split by less than its tolerance, and
+   * need not converge (the paper-size filled nucleus, docs/nucleus.md). */
+  int shifted = -1;
+  if ((status = factor_pinned(z, z->p.floppy_shift, &shifted, err))
+      != SHELLBD_OK)
+    return status;
+  if (shifted == 0) {
+    /* lsp holds H again, as mark_accepted promises (tangent()). */
+    int unshifted = -1;
+    status = factor_pinned(z, 0.0, &unshifted, err);
+    *negative = 0;
+    return status;
+  }
+  /* lambda_min decides. */
   double lambda = 0;
   long it = 0;
   status = lambda_min(z, r, shellbd_hessian_symmetries(z->tension), &lambda,

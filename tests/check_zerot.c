@@ -529,6 +529,58 @@ START_TEST(test_floppy_square)
 }
 END_TEST
 
+/* The floppy square above at rest is an equilibrium whose H has exact
+ * zero modes off the rigid motions (the rhombus and the fold): the
+ * inertia of H_free meets zero pivots, of round-off size or exactly zero,
+ * and is inconclusive.  The shifted inertia (H_free + floppy_shift I
+ * positive definite) must call it stable without Lanczos, whose
+ * iterations would be counted in lanczos_iters; for either descent. */
+START_TEST(test_floppy_stable_by_shifted_inertia)
+{
+  const double l = 3.0, k = 100.0, d = l / sqrt(2.0);
+  const double x[4] = { d, 0, -d, 0 }, y[4] = { 0, d, 0, -d };
+  for (int descent = 0; descent < 2; descent++) {
+    shellbd_network *net = shellbd_network_alloc(4);
+    for (size_t i = 0; i < 4; i++) {
+      net->r[i] = x[i];
+      net->r[4 + i] = y[i];
+      net->r[8 + i] = 0.0;
+    }
+    for (size_t i = 0; i < 4; i++)
+      ck_assert_int_eq(shellbd_network_add_bond(net, i, (i + 1) % 4, l, k,
+                                                SHELLBD_BOND_HARMONIC,
+                                                SHELLBD_ORIGIN_SHELL),
+                       SHELLBD_OK);
+    net->pole_min = 2;
+    net->pole_max = 0;
+    shellbd_zerot_params p;
+    shellbd_zerot_params_default(&p);
+    p.descent = descent ? SHELLBD_ZEROT_DESCENT_MINIMIZE
+                        : SHELLBD_ZEROT_DESCENT_FLOW;
+    shellbd_zerot *z = workspace(net, &p);
+    double *r = copy_positions(net);
+    shellbd_zerot_stats s;
+    shellbd_error err = { 0 };
+    int negative = 0;
+    ck_assert_int_eq(shellbd_zerot_unstable_modes(z, net, r, 0.0, &negative,
+                                                  &err),
+                     SHELLBD_OK);
+    ck_assert_msg(negative != 0, "the plain inertia decided (%d): the "
+                  "shifted path is not exercised", negative);
+    ck_assert_msg(shellbd_zerot_relax(z, net, r, 0.0, &s, &err) == SHELLBD_OK,
+                  "%s", err.message);
+    ck_assert_int_eq(s.unstable, 0);
+    ck_assert_int_eq(s.escapes, 0);
+    ck_assert_int_eq(s.lanczos_iters, 0);
+    for (size_t e = 0; e < 12; e++)
+      ck_assert(r[e] == net->r[e]);
+    free(r);
+    shellbd_zerot_free(z);
+    shellbd_network_free(net);
+  }
+}
+END_TEST
+
 /* ---- continuation ------------------------------------------------------------------ */
 
 START_TEST(test_follow_up_and_down)
@@ -708,6 +760,7 @@ static Suite *zerot_suite(void)
   tcase_set_timeout(response, 120);
   tcase_add_test(response, test_k1_is_the_slope);
   tcase_add_test(response, test_floppy_square);
+  tcase_add_test(response, test_floppy_stable_by_shifted_inertia);
   tcase_add_test(response, test_follow_up_and_down);
   suite_add_tcase(s, response);
   TCase *errors = tcase_create("errors");

@@ -58,7 +58,10 @@
  * drivers test it on the pinned coordinates' complement by the inertia of
  * H restricted to the free coordinates (Sylvester: the signs of the pivots
  * of a symmetric LDU factorisation, KLU with symmetric AMD ordering, no
- * BTF, diagonal pivots; Lanczos when KLU had to pivot off the diagonal).
+ * BTF, diagonal pivots).  Non-positive pivots are tested by the inertia of
+ * H_free + floppy_shift I (positive definite: only floppy modes of
+ * round-off sign, stable), and then by lambda_min >= -floppy_shift
+ * (Lanczos), also when KLU had to pivot off the diagonal.
  * lambda_min, the smallest eigenvalue of H on the orthogonal complement of
  * chosen rigid modes, comes from shift-invert Lanczos with full
  * reorthogonalisation on the bordered matrix [H + sI, beta C; beta C^T, 0]
