@@ -1734,16 +1734,16 @@ static int unstable_count(shellbd_zerot *z, const double *r, int *negative,
    * factorisation, where Lanczos meets a cluster of hundreds of floppy
    * eigenvalues that tension has split by less than its tolerance, and
    * need not converge (the paper-size filled nucleus, docs/nucleus.md). */
-  int shifted = -1;
+  int shifted = -1, again = -1;
   if ((status = factor_pinned(z, z->p.floppy_shift, &shifted, err))
       != SHELLBD_OK)
     return status;
-  if (shifted == 0) {
-    /* lsp holds H again, as mark_accepted promises (tangent()). */
-    int unshifted = -1;
-    status = factor_pinned(z, 0.0, &unshifted, err);
-    *negative = 0;
+  /* lsp holds H again, as mark_accepted promises (tangent()). */
+  if ((status = factor_pinned(z, 0.0, &again, err)) != SHELLBD_OK)
     return status;
+  if (shifted == 0) {
+    *negative = 0;
+    return SHELLBD_OK;
   }
   /* lambda_min decides. */
   double lambda = 0;
