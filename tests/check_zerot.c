@@ -477,29 +477,39 @@ END_TEST
  * c = d(2u)/dF = 2/k + 1/k_d.  The Richardson value's error is
  * 2 (s/lambda)^2 relative (zerot.c), s = 1e-6 against lambda >= k_d/2 here:
  * 1e-12 covers it with round-off. */
+/* The square at rest, side 3 a, bonds 100 f0/a, poles 0 and 2; with a
+ * bond k_d > 0 across the diagonal 1-3. */
+static shellbd_network *floppy_square(double k_d)
+{
+  const double l = 3.0, k = 100.0, d = l / sqrt(2.0);
+  const double x[4] = { d, 0, -d, 0 }, y[4] = { 0, d, 0, -d };
+  shellbd_network *net = shellbd_network_alloc(4);
+  ck_assert_ptr_nonnull(net);
+  for (size_t i = 0; i < 4; i++) {
+    net->r[i] = x[i];
+    net->r[4 + i] = y[i];
+    net->r[8 + i] = 0.0;
+  }
+  for (size_t i = 0; i < 4; i++)
+    ck_assert_int_eq(shellbd_network_add_bond(net, i, (i + 1) % 4, l, k,
+                                              SHELLBD_BOND_HARMONIC,
+                                              SHELLBD_ORIGIN_SHELL),
+                     SHELLBD_OK);
+  if (k_d > 0)
+    ck_assert_int_eq(shellbd_network_add_bond(net, 1, 3, 2 * d, k_d,
+                                              SHELLBD_BOND_HARMONIC,
+                                              SHELLBD_ORIGIN_SHELL),
+                     SHELLBD_OK);
+  net->pole_min = 2;
+  net->pole_max = 0;
+  return net;
+}
+
 START_TEST(test_floppy_square)
 {
-  const double l = 3.0, k = 100.0, k_d = 40.0, d = l / sqrt(2.0);
-  const double x[4] = { d, 0, -d, 0 }, y[4] = { 0, d, 0, -d };
+  const double k = 100.0, k_d = 40.0;
   for (int diagonal = 0; diagonal < 2; diagonal++) {
-    shellbd_network *net = shellbd_network_alloc(4);
-    for (size_t i = 0; i < 4; i++) {
-      net->r[i] = x[i];
-      net->r[4 + i] = y[i];
-      net->r[8 + i] = 0.0;
-    }
-    for (size_t i = 0; i < 4; i++)
-      ck_assert_int_eq(shellbd_network_add_bond(net, i, (i + 1) % 4, l, k,
-                                                SHELLBD_BOND_HARMONIC,
-                                                SHELLBD_ORIGIN_SHELL),
-                       SHELLBD_OK);
-    if (diagonal)
-      ck_assert_int_eq(shellbd_network_add_bond(net, 1, 3, 2 * d, k_d,
-                                                SHELLBD_BOND_HARMONIC,
-                                                SHELLBD_ORIGIN_SHELL),
-                       SHELLBD_OK);
-    net->pole_min = 2;
-    net->pole_max = 0;
+    shellbd_network *net = floppy_square(diagonal ? k_d : 0.0);
     shellbd_zerot *z = workspace(net, NULL);
     shellbd_error err = { 0 };
     double c = 0, share = -1, k1 = -1;
@@ -537,22 +547,8 @@ END_TEST
  * iterations would be counted in lanczos_iters; for either descent. */
 START_TEST(test_floppy_stable_by_shifted_inertia)
 {
-  const double l = 3.0, k = 100.0, d = l / sqrt(2.0);
-  const double x[4] = { d, 0, -d, 0 }, y[4] = { 0, d, 0, -d };
   for (int descent = 0; descent < 2; descent++) {
-    shellbd_network *net = shellbd_network_alloc(4);
-    for (size_t i = 0; i < 4; i++) {
-      net->r[i] = x[i];
-      net->r[4 + i] = y[i];
-      net->r[8 + i] = 0.0;
-    }
-    for (size_t i = 0; i < 4; i++)
-      ck_assert_int_eq(shellbd_network_add_bond(net, i, (i + 1) % 4, l, k,
-                                                SHELLBD_BOND_HARMONIC,
-                                                SHELLBD_ORIGIN_SHELL),
-                       SHELLBD_OK);
-    net->pole_min = 2;
-    net->pole_max = 0;
+    shellbd_network *net = floppy_square(0.0);
     shellbd_zerot_params p;
     shellbd_zerot_params_default(&p);
     p.descent = descent ? SHELLBD_ZEROT_DESCENT_MINIMIZE
