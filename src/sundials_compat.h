@@ -128,4 +128,12 @@ static inline int shellbd_sun_capture_kinsol(void *mem, shellbd_sun_log *log)
 
 #endif
 
+/* KLU's extraction of L and U for the index type SUNDIALS was built with
+ * (sunlinsol_klu.h maps the other KLU functions the same way). */
+#if defined(SUNDIALS_INT64_T)
+#define shellbd_klu_extract klu_l_extract
+#else
+#define shellbd_klu_extract klu_extract
+#endif
+
 #endif

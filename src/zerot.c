@@ -100,7 +100,10 @@ struct shellbd_zerot {
   SUNContext ctx;
   N_Vector yv, uv, ones_v, xv, bv, tv, lv;
   SUNMatrix jc, jk, jp, je;      /* CVODE, KINSOL, inertia, bordered */
+  SUNMatrix jd;                  /* H_free + sI for the diagonal-pivot LDL^T */
   SUNLinearSolver lsc, lsk, lsp, lse; /* the KLU solvers */
+  SUNLinearSolver lsd;           /* KLU with diagonal pivots only */
+  int escape_ready;              /* vec holds unstable_count's direction */
   SUNLinearSolver kept_c, kept_k;     /* CVODE's and KINSOL's wrappers */
   pattern pc, pk, pp, pe;
   void *cvode, *kinsol;
@@ -258,6 +261,7 @@ static void stats_add(shellbd_zerot_stats *to, const shellbd_zerot_stats *s)
   to->min_steps += s->min_steps;
   to->min_factorisations += s->min_factorisations;
   to->lanczos_iters += s->lanczos_iters;
+  to->ldlt_decisions += s->ldlt_decisions;
 }
 
 static int check_size(const shellbd_zerot *z, const shellbd_network *net,
@@ -845,13 +849,18 @@ shellbd_zerot *shellbd_zerot_alloc(const shellbd_network *net,
                           (sunindextype) nnz, CSR_MAT, z->ctx);
   z->je = SUNSparseMatrix((sunindextype) dim_b, (sunindextype) dim_b,
                           (sunindextype) nnz_b, CSR_MAT, z->ctx);
-  if (z->jc == NULL || z->jk == NULL || z->jp == NULL || z->je == NULL)
+  z->jd = SUNSparseMatrix((sunindextype) dim, (sunindextype) dim,
+                          (sunindextype) nnz, CSR_MAT, z->ctx);
+  if (z->jc == NULL || z->jk == NULL || z->jp == NULL || z->je == NULL
+      || z->jd == NULL)
     SUN_FAIL("SUNSparseMatrix");
   z->lsc = SUNLinSol_KLU(z->yv, z->jc, z->ctx);
   z->lsk = SUNLinSol_KLU(z->uv, z->jk, z->ctx);
   z->lsp = SUNLinSol_KLU(z->uv, z->jp, z->ctx);
   z->lse = SUNLinSol_KLU(z->xv, z->je, z->ctx);
-  if (z->lsc == NULL || z->lsk == NULL || z->lsp == NULL || z->lse == NULL)
+  z->lsd = SUNLinSol_KLU(z->uv, z->jd, z->ctx);
+  if (z->lsc == NULL || z->lsk == NULL || z->lsp == NULL || z->lse == NULL
+      || z->lsd == NULL)
     SUN_FAIL("SUNLinSol_KLU");
   /* AMD (KLU ordering 0) rather than SUNDIALS' default COLAMD: a symmetric
    * ordering for symmetric patterns, and AMD recognises the dense border
@@ -859,7 +868,8 @@ shellbd_zerot *shellbd_zerot_alloc(const shellbd_network *net,
   if (SUNLinSol_KLUSetOrdering(z->lsc, 0) != 0
       || SUNLinSol_KLUSetOrdering(z->lsk, 0) != 0
       || SUNLinSol_KLUSetOrdering(z->lsp, 0) != 0
-      || SUNLinSol_KLUSetOrdering(z->lse, 0) != 0)
+      || SUNLinSol_KLUSetOrdering(z->lse, 0) != 0
+      || SUNLinSol_KLUSetOrdering(z->lsd, 0) != 0)
     SUN_FAIL("SUNLinSol_KLUSetOrdering");
   /* The inertia test needs P A P^T = L D U with the AMD permutation alone:
    * no block triangular form, and a diagonal pivot whenever it is not
@@ -869,8 +879,15 @@ shellbd_zerot *shellbd_zerot_alloc(const shellbd_network *net,
     SUN_FAIL("SUNLinSol_KLUGetCommon");
   common->btf = 0;
   common->tol = 1e-10;
+  /* diagonal_ldlt: pivot tolerance 0 takes every diagonal pivot. */
+  sun_klu_common *diagonal = SUNLinSol_KLUGetCommon(z->lsd);
+  if (diagonal == NULL)
+    SUN_FAIL("SUNLinSol_KLUGetCommon");
+  diagonal->btf = 0;
+  diagonal->tol = 0.0;
   if (SUNLinSolInitialize(z->lsc) != 0 || SUNLinSolInitialize(z->lsk) != 0
-      || SUNLinSolInitialize(z->lsp) != 0 || SUNLinSolInitialize(z->lse) != 0)
+      || SUNLinSolInitialize(z->lsp) != 0 || SUNLinSolInitialize(z->lse) != 0
+      || SUNLinSolInitialize(z->lsd) != 0)
     SUN_FAIL("SUNLinSolInitialize");
   z->kept_c = kept_klu(z->lsc, z->ctx);
   z->kept_k = kept_klu(z->lsk, z->ctx);
@@ -944,11 +961,11 @@ void shellbd_zerot_free(shellbd_zerot *z)
   if (z->kinsol != NULL)
     KINFree(&z->kinsol);
   SUNLinearSolver solvers[] = { z->kept_c, z->kept_k, z->lsc, z->lsk,
-                                z->lsp, z->lse };
+                                z->lsp, z->lse, z->lsd };
   for (size_t k = 0; k < sizeof solvers / sizeof solvers[0]; k++)
     if (solvers[k] != NULL)
       SUNLinSolFree(solvers[k]);
-  SUNMatrix matrices[] = { z->jc, z->jk, z->jp, z->je };
+  SUNMatrix matrices[] = { z->jc, z->jk, z->jp, z->je, z->jd };
   for (size_t k = 0; k < sizeof matrices / sizeof matrices[0]; k++)
     if (matrices[k] != NULL)
       SUNMatDestroy(matrices[k]);
@@ -1277,6 +1294,152 @@ int shellbd_zerot_unstable_modes(shellbd_zerot *z, const shellbd_network *net,
     return status;
   begin_call(z, net, tension);
   return inertia(z, r, negative, err);
+}
+
+/* v.H_free.v for v zero on the pinned coordinates (z->h, pins selected). */
+static double free_curvature(const shellbd_zerot *z, const double *v)
+{
+  const size_t *row_ptr = shellbd_hessian_row_ptr(z->h);
+  const size_t *col = shellbd_hessian_col(z->h);
+  const double *val = shellbd_hessian_val(z->h);
+  double sum = 0;
+  for (size_t row = 0; row < z->dim; row++) {
+    if (z->pinned[row] || v[row] == 0)
+      continue;
+    double hv = 0;
+    for (size_t k = row_ptr[row]; k < row_ptr[row + 1]; k++)
+      if (!z->pinned[col[k]])
+        hv += val[k] * v[col[k]];
+    sum += v[row] * hv;
+  }
+  return sum;
+}
+
+/* The inertia test where KLU's pivoting hides it: A = H_free + shift I
+ * (z->h computed, pins selected) factorised by KLU with pivot tolerance 0,
+ * so that every pivot is diagonal: P A P^T = R L U with R KLU's positive
+ * row scaling, i.e. the LDL^T factorisation L~ D L~^T with L~ = R L R^-1
+ * and D = R diag(U), whose pivots have A's inertia (Sylvester's law).
+ * Without pivoting the elimination is Cholesky's for as long as its pivots
+ * stay positive, and as backward stable, so the first pivot d_k <= 0 is
+ * computed reliably (pivots after it may grow without bound: their count,
+ * in *negative, is Sylvester's in exact arithmetic only).  No pivot <= 0:
+ * A is positive definite to round-off, *negative = 0.  Otherwise
+ * w = L~^-T e_k has w.A.w = d_k <= 0 (Gill & Murray's direction of
+ * negative curvature); as L~^T = D^-1 R U, w is proportional to U^-1 e_k,
+ * which only the first k rows of U, the positive-definite part, enter.
+ * direction (3N, unit length) gets w in the original order, and is kept
+ * only when v.H_free.v < 0 recomputed from H itself: curvature at most
+ * -shift to round-off.  *negative = -1 when undetermined (a zero pivot,
+ * which KLU refuses, or a direction that fails that check). */
+static int diagonal_ldlt(shellbd_zerot *z, double shift, int *negative,
+                         double *direction, shellbd_error *err)
+{
+  *negative = -1;
+  if (fill_pinned_symmetric(z, z->jd, shift) != 0)
+    return shellbd_error_set(err, SHELLBD_ENOMEM, "zerot: out of memory");
+  /* A new analysis every time: the pattern follows z->h, and this test is
+   * rare (unstable_count). */
+  if (SUNLinSol_KLUReInit(z->lsd, z->jd,
+                          (sunindextype) shellbd_hessian_nnz(z->h),
+                          SUNKLU_REINIT_PARTIAL) != 0)
+    return solver_failure(z, err, "SUNLinSol_KLUReInit", -1);
+  if (SUNLinSolSetup(z->lsd, z->jd) != 0)
+    return SHELLBD_OK;
+  sun_klu_common *common = SUNLinSol_KLUGetCommon(z->lsd);
+  sun_klu_numeric *numeric = SUNLinSol_KLUGetNumeric(z->lsd);
+  sun_klu_symbolic *symbolic = SUNLinSol_KLUGetSymbolic(z->lsd);
+  if (common == NULL || numeric == NULL || symbolic == NULL
+      || common->noffdiag != 0 || numeric->nblocks != 1)
+    return SHELLBD_OK;
+  const double *pivot = numeric->Udiag;
+  size_t dim = z->dim, first = dim;
+  int count = 0;
+  for (size_t k = 0; k < dim; k++)
+    if (!(pivot[k] > 0)) {
+      if (first == dim)
+        first = k;
+      count++;
+    }
+  if (count == 0) {
+    *negative = 0;
+    return SHELLBD_OK;
+  }
+  size_t unz = (size_t) numeric->unz;
+  sunindextype *up = malloc((dim + 1) * sizeof *up);
+  sunindextype *ui = malloc((unz > 0 ? unz : 1) * sizeof *ui);
+  double *ux = malloc((unz > 0 ? unz : 1) * sizeof *ux);
+  sunindextype *p = malloc(dim * sizeof *p), *q = malloc(dim * sizeof *q);
+  double *w = calloc(dim, sizeof *w);
+  int status = SHELLBD_OK;
+  if (up == NULL || ui == NULL || ux == NULL || p == NULL || q == NULL
+      || w == NULL) {
+    status = shellbd_error_set(err, SHELLBD_ENOMEM, "zerot: out of memory");
+    goto done;
+  }
+  if (!shellbd_klu_extract(numeric, symbolic, NULL, NULL, NULL, up, ui, ux,
+                           NULL, NULL, NULL, p, q, NULL, NULL, common))
+    goto done; /* undetermined */
+  for (size_t k = 0; k < dim; k++)
+    if (p[k] != q[k])
+      goto done; /* not the symmetric elimination */
+  /* U w = e_first by columns, from the last: U is upper triangular. */
+  w[first] = 1.0;
+  for (size_t j = first + 1; j-- > 0;) {
+    double diagonal = 0;
+    for (sunindextype e = up[j]; e < up[j + 1]; e++)
+      if ((size_t) ui[e] == j)
+        diagonal = ux[e];
+    if (diagonal == 0)
+      goto done;
+    w[j] /= diagonal;
+    for (sunindextype e = up[j]; e < up[j + 1]; e++)
+      if ((size_t) ui[e] != j)
+        w[ui[e]] -= ux[e] * w[j];
+  }
+  double norm = 0;
+  for (size_t k = 0; k < dim; k++) {
+    direction[p[k]] = w[k];
+    norm += w[k] * w[k];
+  }
+  norm = sqrt(norm);
+  if (!(norm > 0) || !isfinite(norm))
+    goto done;
+  for (size_t e = 0; e < dim; e++)
+    direction[e] = z->pinned[e] ? 0.0 : direction[e] / norm;
+  if (free_curvature(z, direction) < 0)
+    *negative = count;
+done:
+  free(up);
+  free(ui);
+  free(ux);
+  free(p);
+  free(q);
+  free(w);
+  return status;
+}
+
+int shellbd_zerot_ldlt_inertia(shellbd_zerot *z, const shellbd_network *net,
+                               const double *r, double tension, double shift,
+                               int *negative, double *direction,
+                               shellbd_error *err)
+{
+  if (!(shift >= 0) || !isfinite(shift))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "zerot: shift must be >= 0 and finite, got %g",
+                             shift);
+  int status = check_size(z, net, err);
+  if (status != SHELLBD_OK)
+    return status;
+  begin_call(z, net, tension);
+  if ((status = shellbd_hessian_compute(z->h, z->net, r, z->nl, err))
+      != SHELLBD_OK)
+    return status;
+  select_gauge(z, r, shellbd_hessian_symmetries(z->tension));
+  status = diagonal_ldlt(z, shift, negative, z->vec, err);
+  if (status == SHELLBD_OK && *negative > 0 && direction != NULL)
+    memcpy(direction, z->vec, z->dim * sizeof *direction);
+  return status;
 }
 
 /* ---- minimize: damped Newton on U ----------------------------------------- */
@@ -1719,10 +1882,15 @@ void shellbd_zerot_align(const shellbd_network *net, double *r)
 /* ---- drivers ------------------------------------------------------------------- */
 
 /* The number of negative eigenvalues at the equilibrium r: the inertia, or
- * Lanczos when the inertia is undetermined (then 1 for lambda_min < 0). */
+ * Lanczos when the inertia is undetermined (then 1 for lambda_min < 0), or
+ * the diagonal-pivot LDL^T of H_free + floppy_shift I when Lanczos does
+ * not converge; z->escape_ready then says that z->vec holds its direction
+ * of negative curvature at r (relax_stable computes lambda_min's
+ * eigenvector otherwise). */
 static int unstable_count(shellbd_zerot *z, const double *r, int *negative,
                           shellbd_zerot_stats *s, shellbd_error *err)
 {
+  z->escape_ready = 0;
   int status = inertia(z, r, negative, err);
   if (status != SHELLBD_OK || *negative == 0)
     return status;
@@ -1751,11 +1919,34 @@ static int unstable_count(shellbd_zerot *z, const double *r, int *negative,
   status = lambda_min(z, r, shellbd_hessian_symmetries(z->tension), &lambda,
                       &it, err);
   s->lanczos_iters += it;
-  if (status == SHELLBD_OK)
+  if (status == SHELLBD_OK) {
     *negative = lambda >= -z->p.floppy_shift ? 0
                 : *negative > 0                ? *negative
                                                : 1;
-  return status;
+    return status;
+  }
+  if (status != SHELLBD_ENOCONV)
+    return status;
+  /* The floppy cluster, split by the load by less than Lanczos resolves
+   * (the paper-size filled nucleus, docs/nucleus.md), and KLU's pivots
+   * off the diagonal: the LDL^T with diagonal pivots decides at the same
+   * resolution (an eigenvalue of H_free below -s or not), and gives the
+   * direction to escape along.  lambda_min is computed at the same r, with
+   * the same gauge (select_gauge is a function of r). */
+  select_gauge(z, r, shellbd_hessian_symmetries(z->tension));
+  int below = -1;
+  shellbd_error ldlt_err = { 0 };
+  int ldlt = diagonal_ldlt(z, z->p.floppy_shift, &below, z->vec, &ldlt_err);
+  if (ldlt != SHELLBD_OK) {
+    *err = ldlt_err;
+    return ldlt;
+  }
+  if (below < 0)
+    return status; /* Lanczos's error stands */
+  s->ldlt_decisions++;
+  *negative = below;
+  z->escape_ready = below > 0;
+  return SHELLBD_OK;
 }
 
 /* Records that lsp now holds the inertia factorisation of r. */
@@ -1782,13 +1973,15 @@ static int relax_stable(shellbd_zerot *z, double *r, shellbd_zerot_stats *s,
       mark_accepted(z, r);
       break;
     }
-    double lambda = 0;
-    long it = 0;
-    status = lambda_min(z, r, shellbd_hessian_symmetries(z->tension),
-                        &lambda, &it, err);
-    s->lanczos_iters += it;
-    if (status != SHELLBD_OK)
-      break;
+    if (!z->escape_ready) {
+      double lambda = 0;
+      long it = 0;
+      status = lambda_min(z, r, shellbd_hessian_symmetries(z->tension),
+                          &lambda, &it, err);
+      s->lanczos_iters += it;
+      if (status != SHELLBD_OK)
+        break;
+    }
     double largest = 0;
     for (size_t i = 0; i < z->n; i++) {
       double v2 = z->vec[i] * z->vec[i] + z->vec[z->n + i] * z->vec[z->n + i]

@@ -362,7 +362,9 @@ END_TEST
  * (two directions, stiffness 2 k (d - l) / d each) and the compressed pair
  * turns (rotations about y, z: the load lowers its energy).  The inertia
  * count equals the number of negative dense eigenvalues. */
-START_TEST(test_inertia_of_a_saddle)
+static const double saddle_tension = -50.0;
+
+static shellbd_network *saddle_chain(void)
 {
   shellbd_network *net = shellbd_network_alloc(3);
   for (size_t i = 0; i < 3; i++)
@@ -375,8 +377,14 @@ START_TEST(test_inertia_of_a_saddle)
                                             SHELLBD_ORIGIN_SHELL), SHELLBD_OK);
   net->pole_min = 0;
   net->pole_max = 2;
-  double tension = -50.0;
-  ck_assert_close(residual(net, net->r, tension), 0.0, 1e-12);
+  ck_assert_close(residual(net, net->r, saddle_tension), 0.0, 1e-12);
+  return net;
+}
+
+START_TEST(test_inertia_of_a_saddle)
+{
+  shellbd_network *net = saddle_chain();
+  double tension = saddle_tension;
   shellbd_zerot *z = workspace(net, NULL);
   int negative = -2;
   shellbd_error err = { 0 };
@@ -403,6 +411,72 @@ START_TEST(test_inertia_of_a_saddle)
   ck_assert_close(lmin, lambda[0], 1e-8 * (1 + fabs(lambda[0])));
   shellbd_hessian_eigen_free(w);
   shellbd_hessian_free(h);
+  shellbd_zerot_free(z);
+  shellbd_network_free(net);
+}
+END_TEST
+
+/* The diagonal-pivot LDL^T on the saddle above: its count of non-positive
+ * pivots of H_free + sI is the dense count of negative eigenvalues (4, all
+ * far below -s), and its direction, checked here against the quadratic
+ * form of H assembled from the Hessian's own rows, has negative
+ * curvature. */
+START_TEST(test_ldlt_inertia_of_a_saddle)
+{
+  shellbd_network *net = saddle_chain();
+  shellbd_zerot *z = workspace(net, NULL);
+  shellbd_error err = { 0 };
+  int negative = -2;
+  double v[9];
+  ck_assert_msg(shellbd_zerot_ldlt_inertia(z, net, net->r, saddle_tension,
+                                           1e-6, &negative, v, &err)
+                    == SHELLBD_OK, "%s", err.message);
+  ck_assert_int_eq(negative, 4);
+  shellbd_hessian *h = shellbd_hessian_alloc(3);
+  ck_assert_int_eq(shellbd_hessian_compute(h, net, net->r, NULL, &err),
+                   SHELLBD_OK);
+  const size_t *row_ptr = shellbd_hessian_row_ptr(h);
+  const size_t *col = shellbd_hessian_col(h);
+  const double *val = shellbd_hessian_val(h);
+  double norm = 0, curvature = 0;
+  for (size_t row = 0; row < 9; row++) {
+    norm += v[row] * v[row];
+    for (size_t k = row_ptr[row]; k < row_ptr[row + 1]; k++)
+      curvature += v[row] * val[k] * v[col[k]];
+  }
+  ck_assert_close(norm, 1.0, 1e-12);
+  ck_assert_msg(curvature < -1e-6, "curvature %g", curvature);
+  ck_assert_int_eq(shellbd_zerot_ldlt_inertia(z, net, net->r, saddle_tension,
+                                              -1.0, &negative, v, &err),
+                   SHELLBD_EINVAL);
+  shellbd_hessian_free(h);
+  shellbd_zerot_free(z);
+  shellbd_network_free(net);
+}
+END_TEST
+
+/* Where Lanczos does not converge (two vectors allowed), the drivers decide
+ * by the LDL^T: relax leaves the saddle along its direction and ends at a
+ * stable equilibrium; on the previous code it stopped with Lanczos's
+ * error. */
+START_TEST(test_relax_decides_by_ldlt)
+{
+  shellbd_network *net = saddle_chain();
+  shellbd_zerot_params p;
+  shellbd_zerot_params_default(&p);
+  p.eigen_max_iter = 2;
+  shellbd_zerot *z = workspace(net, &p);
+  double *r = copy_positions(net);
+  shellbd_zerot_stats s;
+  shellbd_error err = { 0 };
+  ck_assert_msg(shellbd_zerot_relax(z, net, r, saddle_tension, &s, &err)
+                    == SHELLBD_OK, "%s", err.message);
+  ck_assert_msg(s.ldlt_decisions >= 1, "ldlt_decisions %ld",
+                s.ldlt_decisions);
+  ck_assert_msg(s.escapes >= 1, "escapes %ld", s.escapes);
+  ck_assert_int_eq(s.unstable, 0);
+  ck_assert(residual(net, r, saddle_tension) <= p.force_tol);
+  free(r);
   shellbd_zerot_free(z);
   shellbd_network_free(net);
 }
@@ -563,6 +637,12 @@ START_TEST(test_floppy_stable_by_shifted_inertia)
                      SHELLBD_OK);
     ck_assert_msg(negative != 0, "the plain inertia decided (%d): the "
                   "shifted path is not exercised", negative);
+    /* the LDL^T with diagonal pivots agrees: positive definite */
+    ck_assert_int_eq(shellbd_zerot_ldlt_inertia(z, net, r, 0.0,
+                                                p.floppy_shift, &negative,
+                                                NULL, &err),
+                     SHELLBD_OK);
+    ck_assert_int_eq(negative, 0);
     ck_assert_msg(shellbd_zerot_relax(z, net, r, 0.0, &s, &err) == SHELLBD_OK,
                   "%s", err.message);
     ck_assert_int_eq(s.unstable, 0);
@@ -751,6 +831,8 @@ static Suite *zerot_suite(void)
   tcase_set_timeout(stability, 120);
   tcase_add_loop_test(stability, test_lambda_min_against_dense, 0, 3);
   tcase_add_test(stability, test_inertia_of_a_saddle);
+  tcase_add_test(stability, test_ldlt_inertia_of_a_saddle);
+  tcase_add_test(stability, test_relax_decides_by_ldlt);
   suite_add_tcase(s, stability);
   TCase *response = tcase_create("response");
   tcase_set_timeout(response, 120);

@@ -106,7 +106,8 @@ static void print_help(const shellbd_zerot_params *d)
          "  --preset P          paper | authors-code: recorded; both have "
          "drag 1\n"
          "                      at zero temperature (default paper)\n"
-         "  --eigen M           lanczos (sparse, default) | dense (LAPACK)\n"
+         "  --eigen M           lanczos (sparse, default; dense where it\n"
+         "                      does not converge) | dense (LAPACK)\n"
          "  --descent D         auto (default: minimize for a network with "
          "polymer\n"
          "                      beads, a nucleus; else flow) | flow (CVODE "
@@ -302,13 +303,33 @@ typedef struct {
   const solve_options *o;
   const shellbd_network *net;
   shellbd_zerot *z;
-  shellbd_hessian *h;            /* --eigen dense */
+  shellbd_hessian *h;            /* --eigen dense, or Lanczos's fallback */
   shellbd_hessian_eigen *dense;
   double *modes;
   FILE *csv;
   size_t rows, kinsol_rows, cvode_rows, minimize_rows;
+  size_t dense_fallbacks;        /* eigenvalues Lanczos did not converge on */
   double max_residual;
 } sweep;
+
+/* The dense workspace, allocated at the first need (~3 (3N)^2 doubles). */
+static int dense_alloc(sweep *w, shellbd_error *err)
+{
+  if (w->dense != NULL)
+    return SHELLBD_OK;
+  size_t n = w->net->n_beads;
+  w->h = shellbd_hessian_alloc(n);
+  w->dense = shellbd_hessian_eigen_alloc(n, 1);
+  w->modes = malloc(SHELLBD_MAX_RIGID_MODES * 3 * n * sizeof *w->modes);
+  if (w->h == NULL || w->dense == NULL || w->modes == NULL) {
+    shellbd_hessian_eigen_free(w->dense);
+    w->dense = NULL;
+    return shellbd_error_set(err, SHELLBD_ENOMEM,
+                             "dense eigensolver: out of memory for %zu beads",
+                             n);
+  }
+  return SHELLBD_OK;
+}
 
 static int dense_lambda(sweep *w, const double *r, unsigned rotations,
                         double *lambda, shellbd_error *err)
@@ -321,13 +342,23 @@ static int dense_lambda(sweep *w, const double *r, unsigned rotations,
                                       NULL, err);
 }
 
+/* Lanczos, or the dense spectrum (--eigen dense, and where Lanczos does
+ * not converge: a cluster of floppy modes that the load splits by less
+ * than Lanczos resolves, the paper-size filled nucleus of docs/nucleus.md;
+ * tens of CPU seconds per eigenvalue there). */
 static int lambda_of(sweep *w, const double *r, unsigned rotations,
                      double *lambda, shellbd_error *err)
 {
-  if (w->o->dense)
-    return dense_lambda(w, r, rotations, lambda, err);
-  return shellbd_zerot_lambda_rigid(w->z, w->net, r, rotations, lambda, NULL,
-                                    err);
+  if (!w->o->dense) {
+    int status = shellbd_zerot_lambda_rigid(w->z, w->net, r, rotations,
+                                            lambda, NULL, err);
+    if (status != SHELLBD_ENOCONV)
+      return status;
+    if ((status = dense_alloc(w, err)) != SHELLBD_OK)
+      return status;
+    w->dense_fallbacks++;
+  }
+  return dense_lambda(w, r, rotations, lambda, err);
 }
 
 static int write_row(sweep *w, const double *r, double tension,
@@ -447,7 +478,9 @@ static int describe(const solve_options *o, const tension_list *l,
                                "otherwise");
   if (!s) s = shellbd_meta_set(m, "eigen", o->dense ? "dense LAPACK dsyevr"
                                                     : "shift-invert Lanczos, "
-                                                      "KLU");
+                                                      "KLU; dense LAPACK "
+                                                      "dsyevr where it does "
+                                                      "not converge");
   if (!s) s = shellbd_meta_set(m, "sundials", shellbd_zerot_sundials_version());
   if (!s && o->stiffness) s = shellbd_meta_set_double(m, "k1", k1);
   if (!s && o->stiffness)
@@ -518,15 +551,9 @@ static int run_sweep(const solve_options *o, const tension_list *l,
                      : cli_runtime_error(cmd, "out of memory");
     goto done;
   }
-  if (o->dense) {
-    w.h = shellbd_hessian_alloc(net->n_beads);
-    w.dense = shellbd_hessian_eigen_alloc(net->n_beads, 1);
-    w.modes = malloc(SHELLBD_MAX_RIGID_MODES * dim * sizeof *w.modes);
-    if (w.h == NULL || w.dense == NULL || w.modes == NULL) {
-      rc = cli_runtime_error(cmd, "--eigen dense: out of memory for %zu "
-                             "beads", net->n_beads);
-      goto done;
-    }
+  if (o->dense && dense_alloc(&w, &err) != SHELLBD_OK) {
+    rc = cli_runtime_error(cmd, "--eigen dense: %s", err.message);
+    goto done;
   }
   double k1 = NAN, floppy = NAN;
   if (o->stiffness) {
@@ -588,6 +615,8 @@ static int run_sweep(const solve_options *o, const tension_list *l,
   else
     printf("cvode: %zu\n", w.cvode_rows);
   printf("max_residual: %.3g\n", w.max_residual);
+  if (!o->dense)
+    printf("lambda_dense_fallbacks: %zu\n", w.dense_fallbacks);
   if (o->stiffness)
     printf("k1: %.10g\nk1_floppy_share: %.3g\n", k1, floppy);
   printf("cpu_seconds: %.3g\n", (double) (clock() - started) / CLOCKS_PER_SEC);

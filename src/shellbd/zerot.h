@@ -152,6 +152,9 @@ typedef struct {
   long min_factorisations; /* minimize: KLU factorisations (rejected
                               steps and mu increases included) */
   long lanczos_iters;      /* Lanczos vectors built */
+  long ldlt_decisions;     /* stability decided by the diagonal-pivot LDL^T
+                              (shellbd_zerot_ldlt_inertia) where Lanczos
+                              did not converge */
 } shellbd_zerot_stats;
 
 typedef struct shellbd_zerot shellbd_zerot;
@@ -226,6 +229,20 @@ int shellbd_zerot_lambda_rigid(shellbd_zerot *z, const shellbd_network *net,
 int shellbd_zerot_unstable_modes(shellbd_zerot *z, const shellbd_network *net,
                                  const double *r, double tension,
                                  int *negative, shellbd_error *err);
+
+/* The inertia of H_free + shift I (H on the free coordinates of the gauge
+ * of the inertia test) from its LDL^T factorisation with diagonal pivots
+ * only, which needs no pivoting to keep the inertia: *negative = 0 when
+ * it is positive definite (every eigenvalue of H_free above -shift), else
+ * the number of its non-positive pivots (at least one eigenvalue below
+ * -shift), and then direction (3N, may be NULL) a unit vector, zero on the
+ * pinned coordinates, of curvature v.H.v < 0 (at most -shift to
+ * round-off); -1 when undetermined.  The drivers' last resort where
+ * Lanczos does not converge (zerot.c, unstable_count). */
+int shellbd_zerot_ldlt_inertia(shellbd_zerot *z, const shellbd_network *net,
+                               const double *r, double tension, double shift,
+                               int *negative, double *direction,
+                               shellbd_error *err);
 
 /* The share of the pole load on the floppy modes at r: the zero-stiffness
  * directions of H off the symmetry modes, which a network with fewer bonds
