@@ -309,6 +309,7 @@ typedef struct {
   FILE *csv;
   size_t rows, kinsol_rows, cvode_rows, minimize_rows;
   size_t dense_fallbacks;        /* eigenvalues Lanczos did not converge on */
+  long escapes, ldlt_decisions;  /* saddles left; stability by the LDL^T */
   double max_residual;
 } sweep;
 
@@ -399,6 +400,8 @@ static int write_row(sweep *w, const double *r, double tension,
     w->cvode_rows++;
   if (s->residual > w->max_residual)
     w->max_residual = s->residual;
+  w->escapes += s->escapes;
+  w->ldlt_decisions += s->ldlt_decisions;
   return SHELLBD_OK;
 }
 
@@ -615,6 +618,7 @@ static int run_sweep(const solve_options *o, const tension_list *l,
   else
     printf("cvode: %zu\n", w.cvode_rows);
   printf("max_residual: %.3g\n", w.max_residual);
+  printf("escapes: %ld\nldlt_decisions: %ld\n", w.escapes, w.ldlt_decisions);
   if (!o->dense)
     printf("lambda_dense_fallbacks: %zu\n", w.dense_fallbacks);
   if (o->stiffness)
