@@ -288,6 +288,29 @@ if "$SHELLBD" solve "$net" --force 0 -o "$work/a.csv" >"$work/a.out" 2>"$work/a.
 else
   fail "solve --descent auto on a shell: $(cat "$work/a.err")"
 fi
+# ---------------------------------------------------------------- solve --lanczos-vectors
+new_case_dir
+expect_usage "solve --lanczos-vectors 1" "--lanczos-vectors" \
+  "$SHELLBD" solve "$net" --force 0 --lanczos-vectors 1 -o "$dir/c.csv"
+# Two Lanczos vectors do not converge on a shell's spectrum, so both
+# eigenvalue columns of both rows come from the dense fallback (4 in the
+# summary) and equal those of --eigen dense exactly: the same dsyevr on the
+# same states (the rigid shell's stability needs no Lanczos, so the two
+# runs visit the same states).
+if "$SHELLBD" solve "$net" --force 0,1 --lanczos-vectors 2 -o "$work/l2.csv" \
+     >"$work/l2.out" 2>"$work/l2.err" \
+   && "$SHELLBD" solve "$net" --force 0,1 --eigen dense -o "$work/ld.csv" \
+     >/dev/null 2>&1 \
+   && grep -q '^lambda_dense_fallbacks: 4$' "$work/l2.out" \
+   && grep -v '^#' "$work/l2.csv" | cut -d, -f15,19 >"$work/l2.cols" \
+   && grep -v '^#' "$work/ld.csv" | cut -d, -f15,19 >"$work/ld.cols" \
+   && [ "$(head -1 "$work/l2.cols")" = "lambda_min,lambda_shape" ] \
+   && [ "$(lines_of "$work/l2.cols")" -eq 3 ] \
+   && cmp -s "$work/l2.cols" "$work/ld.cols"; then
+  pass
+else
+  fail "solve --lanczos-vectors 2: the dense fallback: $(cat "$work/l2.err") $(cat "$work/l2.out")"
+fi
 new_case_dir
 expect_usage "relax --method unknown" "--method" \
   "$SHELLBD" relax "$net" --force 0 --method bogus -o "$dir/r.net"

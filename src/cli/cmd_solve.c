@@ -61,7 +61,8 @@ typedef struct {
 
 enum {
   OPT_FORCE = 256, OPT_DOWN, OPT_PRESET, OPT_TOL, OPT_MAX_STEP, OPT_SKIN,
-  OPT_INDEPENDENT, OPT_STIFFNESS, OPT_EIGEN, OPT_FINAL, OPT_RTOL, OPT_DESCENT
+  OPT_INDEPENDENT, OPT_STIFFNESS, OPT_EIGEN, OPT_FINAL, OPT_RTOL, OPT_DESCENT,
+  OPT_LANCZOS_VECTORS
 };
 
 static const struct option long_options[] = {
@@ -75,6 +76,7 @@ static const struct option long_options[] = {
   { "independent", no_argument, NULL, OPT_INDEPENDENT },
   { "stiffness", no_argument, NULL, OPT_STIFFNESS },
   { "eigen", required_argument, NULL, OPT_EIGEN },
+  { "lanczos-vectors", required_argument, NULL, OPT_LANCZOS_VECTORS },
   { "descent", required_argument, NULL, OPT_DESCENT },
   { "final", required_argument, NULL, OPT_FINAL },
   { "output", required_argument, NULL, 'o' },
@@ -108,6 +110,7 @@ static void print_help(const shellbd_zerot_params *d)
          "                      at zero temperature (default paper)\n"
          "  --eigen M           lanczos (sparse, default; dense where it\n"
          "                      does not converge) | dense (LAPACK)\n"
+         "  --lanczos-vectors K Lanczos vectors at most, >= 2 (default %ld)\n"
          "  --descent D         auto (default: minimize for a network with "
          "polymer\n"
          "                      beads, a nucleus; else flow) | flow (CVODE "
@@ -121,7 +124,8 @@ static void print_help(const shellbd_zerot_params *d)
          "  -h, --help          this help\n"
          "\n"
          "columns: %s\n",
-         d->force_tol, d->max_tension_step, d->rtol, d->skin, columns);
+         d->force_tol, d->max_tension_step, d->rtol, d->skin,
+         d->eigen_max_iter, columns);
 }
 
 static int parse_option(int c, solve_options *o)
@@ -161,6 +165,17 @@ static int parse_option(int c, solve_options *o)
       return cli_usage_error(cmd, "--descent: '%s': expected auto, flow "
                              "or minimize", optarg);
     return CLI_EXIT_OK;
+  case OPT_LANCZOS_VECTORS: {
+    int vectors = 0;
+    int rc = cli_positive_int(cmd, "--lanczos-vectors", optarg, &vectors);
+    if (rc != CLI_EXIT_OK)
+      return rc;
+    if (vectors < 2)
+      return cli_usage_error(cmd, "--lanczos-vectors: at least 2, got %d",
+                             vectors);
+    o->zp.eigen_max_iter = vectors;
+    return CLI_EXIT_OK;
+  }
   case OPT_FINAL: o->final = optarg; return CLI_EXIT_OK;
   case 'o': o->output = optarg; return CLI_EXIT_OK;
   default: return CLI_EXIT_USAGE;
