@@ -1428,6 +1428,9 @@ int shellbd_zerot_ldlt_inertia(shellbd_zerot *z, const shellbd_network *net,
     return shellbd_error_set(err, SHELLBD_EINVAL,
                              "zerot: shift must be >= 0 and finite, got %g",
                              shift);
+  if (!isfinite(tension))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "zerot: ldlt_inertia: tension must be finite");
   int status = check_size(z, net, err);
   if (status != SHELLBD_OK)
     return status;

@@ -444,10 +444,16 @@ START_TEST(test_ldlt_inertia_of_a_saddle)
     for (size_t k = row_ptr[row]; k < row_ptr[row + 1]; k++)
       curvature += v[row] * val[k] * v[col[k]];
   }
+  /* |v| = 1 to the round-off of normalising 9 components (~10 eps);
+   * the curvature is at most -s = -1e-6 by construction (v.(H + sI).v =
+   * d_k <= 0), and the dense eigenvalues here are below -10 f0/a. */
   ck_assert_close(norm, 1.0, 1e-12);
   ck_assert_msg(curvature < -1e-6, "curvature %g", curvature);
   ck_assert_int_eq(shellbd_zerot_ldlt_inertia(z, net, net->r, saddle_tension,
                                               -1.0, &negative, v, &err),
+                   SHELLBD_EINVAL);
+  ck_assert_int_eq(shellbd_zerot_ldlt_inertia(z, net, net->r, NAN, 1e-6,
+                                              &negative, v, &err),
                    SHELLBD_EINVAL);
   shellbd_hessian_free(h);
   shellbd_zerot_free(z);

@@ -339,7 +339,11 @@ static int dense_alloc(sweep *w, shellbd_error *err)
   w->modes = malloc(SHELLBD_MAX_RIGID_MODES * 3 * n * sizeof *w->modes);
   if (w->h == NULL || w->dense == NULL || w->modes == NULL) {
     shellbd_hessian_eigen_free(w->dense);
+    shellbd_hessian_free(w->h);
+    free(w->modes);
     w->dense = NULL;
+    w->h = NULL;
+    w->modes = NULL;
     return shellbd_error_set(err, SHELLBD_ENOMEM,
                              "dense eigensolver: out of memory for %zu beads",
                              n);
