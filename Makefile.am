@@ -430,3 +430,6 @@ VERIFY_SHELL_TESTS += verify/nucleus_fig4.sh
 EXTRA_DIST += verify/nucleus_fig4.sh
 VERIFY_SHELL_TESTS += verify/buckling_t0.sh
 EXTRA_DIST += verify/buckling_t0.sh
+# Fig. 2 C: the strain jump at kT = 0 ... 1 (fast tier ~5 CPU minutes)
+VERIFY_SHELL_TESTS += verify/buckling_kt.sh
+EXTRA_DIST += verify/buckling_kt.sh
