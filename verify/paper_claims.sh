@@ -18,10 +18,13 @@
 # so the tolerance is the interval's half-width; l2/l1 and the mode exponent
 # within 2 SE (95% normal); the jump must exceed 3 SE (`shellbd buckling`,
 # paired over shells).
-# Tiers.  fast (make check): R = 2, 2.8, 4 (N = 80, 157, 320), 3 shells,
-# tau_build 10, tau_zero 2, tau_sim 5, window 10 — a smoke test of the
-# whole chain whose verdicts are those of tiny shells and short runs, not
-# of the paper's.  full (make verify): the paper's scale, R = 5, 7.07, 10
+# Tiers.  fast (make check): R = 2, 2.8, 3.2, 4 (N = 80, 157, 205, 320),
+# 3 shells, tau_build 10, tau_zero 2, tau_sim 5, window 10 — a smoke test
+# of the whole chain whose verdicts are those of tiny shells and short
+# runs, not of the paper's.  Four radii, because `fit` refuses the R = 2.8
+# curve of these short runs (its F1* lies beyond the tensions) and a power
+# law needs three fitted radii; the seeds derive from each point's
+# parameters, so adding R = 3.2 left the other radii's curves unchanged.  full (make verify): the paper's scale, R = 5, 7.07, 10
 # (N = 500, 1000, 2000), 11 shells, tau_build 100, tau_zero 1000, tau_sim
 # 7500, window 2500, both presets; SHELLBD_VERIFY_TAU_SIM and
 # SHELLBD_VERIFY_WINDOW shorten it (the cost estimate is in
@@ -41,7 +44,7 @@ if [ "$verify_tier" = full ]; then
   protocol="--shells 11 --tau-build 100 --tau-zero 1000 --tau-sim ${SHELLBD_VERIFY_TAU_SIM:-7500} --window ${SHELLBD_VERIFY_WINDOW:-2500}"
 else
   work=$tmp
-  radii=2,2.8,4
+  radii=2,2.8,3.2,4
   presets=paper
   protocol="--shells 3 --tau-build 10 --tau-zero 2 --tau-sim 5 --window 10"
 fi
@@ -78,10 +81,10 @@ for preset in $presets; do
                "k2_scaled 8 -0.25 Eq._7:_k2/kbond_~_R^-0.25" \
                "l1 9 1 Fig._1B:_l1_~_R" "l2 9 1 Fig._1B:_l2_~_R"; do
       set -- $law
-      row=$(grep -v '^#' "$tmp/scaling.csv" | awk -F, -v q=$1 '$1 == q { printf "%.6g %.4g %.4g", $3, $4, $6 - $3 }')
+      row=$(grep -v '^#' "$tmp/scaling.csv" | awk -F, -v q=$1 '$1 == q { printf "%.6g %.4g %.4g %d", $3, $4, $6 - $3, $2 }')
       set -- $1 $2 $3 "$(echo "$4" | tr _ ' ')" $row
       verify_report "$1-exponent-$preset" $2 replication within "$4 ($preset preset)" "$method" \
-        $3 "the paper" "$7" "95% t interval half-width" "$5" "$6" ""
+        $3 "the paper" "$7" "95% t interval half-width, $8 radii ($(($8 - 2)) dof)" "$5" "$6" ""
     done
   else
     verify_info "$preset: fewer than 3 radii fitted: no power laws (the fit's reasons above)"

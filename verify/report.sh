@@ -3,9 +3,9 @@
 # the TSV files of the verification groups (verify/verify.h) in
 # RESULTS/full/ and RESULTS/fast/.  For each group the full tier is used
 # when it has run, else the fast tier; each row names its tier.  The
-# sentences on why a claim is not reproduced, or a correctness check failed,
-# come from verify/findings.txt (lines "id<TAB>sentence"), written by hand
-# from the measurements.
+# sentences on why a claim is not reproduced (or is reproduced only by a
+# weak test), or a correctness check failed, come from verify/findings.txt
+# (lines "id<TAB>sentence"), written by hand from the measurements.
 # Exit status 1 when a group has no results in either tier.
 results=$1
 groups=$2
@@ -76,6 +76,10 @@ END {
   for (i = 1; i <= n; i++) if (f[i, 6] == "NOT REPRODUCED")
     printf "- **%s** (%s): %s\n", f[i, 1], cell(f[i, 7]), \
       (f[i, 1] in why ? why[f[i, 1]] : "no explanation recorded in verify/findings.txt yet.")
+  # a reproduced claim has a note only where its verdict needs one (a
+  # weak test: a wide interval from few points)
+  for (i = 1; i <= n; i++) if (f[i, 6] == "REPRODUCED" && f[i, 1] in why)
+    printf "- **%s**, reproduced (%s): %s\n", f[i, 1], cell(f[i, 7]), why[f[i, 1]]
   print ""
   print "## Correctness checks"
   print ""
@@ -97,8 +101,8 @@ END {
 }' "$rows"
 
 # Figures named after the paper's, from the data paper_claims.sh (the
-# empty shell, paper preset) and nucleus_fig4.sh (filled against empty, both
-# presets) kept, each from its newest tier, when a figure directory and
+# empty shell, paper preset), buckling_kt.sh (the same at several kT) and
+# nucleus_fig4.sh (filled against empty, both presets) kept, each from its newest tier, when a figure directory and
 # $SHELLBD are given.  A figure that cannot be drawn (too few fits for the
 # scaling plot, no gnuplot) is named with the reason instead.
 [ -n "$figures" ] && [ -n "${SHELLBD:-}" ] || exit 0
@@ -110,7 +114,8 @@ newest() {
 }
 claims_tier=$(newest paper_claims.data/curve-paper.csv)
 nucleus_tier=$(newest nucleus_fig4.data/paper-filled.csv)
-[ -n "$claims_tier$nucleus_tier" ] || exit 0
+kt_tier=$(newest buckling_kt.data/kT-paper.csv)
+[ -n "$claims_tier$nucleus_tier$kt_tier" ] || exit 0
 mkdir -p "$figures" || exit 1
 # the data go beside the figures, and plot runs there, so that the scripts
 # and data files name each other by relative paths only; each copy is
@@ -148,9 +153,19 @@ if [ -n "$claims_tier" ]; then
   draw fig1bcd "Fig. 1B-D, l1, l2, k1, k2 against R" scaling fits-paper.csv
   draw fig2bd "Fig. 2B, D, transverse strain and normalised modes" buckling curve-paper.csv
 fi
+if [ -n "$kt_tier" ]; then
+  keep "$results/$kt_tier/buckling_kt.data" kT-paper.csv kT-paper-shells.csv
+  [ -z "$claims_tier" ] || echo ""
+  echo "From the $kt_tier tier of \`buckling_kt\` (paper preset): one shell size at"
+  echo "kT = 0 (Euler without noise), 1e-3, 1e-2, 1e-1 and 1, drawn by \`shellbd plot\`."
+  echo ""
+  echo "The data: [curves]($rel/kT-paper.csv), [per shell]($rel/kT-paper-shells.csv)."
+  echo ""
+  draw fig2c "Fig. 2C, tension-strain curves at several kT" curve kT-paper.csv
+fi
 if [ -n "$nucleus_tier" ]; then
   data="$results/$nucleus_tier/nucleus_fig4.data"
-  [ -z "$claims_tier" ] || echo ""
+  [ -z "$claims_tier$kt_tier" ] || echo ""
   echo "From the $nucleus_tier tier of \`nucleus_fig4\`: shells filled with a tethered"
   echo "cross-linked polymer (the nucleus model) against the same shells empty,"
   echo "drawn by \`shellbd plot\` with both curve files in one figure."
