@@ -13,8 +13,10 @@ set title 'Tension-strain relation with Eq. 3 fits (Fig. 1A)'
 plot 'fig1a.dat' index 0 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 1 title 'N=80 R=2 kbond=100 kT=0.001 paper up', \
      'fig1a-fit.dat' index 0 using 1:2 with lines lw 2 lc 1 notitle, \
      'fig1a.dat' index 1 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 2 title 'N=157 R=2.8 kbond=100 kT=0.001 paper up', \
-     'fig1a.dat' index 2 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 3 title 'N=320 R=4 kbond=100 kT=0.001 paper up', \
-     'fig1a-fit.dat' index 2 using 1:2 with lines lw 2 lc 3 notitle
+     'fig1a.dat' index 2 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 3 title 'N=205 R=3.2 kbond=100 kT=0.001 paper up', \
+     'fig1a-fit.dat' index 2 using 1:2 with lines lw 2 lc 3 notitle, \
+     'fig1a.dat' index 3 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 4 title 'N=320 R=4 kbond=100 kT=0.001 paper up', \
+     'fig1a-fit.dat' index 3 using 1:2 with lines lw 2 lc 4 notitle
 unset multiplot
 set output
 
@@ -30,7 +32,9 @@ set title 'Tension-strain relation with Eq. 3 fits (Fig. 1A)'
 plot 'fig1a.dat' index 0 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 1 title 'N=80 R=2 kbond=100 kT=0.001 paper up', \
      'fig1a-fit.dat' index 0 using 1:2 with lines lw 2 lc 1 notitle, \
      'fig1a.dat' index 1 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 2 title 'N=157 R=2.8 kbond=100 kT=0.001 paper up', \
-     'fig1a.dat' index 2 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 3 title 'N=320 R=4 kbond=100 kT=0.001 paper up', \
-     'fig1a-fit.dat' index 2 using 1:2 with lines lw 2 lc 3 notitle
+     'fig1a.dat' index 2 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 3 title 'N=205 R=3.2 kbond=100 kT=0.001 paper up', \
+     'fig1a-fit.dat' index 2 using 1:2 with lines lw 2 lc 3 notitle, \
+     'fig1a.dat' index 3 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 4 title 'N=320 R=4 kbond=100 kT=0.001 paper up', \
+     'fig1a-fit.dat' index 3 using 1:2 with lines lw 2 lc 4 notitle
 unset multiplot
 set output

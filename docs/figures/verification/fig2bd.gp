@@ -14,7 +14,8 @@ set ylabel 'dL_perp / L'
 set key bottom left
 plot 'fig2bd.dat' index 0 using 1:2:3 with yerrorlines pt 7 lc 1 title 'N=80 R=2 kbond=100 kT=0.001 paper up', \
      'fig2bd.dat' index 1 using 1:2:3 with yerrorlines pt 7 lc 2 title 'N=157 R=2.8 kbond=100 kT=0.001 paper up', \
-     'fig2bd.dat' index 2 using 1:2:3 with yerrorlines pt 7 lc 3 title 'N=320 R=4 kbond=100 kT=0.001 paper up'
+     'fig2bd.dat' index 2 using 1:2:3 with yerrorlines pt 7 lc 3 title 'N=205 R=3.2 kbond=100 kT=0.001 paper up', \
+     'fig2bd.dat' index 3 using 1:2:3 with yerrorlines pt 7 lc 4 title 'N=320 R=4 kbond=100 kT=0.001 paper up'
 set title 'D: normalised Fourier modes (Eq. 8), N=80 R=2 kbond=100 kT=0.001 paper up'
 set ylabel 'F_n = f_n(F) / (L_perp(F) f_n(0))  (1/a)'
 set key outside right top
@@ -42,7 +43,8 @@ set ylabel 'dL_perp / L'
 set key bottom left
 plot 'fig2bd.dat' index 0 using 1:2:3 with yerrorlines pt 7 lc 1 title 'N=80 R=2 kbond=100 kT=0.001 paper up', \
      'fig2bd.dat' index 1 using 1:2:3 with yerrorlines pt 7 lc 2 title 'N=157 R=2.8 kbond=100 kT=0.001 paper up', \
-     'fig2bd.dat' index 2 using 1:2:3 with yerrorlines pt 7 lc 3 title 'N=320 R=4 kbond=100 kT=0.001 paper up'
+     'fig2bd.dat' index 2 using 1:2:3 with yerrorlines pt 7 lc 3 title 'N=205 R=3.2 kbond=100 kT=0.001 paper up', \
+     'fig2bd.dat' index 3 using 1:2:3 with yerrorlines pt 7 lc 4 title 'N=320 R=4 kbond=100 kT=0.001 paper up'
 set title 'D: normalised Fourier modes (Eq. 8), N=80 R=2 kbond=100 kT=0.001 paper up'
 set ylabel 'F_n = f_n(F) / (L_perp(F) f_n(0))  (1/a)'
 set key outside right top
