@@ -373,8 +373,9 @@ verify: all $(VERIFY_TESTS)
 	done; \
 	exit $$status
 
-# docs/verification.md from the newest results: the full tier when every
-# group has run in it, else the fast tier of the last `make check`.
+# docs/verification.md from the newest results: for each group its full
+# tier (this build's, else the archive verify/results/full/), else the fast
+# tier of the last `make check`.
 verify-report: shellbd$(EXEEXT)
 	srcdir='$(srcdir)' SHELLBD='$(abs_top_builddir)/shellbd' \
 	  $(SHELL) $(srcdir)/verify/report.sh \
@@ -385,10 +386,22 @@ verify-report: shellbd$(EXEEXT)
 	  || { rm -f '$(srcdir)/docs/verification.md.tmp'; exit 1; }
 	mv '$(srcdir)/docs/verification.md.tmp' '$(srcdir)/docs/verification.md'
 
+# make verify-archive: keep the full-tier results of this build in the
+# source tree (verify/results/full/, committed), where verify-report finds
+# them for a group whose full tier a later build has not run.
+verify-archive:
+	@$(MKDIR_P) '$(srcdir)/verify/results/full' || exit 1; \
+	for f in verify-results/full/*.tsv; do \
+	  test -f "$$f" || continue; \
+	  to='$(srcdir)/verify/results/full/'`basename "$$f"`; \
+	  cp "$$f" "$$to.tmp" && mv "$$to.tmp" "$$to" || { rm -f "$$to.tmp"; exit 1; }; \
+	  echo "kept $$f"; \
+	done
+
 clean-local: clean-verify
 clean-verify:
 	rm -rf verify-results
-.PHONY: verify verify-report clean-verify
+.PHONY: verify verify-report verify-archive clean-verify
 
 # ---------------------------------------------------------------- teaching
 # The tutorial, the manual page and the example programs (issue 11).
@@ -430,6 +443,6 @@ VERIFY_SHELL_TESTS += verify/nucleus_fig4.sh
 EXTRA_DIST += verify/nucleus_fig4.sh
 VERIFY_SHELL_TESTS += verify/buckling_t0.sh
 EXTRA_DIST += verify/buckling_t0.sh
-# Fig. 2 C: the strain jump at kT = 0 ... 1 (fast tier ~5 CPU minutes)
+# Fig. 2 C: the strain jump at kT = 0 ... 1 (fast tier ~4 CPU minutes)
 VERIFY_SHELL_TESTS += verify/buckling_kt.sh
 EXTRA_DIST += verify/buckling_kt.sh

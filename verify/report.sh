@@ -2,7 +2,8 @@
 # verify/report.sh RESULTS "GROUPS": docs/verification.md on stdout, from
 # the TSV files of the verification groups (verify/verify.h) in
 # RESULTS/full/ and RESULTS/fast/.  For each group the full tier is used
-# when it has run, else the fast tier; each row names its tier.  The
+# when it has run (in RESULTS/full/, else in the committed archive
+# verify/results/full/), else the fast tier; each row names its tier.  The
 # sentences on why a claim is not reproduced (or is reproduced only by a
 # weak test), or a correctness check failed, come from verify/findings.txt
 # (lines "id<TAB>sentence"), written by hand from the measurements.
@@ -12,6 +13,9 @@ groups=$2
 figures=${3:-}    # a directory for the figures, drawn with $SHELLBD plot
 srcdir=${srcdir:-$(dirname "$0")/..}
 findings="$srcdir/verify/findings.txt"
+# the committed full-tier results (make verify-archive), used for a group
+# whose full tier has not run in this build
+archive="$srcdir/verify/results/full"
 rows=$(mktemp "${TMPDIR:-/tmp}/report.XXXXXX") || exit 1
 trap 'rm -f "$rows"' EXIT
 missing=""
@@ -19,6 +23,7 @@ tiers=""
 for g in $groups; do
   name=$(basename "$g" .sh)
   if [ -f "$results/full/$name.tsv" ]; then f="$results/full/$name.tsv"; t=full
+  elif [ -f "$archive/$name.tsv" ]; then f="$archive/$name.tsv"; t=full
   elif [ -f "$results/fast/$name.tsv" ]; then f="$results/fast/$name.tsv"; t=fast
   else missing="$missing $name"; continue; fi
   tiers="$tiers $name:$t"
