@@ -16,7 +16,13 @@
 #   a. the jump grows with kT: J(kT_max) - J(kT_min) > 3 SE, the SE of the
 #      difference from the two paired SEs in quadrature (the curves of
 #      different kT are independent ensembles: their seeds derive from the
-#      point, kT included);
+#      point, kT included).  The same 3 SE as paper_claims.sh's jump, and
+#      as weak: each J is the largest of the curve's 15 inner intervals and
+#      its SE is estimated from M shells, so with no jump at all J(kT_max)
+#      exceeds 3 of its SE with probability up to 15 P(t_{M-1} > 3) (a
+#      union bound): ~10 % with the full tier's 11 shells, and no useful
+#      bound with the fast tier's 3 (P(t_2 > 3) = 4.8 %).  The INFO lines
+#      print every kT's jump and tension, to be read beside the verdict;
 #   b. at kT = 1 the jump is ~20 % in strain: |J(1) - 0.2| <= 0.05 + 2 SE,
 #      0.05 the half-width of the paper's one-figure "20 %" and 2 SE the
 #      95 % normal interval of ours.
