@@ -10,7 +10,8 @@
 #   8.  k2 / k_bond ~ R^-0.25 (Eq. 7);
 #   9.  l1, l2 ~ R (Fig. 1 B) and l2 / l1 ~ 4;
 #   10. f_n(0) ~ n^-1 for n = 2..8 (Results, "zero-tension amplitudes");
-#   11. a significant strain jump (Fig. 2 C) with L_perp dropping (Fig. 2 B);
+#   11. a significant strain jump (Fig. 2 C), with L_perp (Fig. 2 B) and F_0
+#       dropping and the modes n >= 2 rising at it (Fig. 2 D);
 #   14. the full tier repeats the sweep under the authors-code preset.
 # Tolerances: an exponent is reproduced when the paper's value lies inside
 # the 95% t interval of the fitted one (`shellbd scaling`: weighted least
@@ -128,6 +129,35 @@ for preset in $presets; do
   verify_report "strain-jump-$preset" 11 replication above \
     "a first-order strain jump in the tension-strain curve of the largest shell ($preset preset)" "$method" \
     0 "Fig. 2 C" 3 "3 SE, paired over shells" "$z" - "SE"
+
+  # 11 (Fig. 2 B, D): at that jump L_perp and F_0 drop and the modes
+  # n >= 2 rise.  Each change is `buckling`'s contrast beyond the local
+  # trend over the jump's interval, read from the largest radius's block:
+  #   L_perp: -0.0027 +- 0.077 a beyond the trend (step ...) [paired: +- 0.001]
+  #   F_0: +6.4e-05 +- 0.0021 1/a beyond the trend (step ...)
+  #   changes F_n (1/a): 0:+6.45e-05(0.0021) 1:... 2:-0.00923(0.19) ...
+  # L_perp's SE is paired over shells; those of F_0 and F_n are of the
+  # ensemble means, which overstates a contrast's SE when the shells are
+  # positively correlated across tensions (conservative).  The rise of the
+  # modes is the sum of the changes of F_2..F_8, its SE theirs in
+  # quadrature.  Each claim is decided at 3 SE.
+  set -- $(awk '/^N=/ { lp = lps = f0 = f0s = ""; rise = var = 0 }
+    $1 == "L_perp:" { lp = $2; for (i = 1; i < NF; i++) if ($i == "[paired:") lps = $(i + 2) }
+    $1 == "F_0:" { f0 = $2; f0s = $4 }
+    $1 == "changes" { rise = var = 0
+      for (i = 4; i <= NF; i++) { split($i, a, /[:()]/); if (a[1] + 0 >= 2) { rise += a[2]; var += a[3] * a[3] } } }
+    END { sub(/]$/, "", lps); printf "%.6g %s %.6g %s %.6g %.3g\n", lp, lps, f0, f0s, rise, sqrt(var) }' \
+    "$tmp/buckling.out")
+  tol3() { awk -v s="$1" 'BEGIN { printf "%.3g", 3 * s }'; }
+  verify_report "transverse-drop-$preset" 11 replication below \
+    "L_perp drops at the strain jump of the largest shell ($preset preset)" "$method" \
+    0 "Fig. 2 B" "$(tol3 "$2")" "3 SE, paired over shells" "$1" "$2" a
+  verify_report "F0-drop-$preset" 11 replication below \
+    "the normalised mode F_0 drops at the strain jump of the largest shell ($preset preset)" "$method" \
+    0 "Fig. 2 D; Results" "$(tol3 "$4")" "3 SE of the ensemble means' contrast" "$3" "$4" 1/a
+  verify_report "modes-rise-$preset" 11 replication above \
+    "the modes n >= 2 rise at the strain jump of the largest shell: sum of the changes of F_2..F_8 ($preset preset)" "$method" \
+    0 "Fig. 2 D; Results" "$(tol3 "$6")" "3 SE, the modes' SEs in quadrature" "$5" "$6" 1/a
 done
 # The data behind the report's figures (verify/report.sh): the curves, the
 # per-shell tables and the fits, kept beside the results.
