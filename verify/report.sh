@@ -107,8 +107,8 @@ END {
 
 # Figures named after the paper's, from the data paper_claims.sh (the
 # empty shell, paper preset), buckling_kt.sh (the same at several kT) and
-# nucleus_fig4.sh (filled against empty, both presets) kept, each from its newest tier, when a figure directory and
-# $SHELLBD are given.  A figure that cannot be drawn (too few fits for the
+# nucleus_fig4.sh (filled against empty, both presets) kept, each from its
+# newest tier, when a figure directory and $SHELLBD are given.  A figure that cannot be drawn (too few fits for the
 # scaling plot, no gnuplot) is named with the reason instead.
 [ -n "$figures" ] && [ -n "${SHELLBD:-}" ] || exit 0
 # newest TABLE: the tier (full, else fast) whose results hold TABLE
