@@ -340,6 +340,17 @@ check "plot curve, two files: the key names them" \
   grep -q "index 1 using 1:2:3 .* title 'jumpy'" "$dir/two.gp"
 check "plot curve, two files: not titled Fig. 1A" \
   grep -q "^set title 'Tension-strain relations with Eq. 3 fits'$" "$dir/two.gp"
+# --title replaces the default title, its quote doubled as gnuplot wants
+new_case_dir
+expect_success "plot curve --title" "$SHELLBD" plot curve "$work/smooth.csv" \
+  --title "Fig. 2C, the shell's curves" --no-render -o "$dir/titled"
+# (the script draws the figure twice, PNG then SVG: every title is it)
+check "plot curve --title: the given title, quoted" \
+  test "$(grep -c "^set title 'Fig. 2C, the shell''s curves'$" "$dir/titled.gp")" -eq 2 \
+  -a "$(grep -c '^set title ' "$dir/titled.gp")" -eq 2
+new_case_dir
+expect_usage "plot: --title on another kind" "--title: applies to 'curve' only" \
+  "$SHELLBD" plot scaling "$work/fits.csv" --title T -o "$dir/f"
 expect_success "plot buckling, two files" "$SHELLBD" plot buckling \
   "$work/smooth.csv" "$work/jumpy.csv" --no-render -o "$dir/two"
 check "plot buckling, two files: a modes panel each" \

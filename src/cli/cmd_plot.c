@@ -49,19 +49,21 @@ enum { MAX_INPUTS = 8 };
 
 typedef struct {
   const char *kind, *input, *prefix, *gnuplot, *zero_t;
+  const char *title;    /* curve: the figure's title, NULL for the default */
   const char *inputs[MAX_INPUTS];   /* input == inputs[0] */
   size_t n_inputs;
   size_t branch;        /* buckling: the branch whose modes are drawn (1..) */
   int render;
 } plot_options;
 
-enum { OPT_GNUPLOT = 256, OPT_NO_RENDER, OPT_BRANCH, OPT_ZERO_T };
+enum { OPT_GNUPLOT = 256, OPT_NO_RENDER, OPT_BRANCH, OPT_ZERO_T, OPT_TITLE };
 
 static const struct option long_options[] = {
   { "gnuplot", required_argument, NULL, OPT_GNUPLOT },
   { "no-render", no_argument, NULL, OPT_NO_RENDER },
   { "branch", required_argument, NULL, OPT_BRANCH },
   { "zero-t", required_argument, NULL, OPT_ZERO_T },
+  { "title", required_argument, NULL, OPT_TITLE },
   { "output", required_argument, NULL, 'o' },
   { "help", no_argument, NULL, 'h' },
   { NULL, 0, NULL, 0 }
@@ -107,6 +109,10 @@ static void print_help(void)
          "                       and strain, or the output of 'shellbd solve' "
          "(strain\n"
          "                       L/L(0) - 1 from its extension column)\n"
+         "  --title TEXT         curve: the figure's title (default: the "
+         "tension-strain\n"
+         "                       relation with Eq. 3 fits, Fig. 1A for one "
+         "file)\n"
          "  -h, --help           this help\n");
 }
 
@@ -130,6 +136,7 @@ static int parse_options(int argc, char **argv, plot_options *o)
       rc = cli_positive_size(cmd, "--branch", optarg, &o->branch);
       break;
     case OPT_ZERO_T: o->zero_t = optarg; break;
+    case OPT_TITLE: o->title = optarg; break;
     case 'o': o->prefix = optarg; break;
     default: return cli_getopt_error(cmd, c, argv);
     }
@@ -166,6 +173,11 @@ static int parse_options(int argc, char **argv, plot_options *o)
                            "please");
   if (o->zero_t != NULL && strcmp(o->kind, "curve") != 0)
     return cli_usage_error(cmd, "--zero-t: applies to 'curve' only");
+  if (o->title != NULL && strcmp(o->kind, "curve") != 0)
+    return cli_usage_error(cmd, "--title: applies to 'curve' only");
+  if (o->title != NULL && strpbrk(o->title, "\n\r") != NULL)
+    return cli_usage_error(cmd, "--title: a title without line breaks, "
+                           "please");
   return CLI_EXIT_OK;
 }
 
@@ -445,10 +457,16 @@ static void curve_body(FILE *f, const void *context)
 {
   const curve_context *c = context;
   /* several files are a comparison of studies (Fig. 4B), not Fig. 1A */
-  fprintf(f, "set xlabel 'tension F (f0)'\nset ylabel 'strain dL/L'\n"
-          "set title 'Tension-strain relation%s with Eq. 3 fits%s'\n"
-          "plot ", c->o->n_inputs > 1 ? "s" : "",
-          c->o->n_inputs > 1 ? "" : " (Fig. 1A)");
+  fprintf(f, "set xlabel 'tension F (f0)'\nset ylabel 'strain dL/L'\n");
+  if (c->o->title != NULL) {
+    fputs("set title ", f);
+    gp_string(f, c->o->title);
+    fputs("\nplot ", f);
+  } else {
+    fprintf(f, "set title 'Tension-strain relation%s with Eq. 3 fits%s'\n"
+            "plot ", c->o->n_inputs > 1 ? "s" : "",
+            c->o->n_inputs > 1 ? "" : " (Fig. 1A)");
+  }
   const char *sep = "";
   for (size_t b = 0; b < c->set->n; b++) {
     fprintf(f, "%s", sep);
