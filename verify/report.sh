@@ -166,7 +166,8 @@ if [ -n "$kt_tier" ]; then
   echo ""
   echo "The data: [curves]($rel/kT-paper.csv), [per shell]($rel/kT-paper-shells.csv)."
   echo ""
-  draw fig2c "Fig. 2C, tension-strain curves at several kT" curve kT-paper.csv
+  draw fig2c "Fig. 2C, tension-strain curves at several kT" curve kT-paper.csv \
+    --title "Tension-strain relations at kT = 0 ... 1 with Eq. 3 fits (Fig. 2C)"
 fi
 if [ -n "$nucleus_tier" ]; then
   data="$results/$nucleus_tier/nucleus_fig4.data"

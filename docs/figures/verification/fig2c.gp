@@ -9,7 +9,7 @@ set grid lc rgb '#dddddd'
 set key top left box opaque
 set xlabel 'tension F (f0)'
 set ylabel 'strain dL/L'
-set title 'Tension-strain relation with Eq. 3 fits (Fig. 1A)'
+set title 'Tension-strain relations at kT = 0 ... 1 with Eq. 3 fits (Fig. 2C)'
 plot 'fig2c.dat' index 0 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 1 title 'N=320 R=4 kbond=100 kT=0 paper up', \
      'fig2c-fit.dat' index 0 using 1:2 with lines lw 2 lc 1 notitle, \
      'fig2c.dat' index 1 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 2 title 'N=320 R=4 kbond=100 kT=0.001 paper up', \
@@ -31,7 +31,7 @@ set grid lc rgb '#dddddd'
 set key top left box opaque
 set xlabel 'tension F (f0)'
 set ylabel 'strain dL/L'
-set title 'Tension-strain relation with Eq. 3 fits (Fig. 1A)'
+set title 'Tension-strain relations at kT = 0 ... 1 with Eq. 3 fits (Fig. 2C)'
 plot 'fig2c.dat' index 0 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 1 title 'N=320 R=4 kbond=100 kT=0 paper up', \
      'fig2c-fit.dat' index 0 using 1:2 with lines lw 2 lc 1 notitle, \
      'fig2c.dat' index 1 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 2 title 'N=320 R=4 kbond=100 kT=0.001 paper up', \
