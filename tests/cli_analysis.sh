@@ -349,6 +349,8 @@ check "plot curve --title: the given title, quoted" \
   test "$(grep -c "^set title 'Fig. 2C, the shell''s curves'$" "$dir/titled.gp")" -eq 2 \
   -a "$(grep -c '^set title ' "$dir/titled.gp")" -eq 2
 new_case_dir
+expect_usage "plot: --title with a line break" "--title" \
+  "$SHELLBD" plot curve "$work/smooth.csv" --title "$(printf 'a\nb')" -o "$dir/f"
 expect_usage "plot: --title on another kind" "--title: applies to 'curve' only" \
   "$SHELLBD" plot scaling "$work/fits.csv" --title T -o "$dir/f"
 expect_success "plot buckling, two files" "$SHELLBD" plot buckling \

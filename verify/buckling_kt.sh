@@ -91,14 +91,17 @@ for preset in $presets; do
   #     local trend (0.36 SE; step +0.019) [paired over shells: +- 0.0046, 2.31 SE]
   awk '/^N=/ { for (i = 1; i <= NF; i++) if ($i ~ /^kT=/) kT = substr($i, 4) }
     /largest strain jump/ {
+      range = jump = step = se = ""   # nothing carried over from a branch before
       for (i = 1; i <= NF; i++) {
         if ($i == "F" && $(i + 1) == "=") range = $(i + 2)
         if ($i == "beyond") jump = $(i - 3)
         if ($i == "step") { step = $(i + 1); sub(/\)$/, "", step) }
         if ($i == "shells:") { se = $(i + 2); sub(/,$/, "", se) }
       }
+      if (jump == "" || se == "") { print "unparsed"; exit }
       printf "%s %.6g %s %.6g %s\n", kT, jump, se, step, range }' "$tmp/buckling.out" \
     | sort -g > "$tmp/jumps"
+  grep -q unparsed "$tmp/jumps" && die "buckling ($preset): a jump without its paired SE"
   [ "$(wc -l < "$tmp/jumps")" -ge 2 ] || die "buckling ($preset): fewer than two kT branches with a jump"
   while read -r kT jump se step range; do
     verify_info "$preset, kT = $kT: largest jump $jump +- $se (paired) beyond the trend at F = $range f0 (raw step $step)"
