@@ -48,9 +48,7 @@ SHELLBD=${SHELLBD:-./shellbd}
 . "${srcdir:-.}/verify/lib.sh"
 verify_begin buckling_kt
 
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/buckling_kt.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 1' HUP INT TERM
+verify_scratch
 forces=0,1,2,3,4,6,8,10,13,16,20,25,30,40,50,60,80,100
 if [ "$verify_tier" = full ]; then
   work=${SHELLBD_VERIFY_WORK:-.}/buckling_kt
@@ -63,13 +61,7 @@ else
   presets=paper
   protocol="--shells 3 --tau-build 10 --tau-zero 2 --tau-sim 5 --window 10"
 fi
-mkdir -p "$work" || exit 1
-# Relative file names inside the work directory: the provenance the
-# commands record names no path of this machine.
-case $SHELLBD in /*) ;; *) SHELLBD=$(pwd)/$SHELLBD ;; esac
-case ${SHELLBD_VERIFY_DIR:-} in ''|/*) ;; *) SHELLBD_VERIFY_DIR=$(pwd)/$SHELLBD_VERIFY_DIR ;; esac
-cd "$work" || exit 1
-die() { echo "FAIL: $*"; [ -f "$tmp/err" ] && cat "$tmp/err"; echo "0 passed, 1 failed"; exit 1; }
+verify_enter_work "$work"
 
 for preset in $presets; do
   if [ "$preset" = paper ]; then temps=0,1e-3,1e-2,1e-1,1; else temps=1e-3,1e-2,1e-1,1; fi
@@ -80,10 +72,10 @@ for preset in $presets; do
     [ -d "$curve.work" ] && resume=--resume
     "$SHELLBD" sweep $size --force $forces --kT $temps --preset $preset $protocol \
       --jobs ${SHELLBD_VERIFY_JOBS:-2} --quiet $resume -o "$curve" > "$tmp/out" 2> "$tmp/err" \
-      || die "sweep ($preset)"
+      || verify_die "sweep ($preset)"
   fi
   "$SHELLBD" buckling "$curve" --per-shell "${curve%.csv}-shells.csv" -o "$tmp/modes.csv" \
-    > "$tmp/buckling.out" 2> "$tmp/err" || die "buckling ($preset)"
+    > "$tmp/buckling.out" 2> "$tmp/err" || verify_die "buckling ($preset)"
   # One line per branch (one kT each): kT, the jump beyond the trend, its
   # paired SE, the raw step and the interval, from `buckling`'s text:
   #   N=... kT=0.001 paper up: ...
@@ -101,8 +93,8 @@ for preset in $presets; do
       if (jump == "" || se == "") { print "unparsed"; exit }
       printf "%s %.6g %s %.6g %s\n", kT, jump, se, step, range }' "$tmp/buckling.out" \
     | sort -g > "$tmp/jumps"
-  grep -q unparsed "$tmp/jumps" && die "buckling ($preset): a jump without its paired SE"
-  [ "$(wc -l < "$tmp/jumps")" -ge 2 ] || die "buckling ($preset): fewer than two kT branches with a jump"
+  grep -q unparsed "$tmp/jumps" && verify_die "buckling ($preset): a jump without its paired SE"
+  [ "$(wc -l < "$tmp/jumps")" -ge 2 ] || verify_die "buckling ($preset): fewer than two kT branches with a jump"
   while read -r kT jump se step range; do
     verify_info "$preset, kT = $kT: largest jump $jump +- $se (paired) beyond the trend at F = $range f0 (raw step $step)"
   done < "$tmp/jumps"

@@ -77,9 +77,7 @@ SHELLBD=${SHELLBD:-./shellbd}
 . "${srcdir:-.}/verify/lib.sh"
 verify_begin buckling_t0
 
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/buckling_t0.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 1' HUP INT TERM
+verify_scratch
 if [ "$verify_tier" = full ]; then
   work=${SHELLBD_VERIFY_WORK:-.}/buckling_t0
   fold_shells='250:1 250:2 250:3'
@@ -95,13 +93,7 @@ else
 fi
 beads=250
 radius=$(awk -v n=$beads 'BEGIN { printf "%.17g", sqrt(n / 20) }')
-mkdir -p "$work" || exit 1
-# Relative file names inside the work directory: the provenance the
-# commands record names no path of this machine.
-case $SHELLBD in /*) ;; *) SHELLBD=$(pwd)/$SHELLBD ;; esac
-case ${SHELLBD_VERIFY_DIR:-} in ''|/*) ;; *) SHELLBD_VERIFY_DIR=$(pwd)/$SHELLBD_VERIFY_DIR ;; esac
-cd "$work" || exit 1
-die() { echo "FAIL: $*"; [ -f "$tmp/err" ] && cat "$tmp/err"; echo "0 passed, 1 failed"; exit 1; }
+verify_enter_work "$work"
 
 # ---- B. the eigenvalue at the T = 0 fold ---------------------------------
 # Columns of `solve`: 1 force, 2 extension, 15 lambda_min, 17 method,
@@ -137,9 +129,9 @@ for shell in $fold_shells; do
   id=N$n-s$seed
   net=fold-$id.net
   "$SHELLBD" build --beads "$n" --radius "$r" --seed "$seed" -o "$net" \
-    > "$tmp/out" 2> "$tmp/err" || die "build $id"
+    > "$tmp/out" 2> "$tmp/err" || verify_die "build $id"
   "$SHELLBD" solve "$net" --force 0:$coarse:5 -o "$tmp/p1.csv" > "$tmp/out" 2> "$tmp/err" \
-    || die "solve (coarse) $id"
+    || verify_die "solve (coarse) $id"
   set -- $(first_fold "$tmp/p1.csv")
   if [ "$1" = none ]; then
     verify_report "fold-eigenvalue-$id" 11 correctness within \
@@ -150,16 +142,16 @@ for shell in $fold_shells; do
   a1=$1 b1=$2
   prefix=0,$(grid 0 $coarse "$a1")
   "$SHELLBD" solve "$net" --force "$prefix,$(grid "$a1" 0.001 "$b1")" -o "$tmp/p2.csv" \
-    > "$tmp/out" 2> "$tmp/err" || die "solve (0.001) $id"
+    > "$tmp/out" 2> "$tmp/err" || verify_die "solve (0.001) $id"
   set -- $(first_fold "$tmp/p2.csv")
-  [ "$1" = none ] && die "$id: the fold of the coarse pass is not in ($a1, $b1] at steps of 0.001"
+  [ "$1" = none ] && verify_die "$id: the fold of the coarse pass is not in ($a1, $b1] at steps of 0.001"
   a2=$1 b2=$2
   lo=$(awk -v a="$a2" -v A="$a1" 'BEGIN { x = a - 0.002; if (x < A) x = A; printf "%.10g", x }')
   mid=$(grid "$a1" 0.001 "$lo")
   "$SHELLBD" solve "$net" --force "$prefix${mid:+,$mid},$(grid "$lo" 0.0001 "$b2")" \
-    -o "fold-$id.csv" > "$tmp/out" 2> "$tmp/err" || die "solve (1e-4) $id"
+    -o "fold-$id.csv" > "$tmp/out" 2> "$tmp/err" || verify_die "solve (1e-4) $id"
   set -- $(first_fold "fold-$id.csv")
-  [ "$1" = none ] && die "$id: the fold is not in ($a2, $b2] at steps of 1e-4"
+  [ "$1" = none ] && verify_die "$id: the fold is not in ($a2, $b2] at steps of 1e-4"
   fa=$1 fb=$2 snap=$(awk -v a="$3" -v b="$4" 'BEGIN { printf "%.3g", b - a }')
   grep -v '^#' "fold-$id.csv" | awk -F, -v b="$fb" 'NR > 1 && $1 < b - 1e-12 { printf "%.17g %.17g %.17g\n", $1, $19 * $19, $15 }' \
     > "$tmp/points"
@@ -194,7 +186,7 @@ study() {  # name options...
   s_resume=""
   [ -d "$s_name.csv.work" ] && s_resume=--resume
   "$SHELLBD" sweep $common "$@" $s_resume -o "$s_name.csv" > "$tmp/out" 2> "$tmp/err" \
-    || die "sweep ($s_name)"
+    || verify_die "sweep ($s_name)"
 }
 study heated --transient-kT 1 --transient-time $tau_tr --tau-sim $tau_sim
 study control --tau-sim $((tau_tr + tau_sim))
@@ -210,7 +202,7 @@ set -- $(paste -d ' ' "$tmp/h" "$tmp/c" | awk '
   END { if (bad || n < 2) { print "unpaired"; exit }
     m = S / n; v = (Q - n * m * m) / (n - 1); if (v < 0) v = 0
     printf "%.6g %.3g %.6g %.6g %.5g %.5g %d\n", m, sqrt(v / n), Lh / n, Lc / n, Th / n, Tc / n, n }')
-[ "$1" = unpaired ] && die "the two studies do not have the same shells and seeds"
+[ "$1" = unpaired ] && verify_die "the two studies do not have the same shells and seeds"
 verify_info "F = $force f0, $7 shells: mean extension $3 a (heated) against $4 a (control); mean transverse diameter $5 a against $6 a"
 verify_report hysteresis-kT1-transient 11 replication above \
   "after a kT = 1 transient, shells brought back to kT = $kT stay more extended than shells always at $kT (N = $beads, F = $force)" \

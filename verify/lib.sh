@@ -8,6 +8,10 @@
 #       SE: '-' when exact
 #   verify_info TEXT...
 #   verify_end          # prints "N passed, M failed"; returns 0 or 1
+# and, for a group that runs shellbd commands,
+#   verify_scratch      # after verify_begin; $tmp: scratch directory, removed at exit
+#   verify_enter_work DIR
+#   verify_die TEXT     # a step the group cannot do without failed
 # SHELLBD_VERIFY_TIER (fast | full) and SHELLBD_VERIFY_DIR as in verify.h.
 
 verify_tier=${SHELLBD_VERIFY_TIER:-fast}
@@ -22,6 +26,36 @@ verify_begin() {
 }
 
 verify_info() { echo "INFO $*"; }
+
+# $tmp: the group's private scratch directory (absolute, so that it
+# survives verify_enter_work), removed when the script exits, also when it
+# is stopped by HUP, INT or TERM; the rows of a group that dies go with it.
+verify_scratch() {
+  tmp=$(mktemp -d "${TMPDIR:-/tmp}/$verify_name.XXXXXX") || exit 1
+  case $tmp in /*) ;; *) tmp=$(pwd)/$tmp ;; esac
+  trap 'rm -rf "$tmp" "$verify_rows"' EXIT
+  trap 'exit 1' HUP INT TERM
+}
+
+# Run the rest of the group inside DIR (made if missing) with relative file
+# names, so that the provenance the commands record ("# command = ...")
+# names no path of this machine: the kept data go into the report.
+verify_enter_work() {
+  mkdir -p "$1" || exit 1
+  case $SHELLBD in /*) ;; *) SHELLBD=$(pwd)/$SHELLBD ;; esac
+  case ${SHELLBD_VERIFY_DIR:-} in ''|/*) ;; *) SHELLBD_VERIFY_DIR=$(pwd)/$SHELLBD_VERIFY_DIR ;; esac
+  cd "$1" || exit 1
+}
+
+# A step without which the group cannot go on failed: say which, show its
+# stderr (the scripts send it to $tmp/err) and fail the group, counting the
+# rows already reported.
+verify_die() {
+  echo "FAIL: $*"
+  [ -f "$tmp/err" ] && cat "$tmp/err"
+  echo "$verify_passed passed, $((verify_failed + 1)) failed"
+  exit 1
+}
 
 # The verdict: awk does the arithmetic (numbers such as 1e-9 and '-').
 verify_report() {

@@ -34,9 +34,7 @@ SHELLBD=${SHELLBD:-./shellbd}
 . "${srcdir:-.}/verify/lib.sh"
 verify_begin paper_claims
 
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/paper_claims.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 1' HUP INT TERM
+verify_scratch
 forces=0,1,2,3,4,6,8,10,13,16,20,25,30,40,50,60,80,100
 if [ "$verify_tier" = full ]; then
   work=${SHELLBD_VERIFY_WORK:-.}/paper_claims
@@ -49,14 +47,7 @@ else
   presets=paper
   protocol="--shells 3 --tau-build 10 --tau-zero 2 --tau-sim 5 --window 10"
 fi
-mkdir -p "$work" || exit 1
-# Run inside the work directory with relative file names, so that the
-# provenance the commands record ("# command = ...") names no path of this
-# machine: the kept data go into the report.
-case $SHELLBD in /*) ;; *) SHELLBD=$(pwd)/$SHELLBD ;; esac
-case ${SHELLBD_VERIFY_DIR:-} in ''|/*) ;; *) SHELLBD_VERIFY_DIR=$(pwd)/$SHELLBD_VERIFY_DIR ;; esac
-cd "$work" || exit 1
-die() { echo "FAIL: $*"; [ -f "$tmp/err" ] && cat "$tmp/err"; echo "0 passed, 1 failed"; exit 1; }
+verify_enter_work "$work"
 
 for preset in $presets; do
   curve=curve-$preset.csv
@@ -66,10 +57,10 @@ for preset in $presets; do
     [ -d "$curve.work" ] && resume=--resume
     "$SHELLBD" sweep --radius $radii --density 20 --force $forces --kT 1e-3 \
       --preset $preset $protocol --jobs ${SHELLBD_VERIFY_JOBS:-2} --quiet $resume \
-      -o "$curve" > "$tmp/out" 2> "$tmp/err" || die "sweep ($preset)"
+      -o "$curve" > "$tmp/out" 2> "$tmp/err" || verify_die "sweep ($preset)"
   fi
   "$SHELLBD" fit "$curve" --skip-refused -o "fits-$preset.csv" > "$tmp/fit.out" 2> "$tmp/err" \
-    || die "fit ($preset)"
+    || verify_die "fit ($preset)"
   cat "$tmp/err"
   nfits=$(grep -v '^#' "fits-$preset.csv" | awk 'END { print NR - 1 }')
   verify_info "$preset: Eq. 3 fitted on $nfits of the radii $radii"
@@ -123,7 +114,7 @@ for preset in $presets; do
 
   # 11: the strain jump of the largest radius (paired SE over shells)
   "$SHELLBD" buckling "$curve" --per-shell "${curve%.csv}-shells.csv" -o "$tmp/modes.csv" \
-    > "$tmp/buckling.out" 2> "$tmp/err" || die "buckling ($preset)"
+    > "$tmp/buckling.out" 2> "$tmp/err" || verify_die "buckling ($preset)"
   z=$(awk '/largest strain jump/ { for (i = 1; i < NF; i++) if ($(i + 1) == "SE]") v = $i } END { print v + 0 }' "$tmp/buckling.out" | tail -n 1)
   verify_info "$(grep 'largest strain jump' "$tmp/buckling.out" | tail -n 1)"
   verify_report "strain-jump-$preset" 11 replication above \

@@ -40,27 +40,24 @@ SHELLBD=${SHELLBD:-./shellbd}
 . "${srcdir:-.}/verify/lib.sh"
 verify_begin tzero_limit
 
-work=$(mktemp -d "${TMPDIR:-/tmp}/tzero_limit.XXXXXX") || exit 1
-trap 'rm -rf "$work"' EXIT
-trap 'exit 1' HUP INT TERM
+verify_scratch
 
 if [ "$verify_tier" = full ]; then beads=250; bd_time=5000; kTs='1e-4 3e-4 1e-3 1e-2'
 else beads=60; bd_time=400; kTs='1e-4 3e-4 1e-3'; fi
 radius=$(awk -v n=$beads 'BEGIN { printf "%.17g", sqrt(n / 20) }')
 load=0.5
-die() { echo "FAIL: $*"; [ -f "$work/err" ] && cat "$work/err"; echo "0 passed, 1 failed"; exit 1; }
 
-"$SHELLBD" build --beads $beads --radius "$radius" --seed 1 -o "$work/shell.net" \
-  > "$work/out" 2> "$work/err" || die "build"
-"$SHELLBD" solve "$work/shell.net" --force 0:0.05:$load --stiffness \
-  --final "$work/loaded.net" -o "$work/t0.csv" > "$work/solve.out" 2> "$work/err" || die "solve"
-"$SHELLBD" solve "$work/shell.net" --force 0 --final "$work/free.net" \
-  -o "$work/t0free.csv" > "$work/out" 2> "$work/err" || die "solve F = 0"
+"$SHELLBD" build --beads $beads --radius "$radius" --seed 1 -o "$tmp/shell.net" \
+  > "$tmp/out" 2> "$tmp/err" || verify_die "build"
+"$SHELLBD" solve "$tmp/shell.net" --force 0:0.05:$load --stiffness \
+  --final "$tmp/loaded.net" -o "$tmp/t0.csv" > "$tmp/solve.out" 2> "$tmp/err" || verify_die "solve"
+"$SHELLBD" solve "$tmp/shell.net" --force 0 --final "$tmp/free.net" \
+  -o "$tmp/t0free.csv" > "$tmp/out" 2> "$tmp/err" || verify_die "solve F = 0"
 
-k1_hessian=$(awk '$1 == "k1:" { print $2 }' "$work/solve.out")
-cvode=$(awk '$1 == "cvode:" { print $2 }' "$work/solve.out")
+k1_hessian=$(awk '$1 == "k1:" { print $2 }' "$tmp/solve.out")
+cvode=$(awk '$1 == "cvode:" { print $2 }' "$tmp/solve.out")
 # columns: 1 force, 3 pole_distance
-t0() { grep -v '^#' "$work/t0.csv" | awk -F, -v f="$1" 'NR > 1 && ($1 - f < 1e-12 && f - $1 < 1e-12) { print $3 }'; }
+t0() { grep -v '^#' "$tmp/t0.csv" | awk -F, -v f="$1" 'NR > 1 && ($1 - f < 1e-12 && f - $1 < 1e-12) { print $3 }'; }
 d0=$(t0 0); d05=$(t0 0.05); d10=$(t0 0.1); d20=$(t0 0.2); dload=$(t0 $load)
 set -- $(awk -v a="$d0" -v b="$d05" -v c="$d10" -v e="$d20" -v L="$dload" -v F=$load 'BEGIN {
   s1 = (b - a) / 0.05; s2 = (c - a) / 0.1; s4 = (e - a) / 0.2
@@ -96,25 +93,25 @@ seed_of() {
     F0.5-kT1e-3) echo 3106766814 ;;
     F0.5-kT1e-2) echo 1210074901 ;;
     F0-kT1e-4) echo 4074433258 ;;
-    *) die "no seed for $1" ;;
+    *) verify_die "no seed for $1" ;;
   esac
 }
 run_bd() {  # net force kT out
   seed=$(seed_of "F$2-kT$3") || exit 1
   "$SHELLBD" run "$1" --force "$2" --kT "$3" --time $bd_time --sample-every 0.05 \
-    --seed "$seed" -o "$4" > "$work/out" 2> "$work/err" || die "run F = $2 kT = $3"
+    --seed "$seed" -o "$4" > "$tmp/out" 2> "$tmp/err" || verify_die "run F = $2 kT = $3"
 }
 rows=""
 for kT in $kTs; do
-  run_bd "$work/loaded.net" $load $kT "$work/bd_$kT.csv"
-  set -- $(stats "$work/bd_$kT.csv")
+  run_bd "$tmp/loaded.net" $load $kT "$tmp/bd_$kT.csv"
+  set -- $(stats "$tmp/bd_$kT.csv")
   verify_info "BD kT = $kT, F = $load: <d> = $1 +- $2 a (batch lag-one correlation $3); <d> - d_0 = $(awk -v m=$1 -v d=$dload 'BEGIN { printf "%.4g", m - d }')"
   [ $kT = 1e-2 ] || rows="$rows$kT $1 $2
 "
   [ $kT = 1e-4 ] && { m_load=$1; se_load=$2; }
 done
-run_bd "$work/free.net" 0 1e-4 "$work/bd_free.csv"
-set -- $(stats "$work/bd_free.csv")
+run_bd "$tmp/free.net" 0 1e-4 "$tmp/bd_free.csv"
+set -- $(stats "$tmp/bd_free.csv")
 m_free=$1 se_free=$2
 verify_info "BD kT = 1e-4, F = 0: <d> = $m_free +- $se_free a"
 
