@@ -111,6 +111,11 @@ stopped before the end (a signal or a time limit); resumable with
 .PP
 .B shellbd compare
 exits with 1 when some quantity disagrees.
+A command other than
+.B sweep
+stopped by SIGTERM, SIGINT or SIGHUP removes the
+temporaries of its outputs and dies of the signal (status 128 plus its
+number); a signal ignored when the command started stays ignored.
 .SH ENVIRONMENT
 .TP
 .B SHELLBD_GNUPLOT

@@ -104,6 +104,11 @@ FILE *shellbd_output_stream(shellbd_output *out)
   return out->stream;
 }
 
+const char *shellbd_output_temporary(const shellbd_output *out)
+{
+  return out->temporary;
+}
+
 static void release(shellbd_output *out)
 {
   free(out->temporary);

@@ -18,7 +18,13 @@
 #   vanished      an input that does not exist, a directory as input, an
 #                 unreadable input (not as root);
 #   tmpfs         a 64 kB tmpfs filled up by build and run (root with
-#                 mount(8) only; otherwise SKIP lines and not counted).
+#                 mount(8) only; otherwise SKIP lines and not counted);
+#   stopped       run and solve stopped by SIGTERM while writing: they die
+#                 of the signal and remove their temporaries; a SIGHUP that
+#                 was ignored when the command started (nohup) stays
+#                 ignored.  (SIGINT takes the same path, but a background
+#                 command of a script starts with it ignored, so it cannot
+#                 be sent from here.)
 #
 # Run by `make check` with SHELLBD and srcdir set; standalone:
 # sh tests/io_faults.sh from the build tree.  Last line "N passed, M
@@ -210,6 +216,65 @@ if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs "$tiny" 2>/dev/null;
   no_temporaries "run onto a full tmpfs" "$tiny"
 else
   skip "tmpfs of 64 kB: needs root and mount(8)"
+fi
+
+# ---------------------------------------------------------------- stopped
+stop="$work/stop"
+mkdir "$stop"
+# started NAME: wait (up to 10 s) until the command in the background, $pid,
+# has its temporary in $stop; false if it ended or never made one.
+started() {
+  tries=0
+  until ls -A "$stop" | grep -q '\.tmp\.'; do
+    tries=$((tries + 1))
+    if [ $tries -gt 200 ] || ! kill -0 $pid 2>/dev/null; then
+      fail "$1: no temporary appeared while it ran"
+      return 1
+    fi
+    sleep 0.05
+  done
+}
+# stopped NAME SIGNAL STATUS COMMAND...: COMMAND (writing into $stop/out,
+# where an earlier result lies) is sent SIGNAL once its temporary exists; it
+# must die of it (exit status STATUS = 128 + the signal's number), leave no
+# temporary and leave the earlier result as it was.
+stopped() {
+  name=$1 signal=$2 expected=$3
+  shift 3
+  cp "$work/previous" "$stop/out"
+  "$@" >/dev/null 2>"$work/stderr" &
+  pid=$!
+  started "$name" || { kill -s KILL $pid 2>/dev/null; wait $pid 2>/dev/null; return; }
+  kill -s "$signal" $pid
+  wait $pid 2>/dev/null
+  status=$?
+  if [ "$status" -ne "$expected" ]; then
+    fail "$name: exit status $status, expected $expected; stderr: $(cat "$work/stderr")"
+  else
+    pass
+  fi
+  no_temporaries "$name" "$stop"
+  unchanged "$name" "$stop/out" "$work/previous"
+}
+long_run="--force 1 --kT 0.001 --time 1e6 --sample-every 0.01"
+stopped "run stopped by SIGTERM" TERM 143 "$SHELLBD" run "$net" $long_run -o "$stop/out"
+stopped "solve stopped by SIGTERM" TERM 143 \
+  "$SHELLBD" solve "$net" --force 0:0.0001:50 -o "$stop/out"
+# Under nohup the command must not die of SIGHUP: its ignored disposition
+# is kept (the clean-up handler goes only over the default action).
+cp "$work/previous" "$stop/out"
+(trap '' HUP; exec "$SHELLBD" run "$net" $long_run -o "$stop/out") >/dev/null 2>&1 &
+pid=$!
+if started "run with SIGHUP ignored"; then
+  kill -s HUP $pid
+  sleep 0.5
+  if kill -0 $pid 2>/dev/null; then pass; else fail "run with SIGHUP ignored: died of SIGHUP"; fi
+  kill -s TERM $pid
+  wait $pid 2>/dev/null
+  no_temporaries "run with SIGHUP ignored, then SIGTERM" "$stop"
+else
+  kill -s KILL $pid 2>/dev/null
+  wait $pid 2>/dev/null
 fi
 
 if [ "$skipped" -gt 0 ]; then

@@ -6,10 +6,12 @@
 #include <getopt.h>
 #include <limits.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "common.h"
 
@@ -196,6 +198,53 @@ int cli_step_count(const char *cmd, const char *opt, double duration,
   return CLI_EXIT_OK;
 }
 
+/* A command stopped by SIGINT, SIGTERM or SIGHUP removes the temporaries
+ * of its outputs before it dies, so that it leaves no PATH.tmp.XXXXXX
+ * beside its destinations (SIGKILL still can).  The names are copied here
+ * because a handler may read nothing that the program frees; this is the
+ * CLI's only global state besides sweep's stop flag.  Slots are never
+ * released: the temporary of a committed or aborted output no longer
+ * exists, and unlinking a missing name is harmless.  A name beyond the
+ * slots, or longer than one, is simply not removed. */
+enum { CLI_TEMPORARIES = 32, CLI_TEMPORARY_LENGTH = 4096 };
+static char temporaries[CLI_TEMPORARIES][CLI_TEMPORARY_LENGTH];
+static volatile sig_atomic_t n_temporaries = 0;
+static const int stop_signals[] = { SIGINT, SIGTERM, SIGHUP };
+
+static void remove_temporaries(int signal_number)
+{
+  for (sig_atomic_t k = 0; k < n_temporaries; k++)
+    unlink(temporaries[k]);
+  /* SA_RESETHAND restored the default action: die of the same signal. */
+  raise(signal_number);
+}
+
+/* Installed only over the default action: sweep's own handler (a clean
+ * stop with checkpoints) and a SIGHUP ignored under nohup stay as they are.
+ * An installation that fails costs only the clean-up, so it is not an
+ * error of the command. */
+static void remember_temporary(const char *name)
+{
+  if (name == NULL || n_temporaries >= CLI_TEMPORARIES
+      || strlen(name) >= CLI_TEMPORARY_LENGTH)
+    return;
+  if (n_temporaries == 0) {
+    for (size_t k = 0; k < sizeof stop_signals / sizeof *stop_signals; k++) {
+      struct sigaction old;
+      if (sigaction(stop_signals[k], NULL, &old) != 0 || old.sa_handler != SIG_DFL)
+        continue;
+      struct sigaction sa;
+      memset(&sa, 0, sizeof sa);
+      sa.sa_handler = remove_temporaries;
+      sa.sa_flags = SA_RESETHAND;
+      sigemptyset(&sa.sa_mask);
+      (void) sigaction(stop_signals[k], &sa, NULL);
+    }
+  }
+  strcpy(temporaries[n_temporaries], name);
+  n_temporaries = n_temporaries + 1;   /* the name is complete before it counts */
+}
+
 int cli_open_output(const char *cmd, const char *opt, const char *path,
                     shellbd_output **out)
 {
@@ -206,6 +255,7 @@ int cli_open_output(const char *cmd, const char *opt, const char *path,
       return cli_runtime_error(cmd, "%s: %s", opt, err.message);
     return cli_usage_error(cmd, "%s: %s", opt, err.message);
   }
+  remember_temporary(shellbd_output_temporary(*out));
   return CLI_EXIT_OK;
 }
 

@@ -25,5 +25,9 @@ FILE *shellbd_output_stream(shellbd_output *out);
 int shellbd_output_commit(shellbd_output *out, shellbd_error *err);
 /* Closes and removes the temporary; frees out.  NULL is a no-op. */
 void shellbd_output_abort(shellbd_output *out);
+/* The temporary's name, or NULL for a destination written in place; valid
+ * until commit or abort.  For a program that removes its temporaries when
+ * a signal stops it (the library installs no handler). */
+const char *shellbd_output_temporary(const shellbd_output *out);
 
 #endif
