@@ -39,6 +39,56 @@ awk -F'\t' -v tiers="$tiers" -v date="$(date -u +%Y-%m-%d)" \
     -v findings="$findings" '
 function cell(s) { gsub(/\|/, "\\|", s); return s }
 function num(m, se, u) { return (se == "-" ? m : m " ± " se) (u == "" ? "" : " " u) }
+function numeric(x) { return x ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
+function abs(x) { return x < 0 ? -x : x }
+# Issue 7, item 14: the rows measured under both presets, id "...-paper..."
+# against the same id with "-authors-code".  Two values differ when their
+# difference exceeds 3 SE of it (the SEs in quadrature: the presets run
+# independent ensembles) or, for two exact values, the larger tolerance of
+# the two checks (the resolution the check itself claims).
+function presets(    i, j, id, a, b, d, se, differs, only, pairs, ndiffer) {
+  print ""
+  print "## The two presets"
+  print ""
+  print "Rows measured under both presets (`paper` and `authors-code`, docs/model.md),"
+  print "side by side.  The two differ when their difference exceeds 3 SE of it"
+  print "(the SEs in quadrature, as for independent ensembles), or, for exact values, the"
+  print "larger tolerance of the two checks.  What the presets change is in"
+  print "docs/model.md (\"Presets\") and, for the nucleus, docs/nucleus.md (\"The two"
+  print "presets\"); why a claim is or is not reproduced, in the notes above."
+  print ""
+  for (i = 1; i <= n; i++) {
+    id = f[i, 1]
+    if (id !~ /-paper(-|$)/) continue
+    sub(/-paper/, "-authors-code", id)
+    for (j = 1; j <= n && f[j, 1] != id; j++) ;
+    if (j > n) { only = only (only == "" ? "" : ", ") "`" f[i, 1] "` (" f[i, 5] ")"; continue }
+    if (!pairs++) {
+      print "| # | claim or check (paper preset) | paper | authors-code | authors-code − paper | verdicts | differ |"
+      print "|---|---|---|---|---|---|---|"
+    }
+    a = f[i, 9]; b = f[j, 9]
+    if (numeric(a) && numeric(b)) {
+      d = b - a
+      se = sqrt((f[i, 10] == "-" ? 0 : f[i, 10]^2) + (f[j, 10] == "-" ? 0 : f[j, 10]^2))
+      if (f[i, 10] == "-" && f[j, 10] == "-")
+        differs = abs(d) > (f[i, 11] + 0 > f[j, 11] + 0 ? f[i, 11] + 0 : f[j, 11] + 0)
+      else
+        differs = abs(d) > 3 * se
+      d = sprintf("%.4g", d) (se > 0 ? sprintf(" ± %.2g", se) : "") (f[i, 12] == "" ? "" : " " f[i, 12])
+      ndiffer += differs
+    } else { d = "–"; differs = -1 }
+    printf "| %s | %s | %s | %s | %s | %s / %s | %s |\n", f[i, 3], cell(f[i, 7]), \
+      num(a, f[i, 10], f[i, 12]), num(b, f[j, 10], f[j, 12]), d, f[i, 6], f[j, 6], \
+      differs < 0 ? "–" : differs ? "**yes**" : "no"
+  }
+  if (!pairs) print "No row has been measured under both presets yet."
+  else printf "\nThe presets differ in %d of these %d rows.\n", ndiffer, pairs
+  if (only != "") {
+    print ""
+    print "Measured under the paper preset only (their full tier adds `authors-code`): " only "."
+  }
+}
 BEGIN {
   while ((getline line < findings) > 0) {
     if (line ~ /^#/ || line == "") continue
@@ -85,6 +135,7 @@ END {
   # weak test: a wide interval from few points)
   for (i = 1; i <= n; i++) if (f[i, 6] == "REPRODUCED" && f[i, 1] in why)
     printf "- **%s**, reproduced (%s): %s\n", f[i, 1], cell(f[i, 7]), why[f[i, 1]]
+  presets()
   print ""
   print "## Correctness checks"
   print ""
