@@ -133,6 +133,8 @@ SHELL_TESTS = \
 	tests/cli_errors.sh \
 	tests/cli_analysis.sh \
 	tests/sweep_invariance.sh
+# sourced by cli_errors.sh and cli_analysis.sh
+SHELL_TEST_SOURCED = tests/lib.sh
 
 TEST_HEADER_FILES = tests/testutil.h
 
@@ -196,7 +198,8 @@ EXTRA_DIST = \
 	quickstart \
 	.ci/run \
 	m4/shellbd_sundials.m4 \
-	$(SHELL_TESTS)
+	$(SHELL_TESTS) \
+	$(SHELL_TEST_SOURCED)
 
 # Whole directories of documents and scripts, when present in the tree.
 DIST_DIRS = docs bench verify
