@@ -12,7 +12,8 @@
 #                 of /dev/full as root, else a link to /dev/full), a link
 #                 to /dev/full, and --final on it beside a good -o: ENOSPC
 #                 at the flush, the device left alone (a rename over it
-#                 would replace the node);
+#                 would replace the node); solve's -o on it beside an
+#                 existing --final, which must stay as it was;
 #   symlink       -o through a symbolic link to a regular file: the file is
 #                 replaced, the link kept;
 #   vanished      an input that does not exist, a directory as input, an
@@ -159,6 +160,12 @@ if [ -n "$full" ]; then
   expect 1 "run --final on a full device beside a good -o" "No space left on device" \
     "$SHELLBD" run "$net" $run_args -o "$work/full/series.csv" --final "$full"
   unchanged "--final on a full device" "$work/full/series.csv" "$work/previous"
+  # solve writes --final before it commits its curve: the curve must fail
+  # first, or the earlier --final file is replaced and then removed.
+  cp "$work/previous" "$work/full/final.net"
+  expect 1 "solve -o a full device beside a good --final" "No space left on device" \
+    "$SHELLBD" solve "$net" --force 0 -o "$full" --final "$work/full/final.net"
+  unchanged "solve: --final beside a full -o" "$work/full/final.net" "$work/previous"
   no_temporaries "full device cases" "$work/full"
 else
   skip "a full device: /dev/full is not a character device here"

@@ -29,6 +29,7 @@
  *                stiffness with the orientation held);
  *   stiffness    dF/dL = 1 / (e . H_g^+ e) along the branch (f0/a);
  *   energy       U including the load (f0 a). */
+#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -619,7 +620,15 @@ static int run_sweep(const solve_options *o, const tension_list *l,
     rc = cli_runtime_error(cmd, "%s", err.message);
     goto done;
   }
-  /* --final first: committing the curve is the last step that can fail. */
+  /* --final first: committing the curve is the last step that can fail.
+   * The curve is flushed before it, as run does, so that a full disk fails
+   * here and not after --final has replaced an earlier file (which the
+   * failure would then remove). */
+  if (fflush(w.csv) != 0 || ferror(w.csv)) {
+    rc = cli_runtime_error(cmd, "%s: write failed: %s", o->output,
+                           strerror(errno));
+    goto done;
+  }
   if (o->final != NULL
       && (rc = write_final(o->final, net, r, meta)) != CLI_EXIT_OK)
     goto done;
