@@ -89,8 +89,11 @@ for attempt in 1 2 3 4; do
   [ $stopped -eq 3 ] && [ "$checkpoints" -ge 1 ] && break
   [ $stopped -ne 3 ] && break
 done
+# How many attempts it took depends on the machine's load, so it is an INFO
+# line, not part of the claim (the report's rows stay the same run to run).
+verify_info "SIGINT mid-task: $attempt attempt(s), the last exit $stopped with $checkpoints checkpoint(s)"
 if [ $stopped -eq 3 ] && [ "$checkpoints" -ge 1 ] && [ ! -f "$tmp/resume/curve.csv" ]; then
-  ok "SIGINT mid-task (attempt $attempt): exit 3, a checkpoint, no curve"
+  ok "SIGINT mid-task: exit 3, a checkpoint, no curve"
 else
   bad "SIGINT mid-task: exit $stopped, $checkpoints checkpoint(s) after $attempt attempt(s)"
 fi
