@@ -20,7 +20,8 @@
 
 static const char cmd[] = "sweep";
 
-/* The one piece of global state: set by the signal handler, read between
+/* This command's one piece of global state (common.c keeps the other, the
+ * names of the open temporaries): set by the signal handler, read between
  * chunks of steps (a handler can do nothing else safely). */
 static volatile sig_atomic_t stop_requested = 0;
 
