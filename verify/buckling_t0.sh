@@ -68,8 +68,9 @@
 #    folds of N = 250, seeds 1-3; hysteresis with 11 shells and the paper's
 #    stages: Euler zero stage tau_2 = 1000, tau_tr = 1000, tau_sim = 7500,
 #    window 2500 (SHELLBD_VERIFY_TAU_SIM, SHELLBD_VERIFY_WINDOW shorten it):
-#    44 tasks of ~12,000 tau at N = 250, about 5 CPU hours at ~70 ns per
-#    bead-step.  The sweeps resume from their work directories.
+#    44 tasks of ~12,000 tau at N = 250, about 6 CPU hours (8.5 CPU
+#    minutes a task, measured).  The sweeps resume from their work
+#    directories.
 # Word splitting of $(...) into set -- and of option strings is deliberate.
 # shellcheck disable=SC2046,SC2086
 SHELLBD=${SHELLBD:-./shellbd}
