@@ -43,8 +43,8 @@ function numeric(x) { return x ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9
 function abs(x) { return x < 0 ? -x : x }
 # Issue 7, item 14: the rows measured under both presets, id "...-paper..."
 # against the same id with "-authors-code".  Two values differ when their
-# difference exceeds 3 SE of it (the SEs in quadrature: the presets run
-# independent ensembles) or, for two exact values, the larger tolerance of
+# difference exceeds 3 SE of it (the SEs in quadrature, as for independent
+# ensembles) or, for two exact values, the larger tolerance of
 # the two checks (the resolution the check itself claims).
 function presets(    i, j, id, a, b, d, se, differs, only, pairs, ndiffer) {
   print ""
@@ -86,7 +86,8 @@ function presets(    i, j, id, a, b, d, se, differs, only, pairs, ndiffer) {
   else printf "\nThe presets differ in %d of these %d rows.\n", ndiffer, pairs
   if (only != "") {
     print ""
-    print "Measured under the paper preset only (their full tier adds `authors-code`): " only "."
+    print "Measured under the paper preset only, in the tier shown (`paper_claims` and"
+    print "`buckling_kt` add `authors-code` in their full tier): " only "."
   }
 }
 BEGIN {
