@@ -352,10 +352,12 @@ AM_TESTS_ENVIRONMENT += \
 # tier, one check group after another, each logged to
 # verify-results/full/NAME.log.  A group whose NAME.tsv exists is done and
 # skipped (VERIFY_FORCE=1 reruns it); the sweeps of a stopped group resume
-# from verify-results/full/work.  Exit status 1 when a correctness check
-# failed.
+# from verify-results/full/work, which is first given what the partial
+# archive verify/results/full/partial/NAME holds (verify/partial.sh).  Exit
+# status 1 when a correctness check failed.
 VERIFY_JOBS = 2
 VERIFY_ONLY = $(VERIFY_TESTS) $(VERIFY_SHELL_TESTS)
+VERIFY_PARTIAL = $(srcdir)/verify/results/full/partial
 verify: all $(VERIFY_TESTS)
 	@dir='$(abs_top_builddir)/verify-results/full'; \
 	$(MKDIR_P) "$$dir/work" || exit 1; \
@@ -367,6 +369,8 @@ verify: all $(VERIFY_TESTS)
 	  fi; \
 	  case $$t in *.sh) run="$(SHELL) $(srcdir)/$$t" ;; *) run="./$$t" ;; esac; \
 	  echo "== $$name: running (log: verify-results/full/$$name.log)"; \
+	  $(SHELL) $(srcdir)/verify/partial.sh restore "$$dir/work" "$$name" \
+	    '$(VERIFY_PARTIAL)' '$(srcdir)' || exit 1; \
 	  start=`date +%s`; \
 	  SHELLBD='$(abs_top_builddir)/shellbd' srcdir='$(srcdir)' \
 	  SHELLBD_VERIFY_TIER=full SHELLBD_VERIFY_DIR="$$dir" \
@@ -391,7 +395,10 @@ verify-report: shellbd$(EXEEXT)
 
 # make verify-archive: keep the full-tier results of this build in the
 # source tree (verify/results/full/, committed), where verify-report finds
-# them for a group whose full tier a later build has not run.
+# them for a group whose full tier a later build has not run; and, of a
+# group not finished, the finished part of its sweeps
+# (verify/results/full/partial/NAME, verify/partial.sh), from which a later
+# make verify goes on.  A finished group's partial archive is dropped.
 verify-archive:
 	@$(MKDIR_P) '$(srcdir)/verify/results/full' || exit 1; \
 	for f in verify-results/full/*.tsv; do \
@@ -399,6 +406,16 @@ verify-archive:
 	  to='$(srcdir)/verify/results/full/'`basename "$$f"`; \
 	  cp "$$f" "$$to.tmp" && mv "$$to.tmp" "$$to" || { rm -f "$$to.tmp"; exit 1; }; \
 	  echo "kept $$f"; \
+	done; \
+	test -d verify-results/full/work || exit 0; \
+	for t in $(VERIFY_TESTS) $(VERIFY_SHELL_TESTS); do \
+	  name=`basename "$$t" .sh`; \
+	  if test -f "verify-results/full/$$name.tsv"; then \
+	    $(SHELL) $(srcdir)/verify/partial.sh drop "$$name" '$(VERIFY_PARTIAL)' || exit 1; \
+	  else \
+	    $(SHELL) $(srcdir)/verify/partial.sh save verify-results/full/work "$$name" \
+	      '$(VERIFY_PARTIAL)' '$(srcdir)' || exit 1; \
+	  fi; \
 	done
 
 clean-local: clean-verify

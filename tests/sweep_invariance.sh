@@ -102,6 +102,9 @@ if $SHELLBD sweep $args -o "$tmp/resume/curve.csv" > /dev/null 2>&1; then
 else
   ok "a second run without --resume is refused"
 fi
+# The stopped state, for the partial archive's checks below.
+mkdir "$tmp/stopped"
+cp -R "$tmp/resume/curve.csv.work" "$tmp/stopped/" || bad "cannot copy the stopped work directory"
 if $SHELLBD sweep $args --resume -o "$tmp/resume/curve.csv" > /dev/null \
    && same "$tmp/one/curve.csv" "$tmp/resume/curve.csv" \
    && same "$tmp/one/curve-shells.csv" "$tmp/resume/curve-shells.csv"; then
@@ -253,6 +256,39 @@ if [ $stopped -eq 3 ] && [ "$checkpoints" -ge 1 ]; then
   fi
 else
   bad "nucleus: SIGINT mid-task: exit $stopped, $checkpoints checkpoint(s)"
+fi
+
+# The first study's stopped state (tmp/stopped), kept by verify/partial.sh
+# as make verify-archive keeps an unfinished full-tier group, and restored
+# into another, empty work tree as make verify does in a later build: only
+# the plan, results and checkpoints travel, the shells are built again, and
+# the resumed run gives the same bits.  An archive made from other sources
+# is not used.
+partial="${srcdir:-.}/verify/partial.sh"
+mkdir "$tmp/moved" "$tmp/stale"
+kept=$(ls "$tmp/stopped/curve.csv.work" | grep -c -e '^result-' -e '^checkpoint-')
+if sh "$partial" save "$tmp/stopped" curve.csv "$tmp/archive" "${srcdir:-.}" > /dev/null \
+   && [ -z "$(ls "$tmp/archive/curve.csv/curve.csv.work" | grep -v -e '^plan\.txt$' -e '^result-' -e '^checkpoint-')" ] \
+   && sh "$partial" restore "$tmp/moved" curve.csv "$tmp/archive" "${srcdir:-.}" > /dev/null \
+   && [ "$(ls "$tmp/moved/curve.csv.work" | grep -c -e '^result-' -e '^checkpoint-')" -eq "$kept" ] \
+   && $SHELLBD sweep $args --resume -o "$tmp/moved/curve.csv" > /dev/null \
+   && same "$tmp/one/curve.csv" "$tmp/moved/curve.csv" \
+   && same "$tmp/one/curve-shells.csv" "$tmp/moved/curve-shells.csv"; then
+  ok "stopped run kept by verify/partial.sh, restored elsewhere and resumed: the same bits"
+else
+  bad "stopped run kept and restored by verify/partial.sh: failed or differs"
+fi
+if [ -f "$tmp/archive/curve.csv/source.cksum" ]; then
+  echo "0 0" > "$tmp/archive/curve.csv/source.cksum"
+  msg=$(sh "$partial" restore "$tmp/stale" curve.csv "$tmp/archive" "${srcdir:-.}")
+  if [ $? -eq 0 ] && [ -z "$(ls "$tmp/stale")" ] \
+     && printf '%s\n' "$msg" | grep -q 'made from other sources; not used'; then
+    ok "a partial archive made from other sources is not restored"
+  else
+    bad "a partial archive made from other sources was restored (or no message)"
+  fi
+else
+  bad "verify/partial.sh save wrote no source.cksum"
 fi
 
 # MPI: two ranks on this machine, when the MPI driver was built.

@@ -20,6 +20,7 @@ rows=$(mktemp "${TMPDIR:-/tmp}/report.XXXXXX") || exit 1
 trap 'rm -f "$rows"' EXIT
 missing=""
 tiers=""
+partial=""
 for g in $groups; do
   name=$(basename "$g" .sh)
   if [ -f "$results/full/$name.tsv" ]; then f="$results/full/$name.tsv"; t=full
@@ -28,6 +29,12 @@ for g in $groups; do
   else missing="$missing $name"; continue; fi
   tiers="$tiers $name:$t"
   cat "$f" >> "$rows"
+  # a full tier under way, kept across builds by verify/partial.sh
+  if [ $t = fast ] && [ -d "$archive/partial/$name" ]; then
+    done_n=$(find "$archive/partial/$name" -name 'result-*.csv' | wc -l)
+    running_n=$(find "$archive/partial/$name" -name 'checkpoint-*.txt' | wc -l)
+    partial="$partial${partial:+; }\`$name\`: $((done_n)) tension results and $((running_n)) checkpoints"
+  fi
 done
 if [ -n "$missing" ]; then
   echo "report.sh: no results for:$missing (run make check or make verify)" >&2
@@ -35,7 +42,7 @@ if [ -n "$missing" ]; then
 fi
 [ -f "$findings" ] || findings=/dev/null
 
-awk -F'\t' -v tiers="$tiers" -v date="$(date -u +%Y-%m-%d)" \
+awk -F'\t' -v tiers="$tiers" -v partial="$partial" -v date="$(date -u +%Y-%m-%d)" \
     -v findings="$findings" '
 function cell(s) { gsub(/\|/, "\\|", s); return s }
 function num(m, se, u) { return (se == "-" ? m : m " ± " se) (u == "" ? "" : " " u) }
@@ -115,6 +122,12 @@ END {
     print "replication verdicts are those of tiny shells and short runs, and say"
     print "nothing yet about the paper'\''s systems.  verify/README.md gives the cost"
     print "of their full tier (days on a 2-core machine)."
+    if (partial != "") {
+      print ""
+      print "Full tiers under way (their finished part, kept in"
+      print "verify/results/full/partial/ by `make verify-archive`, from which"
+      print "`make verify` goes on): " partial "."
+    }
   }
   print ""
   printf "Correctness checks: %d PASS, %d FAIL.  Paper claims: %d REPRODUCED, %d NOT REPRODUCED.\n", \
