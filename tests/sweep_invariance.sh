@@ -282,7 +282,7 @@ if [ -f "$tmp/archive/curve.csv/source.cksum" ]; then
   echo "0 0" > "$tmp/archive/curve.csv/source.cksum"
   msg=$(sh "$partial" restore "$tmp/stale" curve.csv "$tmp/archive" "${srcdir:-.}")
   if [ $? -eq 0 ] && [ -z "$(ls "$tmp/stale")" ] \
-     && printf '%s\n' "$msg" | grep -q 'made from other sources; not used'; then
+     && printf '%s\n' "$msg" | grep -q 'made from other sources.*; not used'; then
     ok "a partial archive made from other sources is not restored"
   else
     bad "a partial archive made from other sources was restored (or no message)"

@@ -19,7 +19,7 @@
 #
 # A result is only as good as the code that made it, and mixing the results
 # of two builds would break "same seed, same bits".  So save records the
-# cksum of SRCDIR's sources (every .c and .h under src/, in sorted order) in
+# cksum of each of SRCDIR's sources (every .c and .h under src/) in
 # ARCHIVE/NAME/source.cksum, and restore uses an archive only when the
 # sources it builds from have the same cksum; otherwise it says so and the
 # group starts afresh.  restore never replaces a file WORK already has (a
@@ -34,9 +34,9 @@ die() {
   exit 1
 }
 
-source_cksum() {  # SRCDIR -> "CRC SIZE" of the library and program sources
+source_cksum() {  # SRCDIR -> "CRC SIZE FILE" of each library and program source
   (cd "$1" && find src -type f \( -name '*.c' -o -name '*.h' \) | LC_ALL=C sort \
-     | xargs cat | cksum) || die "$1: cannot read the sources"
+     | xargs cksum) || die "$1: cannot read the sources"
 }
 
 sweep_dirs() {  # WORK NAME -> the work directories of the group, relative to WORK
@@ -69,8 +69,11 @@ save() {
 restore() {
   work=$1 name=$2 archive=$3 srcdir=$4
   [ -f "$archive/$name/source.cksum" ] || return 0
-  if [ "$(source_cksum "$srcdir")" != "$(cat "$archive/$name/source.cksum")" ]; then
-    echo "$name: the partial archive was made from other sources; not used, the group starts afresh"
+  sums=$(source_cksum "$srcdir") || exit 1
+  if [ "$sums" != "$(cat "$archive/$name/source.cksum")" ]; then
+    changed=$(printf '%s\n' "$sums" | diff - "$archive/$name/source.cksum" \
+              | awk '/^[<>]/ { print $4 }' | LC_ALL=C sort -u | tr '\n' ' ')
+    echo "$name: the partial archive was made from other sources (${changed% }); not used, the group starts afresh"
     return 0
   fi
   for d in $(sweep_dirs "$archive/$name" "$name"); do
@@ -113,7 +116,7 @@ case $verb in
     restore "$@" ;;
   drop)
     [ $# -eq 2 ] || die "drop: needs NAME ARCHIVE"
-    rm -rf "${2:?}/$1" || die "$2/$1: cannot remove" ;;
+    rm -rf "${2:?}/${1:?}" || die "$2/$1: cannot remove" ;;
   *) die "$verb: not save, restore or drop" ;;
 esac
 exit 0
