@@ -354,12 +354,25 @@ AM_TESTS_ENVIRONMENT += \
 # skipped (VERIFY_FORCE=1 reruns it); the sweeps of a stopped group resume
 # from verify-results/full/work, which is first given what the partial
 # archive verify/results/full/partial/NAME holds (verify/partial.sh).  Exit
-# status 1 when a correctness check failed.
+# status 1 when a correctness check failed.  VERIFY_MPIRUN='mpirun -np 64'
+# (or 'srun -n 64') runs each group's sweeps across that many ranks with
+# shellbd-mpi (configure --with-mpi) instead of VERIFY_JOBS processes.
 VERIFY_JOBS = 2
+VERIFY_MPIRUN =
 VERIFY_ONLY = $(VERIFY_TESTS) $(VERIFY_SHELL_TESTS)
 VERIFY_PARTIAL = $(srcdir)/verify/results/full/partial
 verify: all $(VERIFY_TESTS)
 	@dir='$(abs_top_builddir)/verify-results/full'; \
+	sweep=''; \
+	if test -n '$(VERIFY_MPIRUN)'; then \
+	  mpi='$(SHELLBD_MPI_PROGRAM)'; \
+	  if test -z "$$mpi" || test ! -x "$$mpi"; then \
+	    echo "make verify: VERIFY_MPIRUN needs shellbd-mpi: ./configure --with-mpi, then make" >&2; \
+	    exit 2; \
+	  fi; \
+	  sweep="$(VERIFY_MPIRUN) $$mpi sweep"; \
+	  echo "== sweeps by: $$sweep"; \
+	fi; \
 	$(MKDIR_P) "$$dir/work" || exit 1; \
 	status=0; \
 	for t in $(VERIFY_ONLY); do \
@@ -375,6 +388,7 @@ verify: all $(VERIFY_TESTS)
 	  SHELLBD='$(abs_top_builddir)/shellbd' srcdir='$(srcdir)' \
 	  SHELLBD_VERIFY_TIER=full SHELLBD_VERIFY_DIR="$$dir" \
 	  SHELLBD_VERIFY_WORK="$$dir/work" SHELLBD_VERIFY_JOBS='$(VERIFY_JOBS)' \
+	  SHELLBD_VERIFY_SWEEP="$$sweep" \
 	    $$run > "$$dir/$$name.log" 2>&1 || status=1; \
 	  echo "   `tail -n 1 "$$dir/$$name.log"` (`expr \`date +%s\` - $$start` s)"; \
 	done; \

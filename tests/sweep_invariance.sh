@@ -1,7 +1,8 @@
 #!/bin/sh
 # tests/sweep_invariance.sh: a sweep's merged result is bit-identical however
 # its tasks were run (issue 4): one process, two jobs, three slices merged,
-# a run killed mid-way and resumed, and (when built) two MPI ranks.  Only the
+# a run killed mid-way and resumed, and (when built) two MPI ranks, also
+# resuming a stopped serial run through verify_sweep.  Only the
 # "# command" provenance line may differ.  Last line: "N passed, M failed".
 # Run from the source directory or with srcdir set (verify/lib.sh).
 set -u
@@ -301,6 +302,21 @@ if [ -n "$SHELLBD_MPI" ] && [ -x "$SHELLBD_MPI" ]; then
     ok "mpirun -np 2 equals one process"
   else
     bad "mpirun -np 2 differs or failed"
+  fi
+  # make verify VERIFY_MPIRUN=...: a group's sweeps go through verify_sweep
+  # with SHELLBD_VERIFY_SWEEP set (SHELLBD pointed nowhere, so that the
+  # serial path cannot stand in), and the serial run stopped mid-task above
+  # resumes under two ranks to the same bits as the uninterrupted run.
+  mkdir "$tmp/mpiresume"
+  if cp -R "$tmp/stopped/curve.csv.work" "$tmp/mpiresume/" \
+     && (SHELLBD="$tmp/no-such-program" \
+         SHELLBD_VERIFY_SWEEP="mpirun --allow-run-as-root --oversubscribe -np 2 $SHELLBD_MPI sweep" \
+         verify_sweep $args --resume -o "$tmp/mpiresume/curve.csv") > /dev/null 2>&1 \
+     && same "$tmp/one/curve.csv" "$tmp/mpiresume/curve.csv" \
+     && same "$tmp/one/curve-shells.csv" "$tmp/mpiresume/curve-shells.csv"; then
+    ok "a serial run stopped mid-task, resumed by verify_sweep under mpirun -np 2: the same bits"
+  else
+    bad "a serial run stopped mid-task and resumed by verify_sweep under mpirun: failed or differs"
   fi
 fi
 

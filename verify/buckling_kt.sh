@@ -70,7 +70,7 @@ for preset in $presets; do
   if [ ! -f "$curve" ]; then
     resume=""
     [ -d "$curve.work" ] && resume=--resume
-    "$SHELLBD" sweep $size --force $forces --kT $temps --preset $preset $protocol \
+    verify_sweep $size --force $forces --kT $temps --preset $preset $protocol \
       --jobs ${SHELLBD_VERIFY_JOBS:-2} --quiet $resume -o "$curve" > "$tmp/out" 2> "$tmp/err" \
       || verify_die "sweep ($preset)"
   fi

@@ -186,7 +186,7 @@ study() {  # name options...
   [ -f "$s_name.csv" ] && return 0
   s_resume=""
   [ -d "$s_name.csv.work" ] && s_resume=--resume
-  "$SHELLBD" sweep $common "$@" $s_resume -o "$s_name.csv" > "$tmp/out" 2> "$tmp/err" \
+  verify_sweep $common "$@" $s_resume -o "$s_name.csv" > "$tmp/out" 2> "$tmp/err" \
     || verify_die "sweep ($s_name)"
 }
 study heated --transient-kT 1 --transient-time $tau_tr --tau-sim $tau_sim

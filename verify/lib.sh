@@ -12,6 +12,7 @@
 #   verify_scratch      # after verify_begin; $tmp: scratch directory, removed at exit
 #   verify_enter_work DIR
 #   verify_die TEXT     # a step the group cannot do without failed
+#   verify_sweep ARGS   # shellbd sweep ARGS, or SHELLBD_VERIFY_SWEEP ARGS
 # SHELLBD_VERIFY_TIER (fast | full) and SHELLBD_VERIFY_DIR as in verify.h.
 
 verify_tier=${SHELLBD_VERIFY_TIER:-fast}
@@ -55,6 +56,21 @@ verify_die() {
   [ -f "$tmp/err" ] && cat "$tmp/err"
   echo "$verify_passed passed, $((verify_failed + 1)) failed"
   exit 1
+}
+
+# A group's sweeps: `shellbd sweep ARGS`, or, when SHELLBD_VERIFY_SWEEP
+# holds a command line (make verify VERIFY_MPIRUN='mpirun -np 64' sets it
+# to that launcher with shellbd-mpi sweep), that command with ARGS, to run
+# the tasks across a cluster's ranks.  Who runs a task does not change its
+# seeds, so the merged tables are the same bits either way, and a study
+# stopped under one resumes under the other (tests/sweep_invariance.sh).
+verify_sweep() {
+  if [ -n "${SHELLBD_VERIFY_SWEEP:-}" ]; then
+    # shellcheck disable=SC2086 # a command line: split on purpose
+    $SHELLBD_VERIFY_SWEEP "$@"
+  else
+    "$SHELLBD" sweep "$@"
+  fi
 }
 
 # The verdict: awk does the arithmetic (numbers such as 1e-9 and '-').

@@ -136,7 +136,7 @@ for preset in paper authors-code; do
     out="$work/$preset-$interior"
     t0=$(date +%s)
     # shellcheck disable=SC2086
-    if ! "$SHELLBD" sweep $common $extra --workdir "$out.work" -o "$out.csv" \
+    if ! verify_sweep $common $extra --workdir "$out.work" -o "$out.csv" \
          > "$out.sweep.log" 2>&1; then
       cat "$out.sweep.log"
       verify_report "nucleus-sweep-$preset-$interior" 12 correctness within \

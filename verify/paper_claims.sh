@@ -55,7 +55,7 @@ for preset in $presets; do
   if [ ! -f "$curve" ]; then
     resume=""
     [ -d "$curve.work" ] && resume=--resume
-    "$SHELLBD" sweep --radius $radii --density 20 --force $forces --kT 1e-3 \
+    verify_sweep --radius $radii --density 20 --force $forces --kT 1e-3 \
       --preset $preset $protocol --jobs ${SHELLBD_VERIFY_JOBS:-2} --quiet $resume \
       -o "$curve" > "$tmp/out" 2> "$tmp/err" || verify_die "sweep ($preset)"
   fi
