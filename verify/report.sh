@@ -121,7 +121,8 @@ END {
     print "The groups marked fast have not been run at the paper'\''s scale: their"
     print "replication verdicts are those of tiny shells and short runs, and say"
     print "nothing yet about the paper'\''s systems.  verify/README.md gives the cost"
-    print "of their full tier (days on a 2-core machine)."
+    print "of their full tier: days on a 2-core machine, hours on a few hundred"
+    print "cores of a cluster (`make verify VERIFY_MPIRUN='\''mpirun -np 256'\''`)."
     if (partial != "") {
       print ""
       print "Full tiers under way (their finished part, kept in"
