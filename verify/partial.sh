@@ -70,7 +70,9 @@ restore() {
   work=$1 name=$2 archive=$3 srcdir=$4
   [ -f "$archive/$name/source.cksum" ] || return 0
   sums=$(source_cksum "$srcdir") || exit 1
-  if [ "$sums" != "$(cat "$archive/$name/source.cksum")" ]; then
+  archived=$(cat "$archive/$name/source.cksum") \
+    || die "$archive/$name/source.cksum: cannot read"
+  if [ "$sums" != "$archived" ]; then
     changed=$(printf '%s\n' "$sums" | diff - "$archive/$name/source.cksum" \
               | awk '/^[<>]/ { print $4 }' | LC_ALL=C sort -u | tr '\n' ' ')
     echo "$name: the partial archive was made from other sources (${changed% }); not used, the group starts afresh"
