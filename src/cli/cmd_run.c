@@ -340,15 +340,19 @@ static int commit_outputs(const run_options *o, run_outputs *out)
   const char *paths[3] = { o->output, o->final, o->xyz };
   /* Flush all first: a full disk then fails before any file is renamed
    * into place, so no existing result is replaced and then removed. */
-  for (int k = 0; k < 3; k++)
-    if (pending[k] != NULL
-        && (fflush(shellbd_output_stream(pending[k])) != 0
-            || ferror(shellbd_output_stream(pending[k])))) {
-      int saved = errno;
+  for (int k = 0; k < 3; k++) {
+    if (pending[k] == NULL)
+      continue;
+    FILE *stream = shellbd_output_stream(pending[k]);
+    int flushed = fflush(stream) == 0;
+    if (!flushed || ferror(stream)) {
+      /* an earlier write's errno is gone by now: EIO stands for it */
+      int saved = flushed ? EIO : errno;
       abort_outputs(out);
       return cli_runtime_error(cmd, "%s: write failed: %s", paths[k],
                                strerror(saved));
     }
+  }
   *out = (run_outputs) { NULL, NULL, NULL };
   shellbd_error err = { 0 };
   for (int k = 0; k < 3; k++) {

@@ -624,9 +624,11 @@ static int run_sweep(const solve_options *o, const tension_list *l,
    * The curve is flushed before it, as run does, so that a full disk fails
    * here and not after --final has replaced an earlier file (which the
    * failure would then remove). */
-  if (fflush(w.csv) != 0 || ferror(w.csv)) {
+  int flushed = fflush(w.csv) == 0;
+  if (!flushed || ferror(w.csv)) {
+    /* an earlier write's errno is gone by now: EIO stands for it */
     rc = cli_runtime_error(cmd, "%s: write failed: %s", o->output,
-                           strerror(errno));
+                           strerror(flushed ? EIO : errno));
     goto done;
   }
   if (o->final != NULL
