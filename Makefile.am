@@ -325,7 +325,7 @@ bench_bench_zerot_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 # verify-results/<tier>/; `make verify-report` turns the newest tier present
 # into docs/verification.md.
 VERIFY_TESTS = verify/zerot_crosscheck verify/em_exact verify/weak_order \
-	verify/forces_fd verify/nucleus_t0
+	verify/forces_fd verify/nucleus_t0 verify/tzero_quench
 VERIFY_SHELL_TESTS = verify/units.sh verify/tzero_limit.sh \
 	verify/paper_claims.sh
 VERIFY_COMMON = verify/verify.c verify/verify.h
@@ -341,6 +341,8 @@ verify_forces_fd_SOURCES = verify/forces_fd.c $(VERIFY_COMMON)
 verify_forces_fd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 verify_nucleus_t0_SOURCES = verify/nucleus_t0.c $(VERIFY_COMMON)
 verify_nucleus_t0_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+verify_tzero_quench_SOURCES = verify/tzero_quench.c $(VERIFY_COMMON)
+verify_tzero_quench_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 SHELL_TESTS += $(VERIFY_SHELL_TESTS)
 AM_TESTS_ENVIRONMENT += \
 	SHELLBD_VERIFY_TIER=fast; export SHELLBD_VERIFY_TIER; \

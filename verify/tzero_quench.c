@@ -1,0 +1,284 @@
+/* verify/tzero_quench.c: the T -> 0 limit of Brownian dynamics measured
+ * about the minimum each sample belongs to (issue 7, check 5).
+ *
+ * tzero_limit.sh compares the BD mean of the pole separation d with d_0,
+ * the T = 0 solution of the continuation branch.  A shell with several
+ * minima near the branch does not give a deviation linear in kT that way:
+ * once kT reaches the barriers between minima, BD visits the others too,
+ * and <d> - d_0 picks up a part that does not vanish smoothly with kT.
+ * Here every sample x of the BD run is quenched, by the steady state of
+ * the flow (1) from x at the same tension (shellbd_zerot_steady_state:
+ * CVODE's descent, then Newton), to q(x), the minimum of its basin of
+ * attraction, and the observable is the paired difference
+ *
+ *   Y(x) = d(x) - d(q(x)).
+ *
+ * Why <Y> is a + b kT with a = 0: within one basin, expanding U about its
+ * minimum, <d(x) - d(q)> = kT [ (1/2) tr(H^-1 grad grad d) - (third
+ * derivatives of U) ] + O(kT^2), with no term of order kT^0; the weights
+ * of the basins change with kT but every basin's term vanishes with it.
+ * The Euler-Maruyama bias of the stationary law is O(dt) times the noise
+ * variance, O(kT dt): no constant either.  So the weighted least-squares
+ * line through <Y> at kT = 1e-4, 3e-4 and 1e-3 must have an intercept
+ * |a| <= 4 SE(a).  A constant that survives would be an error of the BD
+ * step or of the solvers, not of the landscape.
+ *
+ * The same samples also give the unpaired deviation d(x) - d_0, whose line
+ * is what tzero_limit.sh fits (printed, not checked here), the share of
+ * samples whose minimum is not the branch's (|d(q) - d_0| > 1e-6 a, far
+ * above the solver's 1e-8) and the number of distinct minima met.
+ *
+ * Shell: the paper's construction, sigma = N / R^2 = 20, seed 1, N = 60
+ * (fast) or 250 (full), as tzero_limit.sh; F = 0.5, below the first fold;
+ * BD from the branch minimum (preset paper: drag 1, kT), dt = 5e-4, for
+ * 400 (fast) or 5000 (full) tau, a sample every 2 or 5 tau.  SE: the
+ * series of Y after its first 10% in 20 batches, SE = sd(batch means) /
+ * sqrt(20); the batches (18 or 225 tau) are many times the slowest
+ * relaxation time (~3 tau), and their lag-one correlation is printed.
+ * Seeds: shellbd_seed_derive(1, "tzero-quench-kT<kT>"). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shellbd.h"
+#include "shellbd/zerot.h"
+#include "verify.h"
+
+enum { BATCHES = 20, N_KT = 3 };
+
+/* A separation of minima above this (a) is another minimum: the solver's
+ * states are within ~1e-8 a of theirs. */
+static const double same_minimum = 1e-6;
+
+typedef struct {
+  double mean, se, lag1;
+} batch_mean;
+
+/* Mean of y[0..n) after its first 10%, with the SE of 20 batch means. */
+static batch_mean batches(const double *y, size_t n)
+{
+  size_t skip = n / 10, b = (n - skip) / BATCHES;
+  double x[BATCHES], mean = 0, var = 0, cov = 0;
+  for (size_t k = 0; k < BATCHES; k++) {
+    double t = 0;
+    for (size_t i = 0; i < b; i++)
+      t += y[skip + k * b + i];
+    x[k] = t / (double) b;
+    mean += x[k] / BATCHES;
+  }
+  for (size_t k = 0; k < BATCHES; k++)
+    var += (x[k] - mean) * (x[k] - mean) / (BATCHES - 1);
+  for (size_t k = 0; k + 1 < BATCHES; k++)
+    cov += (x[k] - mean) * (x[k + 1] - mean) / (BATCHES - 1);
+  return (batch_mean) { mean, sqrt(var / BATCHES), var > 0 ? cov / var : 0 };
+}
+
+/* Intercept a and its SE of the weighted (1/SE^2) line y = a + b x. */
+static void fit_intercept(const double *x, const batch_mean *y, size_t m,
+                          double *a, double *se_a)
+{
+  double S = 0, Sx = 0, Sy = 0, Sxx = 0, Sxy = 0;
+  for (size_t k = 0; k < m; k++) {
+    double w = 1 / (y[k].se * y[k].se);
+    S += w;
+    Sx += w * x[k];
+    Sy += w * y[k].mean;
+    Sxx += w * x[k] * x[k];
+    Sxy += w * x[k] * y[k].mean;
+  }
+  double D = S * Sxx - Sx * Sx;
+  *a = (Sxx * Sy - Sx * Sxy) / D;
+  *se_a = sqrt(Sxx / D);
+}
+
+/* |r_pole_max - r_pole_min|: unchanged by rotations of the whole shell. */
+static double pole_distance(const shellbd_network *net, const double *r)
+{
+  size_t n = net->n_beads, i = net->pole_max, j = net->pole_min;
+  double dx = r[i] - r[j], dy = r[n + i] - r[n + j];
+  double dz = r[2 * n + i] - r[2 * n + j];
+  return sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+static int compare_doubles(const void *a, const void *b)
+{
+  double x = *(const double *) a, y = *(const double *) b;
+  return (x > y) - (x < y);
+}
+
+/* Minima among the quenched separations d_q[0..n) (sorted in place): runs
+ * of values closer than same_minimum count as one. */
+static size_t distinct_minima(double *d_q, size_t n)
+{
+  qsort(d_q, n, sizeof *d_q, compare_doubles);
+  size_t count = n > 0;
+  for (size_t k = 1; k < n; k++)
+    count += d_q[k] - d_q[k - 1] > same_minimum;
+  return count;
+}
+
+typedef struct {
+  batch_mean paired, unpaired;
+  double off_branch;      /* share of samples with another minimum */
+  double first_off;       /* time of the first such sample, tau (NAN) */
+  double energy_shift;    /* mean U(q) - U_0, f0 a */
+  size_t minima;          /* distinct minima met */
+  double worst_residual;  /* largest max |f| of a quench, f0 */
+} kt_result;
+
+/* BD at kT from the branch minimum `start` (d_0 = d0); a sample every
+ * `every` steps, `samples` in all, each quenched in z. */
+static int run_kt(const shellbd_network *net, shellbd_zerot *z,
+                  const double *start, double d0, double u0, double tension,
+                  double kT,
+                  unsigned long long every, size_t samples, kt_result *out,
+                  shellbd_error *err)
+{
+  size_t dim = 3 * net->n_beads;
+  char key[64];
+  snprintf(key, sizeof key, "tzero-quench-kT%g", kT);
+  unsigned long seed = shellbd_seed_for_gsl(shellbd_seed_derive(1, key));
+  shellbd_bd *bd = shellbd_bd_alloc(net, SHELLBD_RNG_DEFAULT, seed, 0.3, err);
+  double *r = malloc(dim * sizeof *r), *q = malloc(dim * sizeof *q);
+  double *paired = malloc(samples * sizeof *paired);
+  double *unpaired = malloc(samples * sizeof *unpaired);
+  double *d_q = malloc(samples * sizeof *d_q);
+  int status = SHELLBD_ENOMEM;
+  if (bd == NULL || r == NULL || q == NULL || paired == NULL
+      || unpaired == NULL || d_q == NULL) {
+    if (bd != NULL)
+      shellbd_error_set(err, SHELLBD_ENOMEM, "out of memory");
+    else
+      status = err->status;
+    goto done;
+  }
+  memcpy(r, start, dim * sizeof *r);
+  shellbd_bd_params p = { SHELLBD_DT_DEFAULT, 1.0, kT, tension };
+  size_t off = 0;
+  out->worst_residual = 0;
+  out->first_off = NAN;
+  out->energy_shift = 0;
+  for (size_t s = 0; s < samples; s++) {
+    for (unsigned long long k = 0; k < every; k++)
+      if ((status = shellbd_bd_step(bd, net, r, &p, err)) != SHELLBD_OK)
+        goto done;
+    memcpy(q, r, dim * sizeof *q);
+    shellbd_zerot_stats st;
+    if ((status = shellbd_zerot_steady_state(z, net, q, tension, &st, err)))
+      goto done;
+    out->worst_residual = fmax(out->worst_residual, st.residual);
+    double d = pole_distance(net, r);
+    d_q[s] = pole_distance(net, q);
+    paired[s] = d - d_q[s];
+    unpaired[s] = d - d0;
+    if (fabs(d_q[s] - d0) > same_minimum) {
+      if (off++ == 0)
+        out->first_off = (double) ((s + 1) * every) * p.dt;
+    }
+    out->energy_shift += (st.energy - u0) / (double) samples;
+  }
+  out->paired = batches(paired, samples);
+  out->unpaired = batches(unpaired, samples);
+  out->off_branch = (double) off / (double) samples;
+  out->minima = distinct_minima(d_q, samples);
+  status = SHELLBD_OK;
+done:
+  shellbd_bd_free(bd);
+  free(r);
+  free(q);
+  free(paired);
+  free(unpaired);
+  free(d_q);
+  return status;
+}
+
+int main(void)
+{
+  verify_run *run = verify_begin("tzero_quench");
+  if (run == NULL)
+    return 1;
+  const int full = verify_tier_get() == VERIFY_TIER_FULL;
+  const size_t n = full ? 250 : 60;
+  const double tension = 0.5, bd_time = full ? 5000 : 400;
+  const double sample_time = full ? 5 : 2;
+  const double kTs[N_KT] = { 1e-4, 3e-4, 1e-3 };
+  const unsigned long long every =
+    (unsigned long long) llround(sample_time / SHELLBD_DT_DEFAULT);
+  const size_t samples = (size_t) llround(bd_time / sample_time);
+  char method[256];
+  snprintf(method, sizeof method, "N = %zu shell (seed 1) at F = %g; BD at "
+           "kT = 1e-4, 3e-4, 1e-3 (paper preset), %g tau each, every %g tau "
+           "a sample quenched by the T = 0 steady state from it", n, tension,
+           bd_time, sample_time);
+
+  shellbd_build_params bp;
+  shellbd_build_params_default(&bp);
+  bp.beads = n;
+  bp.radius = sqrt((double) n / 20.0);
+  bp.seed = 1;
+  shellbd_network *net = NULL;
+  shellbd_zerot *z = NULL;
+  double *start = NULL;
+  shellbd_error err = { 0 };
+  shellbd_zerot_params zp;
+  shellbd_zerot_params_default(&zp);
+  double k1, lambda;
+  shellbd_zerot_stats branch;
+  if (shellbd_build_shell(&bp, &net, &err) != SHELLBD_OK
+      || (z = shellbd_zerot_alloc(net, &zp, &err)) == NULL
+      || (start = malloc(3 * n * sizeof *start)) == NULL
+      || shellbd_zerot_k1(z, net, net->r, &k1, start, NULL, &err)
+      || shellbd_zerot_follow(z, net, start, 0.0, tension, &branch, &err)
+      || shellbd_zerot_lambda_min(z, net, start, tension, &lambda, NULL,
+                                  &err)) {
+    verify_error(run, "tzero-limit-quench", "5",
+                 err.message[0] ? err.message : "out of memory");
+    goto done;
+  }
+  const double d0 = pole_distance(net, start);
+  verify_info(run, "T = 0: d_0(%g) = %.10g a, U_0 = %.10g f0 a on the "
+              "continuation branch; lambda_min there %.4g f0/a", tension, d0,
+              branch.energy, lambda);
+
+  batch_mean paired[N_KT], unpaired[N_KT];
+  for (int k = 0; k < N_KT; k++) {
+    kt_result res = { 0 };
+    if (run_kt(net, z, start, d0, branch.energy, tension, kTs[k], every,
+               samples, &res,
+               &err) != SHELLBD_OK) {
+      verify_error(run, "tzero-limit-quench", "5", err.message);
+      goto done;
+    }
+    paired[k] = res.paired;
+    unpaired[k] = res.unpaired;
+    verify_info(run, "kT = %g: <d - d(q)> = %.4g +- %.2g a (batch lag-one "
+                "correlation %.2f); <d> - d_0 = %.4g +- %.2g a; %.1f%% of "
+                "samples in another minimum than the branch's (the first at "
+                "t = %g tau), %zu distinct minima, <U(q)> - U_0 = %.3g f0 a; "
+                "largest quench residual %.2g f0", kTs[k], res.paired.mean,
+                res.paired.se, res.paired.lag1, res.unpaired.mean,
+                res.unpaired.se, 100 * res.off_branch, res.first_off,
+                res.minima, res.energy_shift, res.worst_residual);
+  }
+  double a, se_a;
+  fit_intercept(kTs, unpaired, N_KT, &a, &se_a);
+  verify_info(run, "unpaired line <d> - d_0 = a + b kT (as tzero_limit.sh): "
+              "a = %.3g +- %.2g a", a, se_a);
+  fit_intercept(kTs, paired, N_KT, &a, &se_a);
+  verify_report(run, &(verify_check) {
+    .id = "tzero-limit-quench", .item = "5", .kind = VERIFY_CORRECTNESS,
+    .compare = VERIFY_WITHIN,
+    .claim = "BD tends to the T = 0 minimum of each sample's basin, "
+             "linearly in kT: the intercept of <d(x) - d(q(x))> = a + b kT "
+             "vanishes",
+    .method = method,
+    .source = "expansion of U about each minimum; Euler bias O(kT dt)",
+    .derivation = "4 SE of the intercept", .unit = "a",
+    .expected = 0.0, .tolerance = 4 * se_a, .measured = a, .se = se_a });
+done:
+  shellbd_zerot_free(z);
+  free(start);
+  shellbd_network_free(net);
+  return verify_end(run);
+}
