@@ -30,6 +30,8 @@
 #  shell leaves the T = 0 branch (measured: <d> - d_0 = -0.052 a, 460 SE,
 #  against -4e-5 a at 1e-3), so a line through it says nothing about the
 #  limit; the full tier runs kT = 1e-2 and prints its deviation.
+#  verify/tzero_quench.c measures the same limit about the T = 0 minimum of
+#  each BD sample's own basin, which hops between minima do not disturb.
 # Standard errors of a BD mean: the series (sampled every 0.05 tau) after
 # its first 10% is cut into 20 batches; SE = sd(batch means) / sqrt(20).
 # The batches are 18 (fast) or 225 (full) tau long, many times the
