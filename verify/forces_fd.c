@@ -265,17 +265,12 @@ int main(void)
   const size_t beads = full ? 1000 : 120;
   const int directions = full ? 8 : 4;
   const double tensions[3] = { 0.0, 5.0, 50.0 };
-  shellbd_build_params bp;
-  shellbd_build_params_default(&bp);
-  bp.beads = beads;
-  bp.radius = sqrt((double) beads / 20.0);
-  bp.seed = 1;
   shellbd_network *net = NULL;
   shellbd_error err = { 0 };
   double *r = NULL;
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   int status = rng == NULL ? SHELLBD_ENOMEM
-                           : shellbd_build_shell(&bp, &net, &err);
+                           : verify_build_shell(beads, 1, &net, &err);
   if (status == SHELLBD_OK && (r = malloc(3 * beads * sizeof *r)) == NULL)
     status = SHELLBD_ENOMEM;
   if (status != SHELLBD_OK) {

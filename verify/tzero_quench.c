@@ -7,9 +7,10 @@
  * once kT reaches the barriers between minima, BD visits the others too,
  * and <d> - d_0 picks up a part that does not vanish smoothly with kT.
  * Here every sample x of the BD run is quenched, by the steady state of
- * the flow (1) from x at the same tension (shellbd_zerot_steady_state:
- * CVODE's descent, then Newton), to q(x), the minimum of its basin of
- * attraction, and the observable is the paired difference
+ * the gradient flow (zerot.h (1)) from x at the same tension
+ * (shellbd_zerot_steady_state: CVODE's descent, then Newton), to q(x), the
+ * minimum of its basin of attraction, and the observable is the paired
+ * difference
  *
  *   Y(x) = d(x) - d(q(x)).
  *
@@ -212,11 +213,6 @@ int main(void)
            "a sample quenched by the T = 0 steady state from it", n, tension,
            bd_time, sample_time);
 
-  shellbd_build_params bp;
-  shellbd_build_params_default(&bp);
-  bp.beads = n;
-  bp.radius = sqrt((double) n / 20.0);
-  bp.seed = 1;
   shellbd_network *net = NULL;
   shellbd_zerot *z = NULL;
   double *start = NULL;
@@ -225,7 +221,7 @@ int main(void)
   shellbd_zerot_params_default(&zp);
   double k1, lambda;
   shellbd_zerot_stats branch;
-  if (shellbd_build_shell(&bp, &net, &err) != SHELLBD_OK
+  if (verify_build_shell(n, 1, &net, &err) != SHELLBD_OK
       || (z = shellbd_zerot_alloc(net, &zp, &err)) == NULL
       || (start = malloc(3 * n * sizeof *start)) == NULL
       || shellbd_zerot_k1(z, net, net->r, &k1, start, NULL, &err)

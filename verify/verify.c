@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "shellbd/build.h"
+
 typedef struct {
   char *fields[13];   /* the TSV columns after id (see verify/README.md) */
   char *id;
@@ -234,4 +236,15 @@ int verify_end(verify_run *run)
   free(run->name);
   free(run);
   return status;
+}
+
+int verify_build_shell(size_t beads, unsigned long seed,
+                       shellbd_network **net, shellbd_error *err)
+{
+  shellbd_build_params p;
+  shellbd_build_params_default(&p);
+  p.beads = beads;
+  p.radius = sqrt((double) beads / 20.0);
+  p.seed = seed;
+  return shellbd_build_shell(&p, net, err);
 }

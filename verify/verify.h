@@ -28,6 +28,9 @@
 
 #include <stddef.h>
 
+#include "shellbd/network.h"
+#include "shellbd/status.h"
+
 typedef enum { VERIFY_CORRECTNESS, VERIFY_REPLICATION } verify_kind;
 typedef enum { VERIFY_WITHIN, VERIFY_ABOVE, VERIFY_BELOW } verify_compare;
 typedef enum { VERIFY_TIER_FAST, VERIFY_TIER_FULL } verify_tier;
@@ -66,6 +69,11 @@ void verify_info(verify_run *run, const char *format, ...)
  * message as its measured value. */
 void verify_error(verify_run *run, const char *id, const char *item,
                   const char *what);
+
+/* The shell most checks use: the paper's construction (build.h defaults)
+ * of `beads` beads at sigma = N / R^2 = 20, placement seed `seed`. */
+int verify_build_shell(size_t beads, unsigned long seed,
+                       shellbd_network **net, shellbd_error *err);
 
 /* Prints "N passed, M failed", writes the TSV file, frees the run;
  * returns the exit status (0, or 1 after any FAIL or a write error). */

@@ -124,14 +124,9 @@ int main(void)
     return 1;
   const size_t n = 60;
   const double tension = 0.5;
-  shellbd_build_params bp;
-  shellbd_build_params_default(&bp);
-  bp.beads = n;
-  bp.radius = sqrt((double) n / 20.0);
-  bp.seed = 1;
   shellbd_network *net = NULL;
   shellbd_error err = { 0 };
-  if (shellbd_build_shell(&bp, &net, &err) != SHELLBD_OK)
+  if (verify_build_shell(n, 1, &net, &err) != SHELLBD_OK)
     die("build", &err);
   size_t dim = 3 * n;
   shellbd_zerot_params zp;
