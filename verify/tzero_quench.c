@@ -32,10 +32,12 @@
  * Shell: the paper's construction, sigma = N / R^2 = 20, seed 1, N = 60
  * (fast) or 250 (full), as tzero_limit.sh; F = 0.5, below the first fold;
  * BD from the branch minimum (preset paper: drag 1, kT), dt = 5e-4, for
- * 400 (fast) or 5000 (full) tau, a sample every 2 or 5 tau.  SE: the
- * series of Y after its first 10% in 20 batches, SE = sd(batch means) /
- * sqrt(20); the batches (18 or 225 tau) are many times the slowest
- * relaxation time (~3 tau), and their lag-one correlation is printed.
+ * 400 (fast) or 5000 (full) tau, a sample every 2 or 5 tau.  SE: of the
+ * series of Y after its first 10%, by block averaging over blocks of at
+ * least 5 integrated autocorrelation times (shellbd/stats.h); the slowest
+ * mode of the branch's minimum relaxes in 1 / lambda_min = 70 (fast) or
+ * 685 (full) tau, so the correlation of the series is measured, not
+ * assumed, and a series shorter than 20 autocorrelation times is named.
  * Seeds: shellbd_seed_derive(1, "tzero-quench-kT<kT>"). */
 #include <math.h>
 #include <stdio.h>
@@ -46,37 +48,15 @@
 #include "shellbd/zerot.h"
 #include "verify.h"
 
-enum { BATCHES = 20, N_KT = 3 };
+enum { N_KT = 3 };
 
 /* A separation of minima above this (a) is another minimum: the solver's
  * states are within ~1e-8 a of theirs. */
 static const double same_minimum = 1e-6;
 
-typedef struct {
-  double mean, se, lag1;
-} batch_mean;
-
-/* Mean of y[0..n) after its first 10%, with the SE of 20 batch means. */
-static batch_mean batches(const double *y, size_t n)
-{
-  size_t skip = n / 10, b = (n - skip) / BATCHES;
-  double x[BATCHES], mean = 0, var = 0, cov = 0;
-  for (size_t k = 0; k < BATCHES; k++) {
-    double t = 0;
-    for (size_t i = 0; i < b; i++)
-      t += y[skip + k * b + i];
-    x[k] = t / (double) b;
-    mean += x[k] / BATCHES;
-  }
-  for (size_t k = 0; k < BATCHES; k++)
-    var += (x[k] - mean) * (x[k] - mean) / (BATCHES - 1);
-  for (size_t k = 0; k + 1 < BATCHES; k++)
-    cov += (x[k] - mean) * (x[k + 1] - mean) / (BATCHES - 1);
-  return (batch_mean) { mean, sqrt(var / BATCHES), var > 0 ? cov / var : 0 };
-}
-
 /* Intercept a and its SE of the weighted (1/SE^2) line y = a + b x. */
-static void fit_intercept(const double *x, const batch_mean *y, size_t m,
+static void fit_intercept(const double *x, const shellbd_series_stats *y,
+                          size_t m,
                           double *a, double *se_a)
 {
   double S = 0, Sx = 0, Sy = 0, Sxx = 0, Sxy = 0;
@@ -120,7 +100,7 @@ static size_t distinct_minima(double *d_q, size_t n)
 }
 
 typedef struct {
-  batch_mean paired, unpaired;
+  shellbd_series_stats paired, unpaired;
   double off_branch;      /* share of samples with another minimum */
   double first_off;       /* time of the first such sample, tau (NAN) */
   double energy_shift;    /* mean U(q) - U_0, f0 a */
@@ -179,8 +159,14 @@ static int run_kt(const shellbd_network *net, shellbd_zerot *z,
     }
     out->energy_shift += (st.energy - u0) / (double) samples;
   }
-  out->paired = batches(paired, samples);
-  out->unpaired = batches(unpaired, samples);
+  const size_t skip = samples / 10;
+  if ((status = shellbd_stats_series(paired + skip, samples - skip,
+                                     &out->paired))
+      || (status = shellbd_stats_series(unpaired + skip, samples - skip,
+                                        &out->unpaired))) {
+    shellbd_error_set(err, status, "kT = %g: a non-finite sample", kT);
+    goto done;
+  }
   out->off_branch = (double) off / (double) samples;
   out->minima = distinct_minima(d_q, samples);
   status = SHELLBD_OK;
@@ -237,7 +223,7 @@ int main(void)
               "continuation branch; lambda_min there %.4g f0/a", tension, d0,
               branch.energy, lambda);
 
-  batch_mean paired[N_KT], unpaired[N_KT];
+  shellbd_series_stats paired[N_KT], unpaired[N_KT];
   for (int k = 0; k < N_KT; k++) {
     kt_result res = { 0 };
     if (run_kt(net, z, start, d0, branch.energy, tension, kTs[k], every,
@@ -248,14 +234,19 @@ int main(void)
     }
     paired[k] = res.paired;
     unpaired[k] = res.unpaired;
-    verify_info(run, "kT = %g: <d - d(q)> = %.4g +- %.2g a (batch lag-one "
-                "correlation %.2f); <d> - d_0 = %.4g +- %.2g a; %.1f%% of "
-                "samples in another minimum than the branch's (the first at "
-                "t = %g tau), %zu distinct minima, <U(q)> - U_0 = %.3g f0 a; "
-                "largest quench residual %.2g f0", kTs[k], res.paired.mean,
-                res.paired.se, res.paired.lag1, res.unpaired.mean,
-                res.unpaired.se, 100 * res.off_branch, res.first_off,
-                res.minima, res.energy_shift, res.worst_residual);
+    verify_info(run, "kT = %g: <d - d(q)> = %.4g +- %.2g a (tau_int %.3g "
+                "tau, %zu blocks%s); <d> - d_0 = %.4g +- %.2g a (tau_int "
+                "%.3g tau%s); %.1f%% of samples in another minimum than the "
+                "branch's (the first at t = %g tau), %zu distinct minima, "
+                "<U(q)> - U_0 = %.3g f0 a; largest quench residual %.2g f0",
+                kTs[k], res.paired.mean, res.paired.se,
+                res.paired.tau_int * sample_time, res.paired.n_blocks,
+                res.paired.reliable ? "" : ", SHORTER than 20 tau_int",
+                res.unpaired.mean, res.unpaired.se,
+                res.unpaired.tau_int * sample_time,
+                res.unpaired.reliable ? "" : ", SHORTER than 20 tau_int",
+                100 * res.off_branch, res.first_off, res.minima,
+                res.energy_shift, res.worst_residual);
   }
   double a, se_a;
   fit_intercept(kTs, unpaired, N_KT, &a, &se_a);
