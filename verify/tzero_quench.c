@@ -50,14 +50,14 @@
 
 enum { N_KT = 3 };
 
-/* A separation of minima above this (a) is another minimum: the solver's
- * states are within ~1e-8 a of theirs. */
+/* Minima are told apart by their pole separations: a difference above
+ * this (a) is another minimum, as the solver's states are within ~1e-8 a
+ * of theirs (two minima of equal d would count as one). */
 static const double same_minimum = 1e-6;
 
 /* Intercept a and its SE of the weighted (1/SE^2) line y = a + b x. */
 static void fit_intercept(const double *x, const shellbd_series_stats *y,
-                          size_t m,
-                          double *a, double *se_a)
+                          size_t m, double *a, double *se_a)
 {
   double S = 0, Sx = 0, Sy = 0, Sxx = 0, Sxy = 0;
   for (size_t k = 0; k < m; k++) {
@@ -112,9 +112,8 @@ typedef struct {
  * `every` steps, `samples` in all, each quenched in z. */
 static int run_kt(const shellbd_network *net, shellbd_zerot *z,
                   const double *start, double d0, double u0, double tension,
-                  double kT,
-                  unsigned long long every, size_t samples, kt_result *out,
-                  shellbd_error *err)
+                  double kT, unsigned long long every, size_t samples,
+                  kt_result *out, shellbd_error *err)
 {
   size_t dim = 3 * net->n_beads;
   char key[64];
@@ -232,12 +231,15 @@ int main(void)
       verify_error(run, "tzero-limit-quench", "5", err.message);
       goto done;
     }
+    char first_off[32] = "none";
+    if (isfinite(res.first_off))
+      snprintf(first_off, sizeof first_off, "t = %g tau", res.first_off);
     paired[k] = res.paired;
     unpaired[k] = res.unpaired;
     verify_info(run, "kT = %g: <d - d(q)> = %.4g +- %.2g a (tau_int %.3g "
                 "tau, %zu blocks%s); <d> - d_0 = %.4g +- %.2g a (tau_int "
                 "%.3g tau%s); %.1f%% of samples in another minimum than the "
-                "branch's (the first at t = %g tau), %zu distinct minima, "
+                "branch's (the first: %s), %zu distinct minima, "
                 "<U(q)> - U_0 = %.3g f0 a; largest quench residual %.2g f0",
                 kTs[k], res.paired.mean, res.paired.se,
                 res.paired.tau_int * sample_time, res.paired.n_blocks,
@@ -245,7 +247,7 @@ int main(void)
                 res.unpaired.mean, res.unpaired.se,
                 res.unpaired.tau_int * sample_time,
                 res.unpaired.reliable ? "" : ", SHORTER than 20 tau_int",
-                100 * res.off_branch, res.first_off, res.minima,
+                100 * res.off_branch, first_off, res.minima,
                 res.energy_shift, res.worst_residual);
   }
   double a, se_a;
