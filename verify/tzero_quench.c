@@ -44,6 +44,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_fit.h>
+
 #include "shellbd.h"
 #include "shellbd/zerot.h"
 #include "verify.h"
@@ -55,31 +58,31 @@ enum { N_KT = 3 };
  * of theirs (two minima of equal d would count as one). */
 static const double same_minimum = 1e-6;
 
-/* Intercept a and its SE of the weighted (1/SE^2) line y = a + b x. */
-static void fit_intercept(const double *x, const shellbd_series_stats *y,
-                          size_t m, double *a, double *se_a)
+/* Intercept a and its SE of the weighted (1/SE^2) line y = a + b x
+ * (gsl_fit_wlinear: cov00 is (X'WX)^-1, unscaled, as the SEs are known). */
+static int fit_intercept(const double *x, const shellbd_series_stats *y,
+                         double *a, double *se_a)
 {
-  double S = 0, Sx = 0, Sy = 0, Sxx = 0, Sxy = 0;
-  for (size_t k = 0; k < m; k++) {
-    double w = 1 / (y[k].se * y[k].se);
-    S += w;
-    Sx += w * x[k];
-    Sy += w * y[k].mean;
-    Sxx += w * x[k] * x[k];
-    Sxy += w * x[k] * y[k].mean;
+  double w[N_KT], mean[N_KT], b, cov00, cov01, cov11, chi2;
+  for (size_t k = 0; k < N_KT; k++) {
+    w[k] = 1 / (y[k].se * y[k].se);
+    mean[k] = y[k].mean;
   }
-  double D = S * Sxx - Sx * Sx;
-  *a = (Sxx * Sy - Sx * Sxy) / D;
-  *se_a = sqrt(Sxx / D);
+  int status = gsl_fit_wlinear(x, 1, w, 1, mean, 1, N_KT, a, &b, &cov00,
+                               &cov01, &cov11, &chi2);
+  *se_a = sqrt(cov00);
+  return status == GSL_SUCCESS && isfinite(*a) && isfinite(*se_a) ? 0 : -1;
 }
 
-/* |r_pole_max - r_pole_min|: unchanged by rotations of the whole shell. */
-static double pole_distance(const shellbd_network *net, const double *r)
+/* |r_pole_max - r_pole_min|, as the pole_distance column of `shellbd run`
+ * (observe.h): unchanged by rotations of the whole shell. */
+static int pole_distance(const shellbd_network *net, const double *r,
+                         double *d)
 {
-  size_t n = net->n_beads, i = net->pole_max, j = net->pole_min;
-  double dx = r[i] - r[j], dy = r[n + i] - r[n + j];
-  double dz = r[2 * n + i] - r[2 * n + j];
-  return sqrt(dx * dx + dy * dy + dz * dz);
+  shellbd_observables obs;
+  int status = shellbd_observe(net, r, &obs);
+  *d = obs.pole_distance;
+  return status;
 }
 
 static int compare_doubles(const void *a, const void *b)
@@ -148,8 +151,12 @@ static int run_kt(const shellbd_network *net, shellbd_zerot *z,
     if ((status = shellbd_zerot_steady_state(z, net, q, tension, &st, err)))
       goto done;
     out->worst_residual = fmax(out->worst_residual, st.residual);
-    double d = pole_distance(net, r);
-    d_q[s] = pole_distance(net, q);
+    double d;
+    if ((status = pole_distance(net, r, &d))
+        || (status = pole_distance(net, q, &d_q[s]))) {
+      shellbd_error_set(err, status, "observables: no shell bead");
+      goto done;
+    }
     paired[s] = d - d_q[s];
     unpaired[s] = d - d0;
     if (fabs(d_q[s] - d0) > same_minimum) {
@@ -217,7 +224,11 @@ int main(void)
                  err.message[0] ? err.message : "out of memory");
     goto done;
   }
-  const double d0 = pole_distance(net, start);
+  double d0;
+  if (pole_distance(net, start, &d0) != SHELLBD_OK) {
+    verify_error(run, "tzero-limit-quench", "5", "no shell bead");
+    goto done;
+  }
   verify_info(run, "T = 0: d_0(%g) = %.10g a, U_0 = %.10g f0 a on the "
               "continuation branch; lambda_min there %.4g f0/a", tension, d0,
               branch.energy, lambda);
@@ -226,8 +237,7 @@ int main(void)
   for (int k = 0; k < N_KT; k++) {
     kt_result res = { 0 };
     if (run_kt(net, z, start, d0, branch.energy, tension, kTs[k], every,
-               samples, &res,
-               &err) != SHELLBD_OK) {
+               samples, &res, &err) != SHELLBD_OK) {
       verify_error(run, "tzero-limit-quench", "5", err.message);
       goto done;
     }
@@ -251,10 +261,16 @@ int main(void)
                 res.energy_shift, res.worst_residual);
   }
   double a, se_a;
-  fit_intercept(kTs, unpaired, N_KT, &a, &se_a);
+  if (fit_intercept(kTs, unpaired, &a, &se_a)) {
+    verify_error(run, "tzero-limit-quench", "5", "the unpaired line fit failed");
+    goto done;
+  }
   verify_info(run, "unpaired line <d> - d_0 = a + b kT (as tzero_limit.sh): "
               "a = %.3g +- %.2g a", a, se_a);
-  fit_intercept(kTs, paired, N_KT, &a, &se_a);
+  if (fit_intercept(kTs, paired, &a, &se_a)) {
+    verify_error(run, "tzero-limit-quench", "5", "the line fit failed");
+    goto done;
+  }
   verify_report(run, &(verify_check) {
     .id = "tzero-limit-quench", .item = "5", .kind = VERIFY_CORRECTNESS,
     .compare = VERIFY_WITHIN,
