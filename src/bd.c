@@ -6,7 +6,9 @@
  * with a non-finite coordinate or a bead moved farther than
  * SHELLBD_BD_MAX_DISPLACEMENT copies start back, so a failed step leaves r
  * as it was.  The step computes forces only; the energy at start is
- * computed when shellbd_bd_energy asks for it. */
+ * computed when shellbd_bd_energy asks for it.  The workspace's neighbour
+ * list merges bonds (shellbd_forces_merge_bonds): the forces are those of
+ * forces.h to round-off. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -56,6 +58,13 @@ shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
   if (bd->nl == NULL || bd->force == NULL || bd->start == NULL) {
     shellbd_bd_free(bd);
     shellbd_error_set(err, SHELLBD_ENOMEM, "BD workspace: out of memory");
+    return NULL;
+  }
+  int status = shellbd_forces_merge_bonds(bd->nl, net);
+  if (status != SHELLBD_OK) {
+    shellbd_bd_free(bd);
+    shellbd_error_set(err, status, "BD workspace: bonded pairs: %s",
+                      shellbd_strerror(status));
     return NULL;
   }
   return bd;

@@ -15,7 +15,16 @@
  * list's skin and rebuild schedule.  In the list the partners of bead i are
  * consecutive, so the force on i is summed in registers over them and
  * stored once: the same additions in the same order as updating f[i] pair
- * by pair. */
+ * by pair.
+ *
+ * A list made to merge bonds (shellbd_forces_merge_bonds; the BD step's)
+ * leaves bonded pairs out, and each bond adds its pair's repulsion to its
+ * own term: at sigma = 20 nearly every contact is a bonded pair, and this
+ * spares the pair pass a second square root, division and scatter for it.
+ * The order is then: bonds (with their pairs' repulsion) in bond order,
+ * the other pairs in contact in (i, j) order, the load.  It still does not
+ * depend on the skin or the rebuild schedule, but it differs from the
+ * all-pairs sum at round-off. */
 #include <math.h>
 #include <string.h>
 
@@ -68,34 +77,6 @@ static inline void add_central(coords f, size_t i, size_t j, double s,
   f.z[j] -= s * dz;
 }
 
-/* Harmonic bonds (PULL: only stretched); f may be NULL.  Returns the
- * energy, or 0 when with_energy is 0. */
-KERNEL double bond_terms(const shellbd_network *net, const double *r,
-                         double *f, const int with_energy)
-{
-  const size_t n = net->n_beads, n_bonds = net->n_bonds;
-  const size_t *bond_i = net->bond_i, *bond_j = net->bond_j;
-  const double *rest = net->rest_length, *stiffness = net->stiffness;
-  const int *kind = net->bond_kind;
-  const const_coords p = split_const(r, n);
-  double energy = 0;
-  for (size_t b = 0; b < n_bonds; b++) {
-    size_t i = bond_i[b], j = bond_j[b];
-    double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
-    double d = sqrt(dx * dx + dy * dy + dz * dz);
-    double stretch = d - rest[b];
-    if (kind[b] == SHELLBD_BOND_PULL && stretch <= 0)
-      continue;
-    double k = stiffness[b];
-    if (with_energy)
-      energy += 0.5 * k * stretch * stretch;
-    if (f != NULL && d > 0) /* coincident beads: no direction, no force */
-      add_central(split(f, n), i, j, central_factor(k * stretch, d), dx, dy,
-                  dz);
-  }
-  return energy;
-}
-
 typedef struct {
   double k[SHELLBD_MAX_SPECIES][SHELLBD_MAX_SPECIES];
   double contact[SHELLBD_MAX_SPECIES][SHELLBD_MAX_SPECIES];
@@ -107,6 +88,56 @@ static void fill_pair_table(const shellbd_network *net, pair_table *t)
     for (size_t b = 0; b < net->n_species; b++)
       shellbd_network_pair(net, (int) a, (int) b, &t->k[a][b],
                            &t->contact[a][b]);
+}
+
+/* Harmonic bonds (PULL: only stretched); f may be NULL.  With merged, also
+ * Eq. 1 for each bond's pair when in contact, from the bond's own distance:
+ * the neighbour list then excludes bonded pairs (shellbd_forces_merge_bonds),
+ * so each pair's repulsion is still counted once, and one central force
+ * carries both terms.  Adds the energies to *bond_energy and
+ * *repulsion_energy when with_energy. */
+KERNEL void bond_terms(const shellbd_network *net, const pair_table *t,
+                       const double *r, double *f, const int with_energy,
+                       const int merged, double *bond_energy,
+                       double *repulsion_energy)
+{
+  const size_t n = net->n_beads, n_bonds = net->n_bonds;
+  const size_t *bond_i = net->bond_i, *bond_j = net->bond_j;
+  const double *rest = net->rest_length, *stiffness = net->stiffness;
+  const int *kind = net->bond_kind, *species = net->species;
+  const const_coords p = split_const(r, n);
+  double bond = 0, repulsion = 0;
+  for (size_t b = 0; b < n_bonds; b++) {
+    size_t i = bond_i[b], j = bond_j[b];
+    double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+    double d2 = dx * dx + dy * dy + dz * dz;
+    double d = sqrt(d2);
+    double stretch = d - rest[b];
+    double slope = 0; /* U'(d) */
+    int acts = 0;
+    if (!(kind[b] == SHELLBD_BOND_PULL && stretch <= 0)) {
+      double k = stiffness[b];
+      slope = k * stretch;
+      acts = 1;
+      if (with_energy)
+        bond += 0.5 * k * stretch * stretch;
+    }
+    if (merged) {
+      int si = species[i], sj = species[j];
+      double c = t->contact[si][sj];
+      if (d2 < c * c) { /* the test of the pair pass */
+        double k = t->k[si][sj], overlap = d - c;
+        slope += k * overlap;
+        acts = 1;
+        if (with_energy)
+          repulsion += 0.5 * k * overlap * overlap;
+      }
+    }
+    if (f != NULL && acts && d > 0) /* coincident beads: no direction */
+      add_central(split(f, n), i, j, central_factor(slope, d), dx, dy, dz);
+  }
+  *bond_energy += bond;
+  *repulsion_energy += repulsion;
 }
 
 /* Eq. 1 for one pair at squared distance d2 < c^2: its energy, and the
@@ -196,20 +227,64 @@ KERNEL double repulsion_list(const shellbd_network *net, const pair_table *t,
   return energy;
 }
 
-static double repulsion_terms(const shellbd_network *net, const double *r,
+static double repulsion_terms(const shellbd_network *net,
+                              const pair_table *table, const double *r,
                               shellbd_neighbours *nl, double *f,
                               int with_energy)
 {
-  pair_table table;
-  fill_pair_table(net, &table);
   if (nl != NULL)
-    return with_energy ? repulsion_list(net, &table, r, nl, f, 1)
-                       : repulsion_list(net, &table, r, nl, f, 0);
+    return with_energy ? repulsion_list(net, table, r, nl, f, 1)
+                       : repulsion_list(net, table, r, nl, f, 0);
   double energy = 0;
   for (size_t i = 0; i < net->n_beads; i++)
     for (size_t j = i + 1; j < net->n_beads; j++)
-      energy += repulsion_pair(net, &table, r, i, j, f);
+      energy += repulsion_pair(net, table, r, i, j, f);
   return energy;
+}
+
+/* What the list's exclusions were made from: the bead pairs of the bonds,
+ * in order.  A change of one bond's beads always changes it (the weights
+ * 2b + 1 are odd, so invertible mod 2^64), as does any append. */
+static unsigned long long bond_stamp(const shellbd_network *net)
+{
+  const unsigned long long n = net->n_beads;
+  unsigned long long stamp = net->n_bonds * 0x9e3779b97f4a7c15ULL + n;
+  for (size_t b = 0; b < net->n_bonds; b++)
+    stamp += (net->bond_i[b] * n + net->bond_j[b]) * (2 * (unsigned long long) b + 1);
+  return stamp;
+}
+
+/* Makes a merging list's exclusions the bonded pairs of net again if the
+ * bonds changed; *merged: whether the bond pass carries the repulsion of
+ * bonded pairs, which needs each pair to have one bond (with repeats, the
+ * list excludes nothing and the pair pass does it all). */
+static int sync_exclusions(const shellbd_network *net, shellbd_neighbours *nl,
+                           int *merged)
+{
+  unsigned long long stamp = bond_stamp(net);
+  if (stamp != shellbd_neighbours_exclusion_stamp(nl)) {
+    size_t distinct;
+    int status = shellbd_neighbours_exclude(nl, net->n_bonds, net->bond_i,
+                                            net->bond_j, stamp, &distinct);
+    if (status == SHELLBD_OK && distinct != net->n_bonds)
+      status = shellbd_neighbours_exclude(nl, 0, NULL, NULL, stamp, NULL);
+    if (status != SHELLBD_OK)
+      return status;
+  }
+  *merged = shellbd_neighbours_excluded(nl) == net->n_bonds;
+  return SHELLBD_OK;
+}
+
+int shellbd_forces_merge_bonds(shellbd_neighbours *nl,
+                               const shellbd_network *net)
+{
+  int merged;
+  if (shellbd_neighbours_excluding(nl))
+    return sync_exclusions(net, nl, &merged);
+  /* a stamp the bonds cannot have forces the first exclusion */
+  unsigned long long stamp = bond_stamp(net);
+  int status = shellbd_neighbours_exclude(nl, 0, NULL, NULL, ~stamp, NULL);
+  return status == SHELLBD_OK ? sync_exclusions(net, nl, &merged) : status;
 }
 
 int shellbd_forces_compute(const shellbd_network *net, const double *r,
@@ -217,16 +292,35 @@ int shellbd_forces_compute(const shellbd_network *net, const double *r,
                            shellbd_energy *e)
 {
   size_t n = net->n_beads;
+  int merged = 0;
   if (nl != NULL) {
-    int status = shellbd_neighbours_update(nl, r);
+    int status = SHELLBD_OK;
+    if (shellbd_neighbours_excluding(nl))
+      status = sync_exclusions(net, nl, &merged);
+    if (status == SHELLBD_OK)
+      status = shellbd_neighbours_update(nl, r);
     if (status != SHELLBD_OK)
       return status;
   }
   if (f != NULL)
     memset(f, 0, 3 * n * sizeof *f);
-  /* without e, the copies of the two passes that skip the energy */
-  double bond = e != NULL ? bond_terms(net, r, f, 1) : bond_terms(net, r, f, 0);
-  double repulsion = repulsion_terms(net, r, nl, f, e != NULL);
+  pair_table table;
+  fill_pair_table(net, &table);
+  /* the copies of the bond pass for each case, so that its loop tests
+   * neither flag */
+  double bond = 0, repulsion = 0;
+  if (e != NULL) {
+    if (merged)
+      bond_terms(net, &table, r, f, 1, 1, &bond, &repulsion);
+    else
+      bond_terms(net, &table, r, f, 1, 0, &bond, &repulsion);
+  } else {
+    if (merged)
+      bond_terms(net, &table, r, f, 0, 1, &bond, &repulsion);
+    else
+      bond_terms(net, &table, r, f, 0, 0, &bond, &repulsion);
+  }
+  repulsion += repulsion_terms(net, &table, r, nl, f, e != NULL);
   double load = -tension * (r[net->pole_max] - r[net->pole_min]);
   if (f != NULL) {
     f[net->pole_max] += tension;

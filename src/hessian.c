@@ -352,6 +352,11 @@ static int assemble(shellbd_hessian *h, const shellbd_network *net,
     return shellbd_error_set(err, SHELLBD_EINVAL,
                              "hessian: allocated for %zu beads, network has "
                              "%zu", h->n, net->n_beads);
+  if (nl != NULL && shellbd_neighbours_excluding(nl))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "hessian: the neighbour list leaves pairs out "
+                             "(shellbd_forces_merge_bonds); give it one that "
+                             "holds every pair");
   if (nl != NULL) {
     int status = shellbd_neighbours_update(nl, r);
     if (status != SHELLBD_OK)

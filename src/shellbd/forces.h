@@ -35,6 +35,23 @@ int shellbd_forces_compute(const shellbd_network *net, const double *r,
 shellbd_neighbours *shellbd_forces_neighbours_alloc(const shellbd_network *net,
                                                     double skin);
 
+/* Makes shellbd_forces_compute with nl carry the repulsion of each bonded
+ * pair in the bond pass, from the bond's own distance, and leave bonded
+ * pairs out of the list (shellbd_neighbours_exclude), which at the paper's
+ * densities takes nearly every contact out of the pair pass.  The forces
+ * are those of the all-pairs sum to round-off, but not bit for bit: the two
+ * terms of a bonded pair in contact are added as one.  Results stay
+ * bit-identical whatever the skin and rebuild schedule.  The exclusions
+ * follow the bonds: shellbd_forces_compute makes them again when the bonds
+ * of the network it is given differ from those they were made from (a
+ * record of the bonds' bead pairs, O(bonds) per call).  A network with two
+ * bonds on one pair is computed without merging.  Only the force
+ * evaluation reads such a list: the Hessian and the stability estimate
+ * refuse one.  SHELLBD_ENOMEM, or SHELLBD_EINVAL for a bond beyond the
+ * list's beads. */
+int shellbd_forces_merge_bonds(shellbd_neighbours *nl,
+                               const shellbd_network *net);
+
 /* Largest |f_i| over beads (f0). */
 double shellbd_forces_max_norm(size_t n_beads, const double *f);
 
