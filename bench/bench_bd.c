@@ -11,7 +11,10 @@
  *            cost no Euler-Maruyama step can avoid;
  *   forces   shellbd_forces_compute alone on a valid neighbour list, as
  *            the step calls it (bonds, pairs and the O(N) rebuild check;
- *            no energy);
+ *            no energy; bonded pairs merged into the bond pass,
+ *            shellbd_forces_merge_bonds);
+ *   all      the same on a list that holds every pair (the repulsion of
+ *            bonded pairs in the pair pass, as before the merge);
  *   check    shellbd_neighbours_update on a valid list (the rebuild check);
  *   rebuild  one full rebuild of the list (invalidate + update);
  * each as ns per bead (per bead-step), the median over --repeats timed
@@ -81,7 +84,7 @@ typedef struct {
   size_t n;
   char rng[32];
   double bonds, pairs, contacts;  /* per bead */
-  double step, floor, ratio, forces, check, rebuild;  /* ns per bead */
+  double step, floor, ratio, forces, forces_all, check, rebuild; /* ns/bead */
   double rebuilds_per_1000;
   long maxrss_kb;  /* of the run process (memory_mode) */
 } row;
@@ -208,10 +211,12 @@ static int measure_rng(const shellbd_network *net, const char *rng_name,
   gsl_rng *floor_rng = shellbd_rng_alloc(rng_name, 2, &err);
   shellbd_neighbours *twin = shellbd_forces_neighbours_alloc(net, o->skin);
   shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, o->skin);
+  shellbd_neighbours *all = shellbd_forces_neighbours_alloc(net, o->skin);
   double *r = malloc(3 * n * sizeof *r), *buf = malloc(3 * n * sizeof *buf);
   int status = 1;
   if (bd == NULL || floor_rng == NULL || twin == NULL || nl == NULL
-      || r == NULL || buf == NULL) {
+      || all == NULL || r == NULL || buf == NULL
+      || shellbd_forces_merge_bonds(nl, net) != SHELLBD_OK) {
     fprintf(stderr, "bench_bd: %s: %s\n", rng_name,
             err.message[0] ? err.message : "out of memory");
     goto done;
@@ -236,18 +241,20 @@ static int measure_rng(const shellbd_network *net, const char *rng_name,
       1000.0 * (double) (shellbd_neighbours_rebuilds(twin) - built)
       / (double) (warm / 2);
 
-  if (shellbd_neighbours_update(nl, r) != SHELLBD_OK)
+  if (shellbd_neighbours_update(nl, r) != SHELLBD_OK
+      || shellbd_neighbours_update(all, r) != SHELLBD_OK)
     goto done;
   out->n = n;
   snprintf(out->rng, sizeof out->rng, "%s", rng_name);
   out->bonds = (double) net->n_bonds / (double) n;
-  out->pairs = (double) shellbd_neighbours_count(nl) / (double) n;
-  out->contacts = (double) contacts(net, r, nl) / (double) n;
+  out->pairs = (double) shellbd_neighbours_count(all) / (double) n;
+  out->contacts = (double) contacts(net, r, all) / (double) n;
 
   long block = lround(fmax(20.0, o->block / (double) n));
   long rebuild_block = block / 50 > 3 ? block / 50 : 3;
   double step[MAX_REPEATS], fl[MAX_REPEATS], ratio[MAX_REPEATS],
-      forces[MAX_REPEATS], check[MAX_REPEATS], rebuild[MAX_REPEATS];
+      forces[MAX_REPEATS], forces_all[MAX_REPEATS], check[MAX_REPEATS],
+      rebuild[MAX_REPEATS];
   double *f = buf; /* the force timing may overwrite the Gaussians */
   volatile double sink = 0;
   double per = 1e9 / ((double) n * (double) block);
@@ -277,6 +284,16 @@ static int measure_rng(const shellbd_network *net, const char *rng_name,
     forces[rep] = (cpu_seconds() - t) * per;
     sink += f[0];
 
+    shellbd_neighbours_invalidate(all);
+    if (shellbd_neighbours_update(all, r) != SHELLBD_OK)
+      goto done;
+    t = cpu_seconds();
+    for (long s = 0; s < block; s++)
+      if (shellbd_forces_compute(net, r, 0.0, all, f, NULL) != SHELLBD_OK)
+        goto done;
+    forces_all[rep] = (cpu_seconds() - t) * per;
+    sink += f[0];
+
     t = cpu_seconds();
     for (long s = 0; s < block; s++)
       if (shellbd_neighbours_update(nl, r) != SHELLBD_OK)
@@ -297,6 +314,7 @@ static int measure_rng(const shellbd_network *net, const char *rng_name,
   out->floor = median(fl, o->repeats);
   out->ratio = median(ratio, o->repeats);
   out->forces = median(forces, o->repeats);
+  out->forces_all = median(forces_all, o->repeats);
   out->check = median(check, o->repeats);
   out->rebuild = median(rebuild, o->repeats);
   status = 0;
@@ -304,6 +322,7 @@ done:
   free(r);
   free(buf);
   shellbd_neighbours_free(nl);
+  shellbd_neighbours_free(all);
   shellbd_neighbours_free(twin);
   if (floor_rng != NULL)
     gsl_rng_free(floor_rng);
@@ -313,9 +332,11 @@ done:
 
 static void print_row_csv(FILE *s, const row *w)
 {
-  fprintf(s, "row,%zu,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n",
+  fprintf(s,
+          "row,%zu,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n",
           w->n, w->rng, w->bonds, w->pairs, w->contacts, w->step, w->floor,
-          w->ratio, w->forces, w->check, w->rebuild, w->rebuilds_per_1000);
+          w->ratio, w->forces, w->forces_all, w->check, w->rebuild,
+          w->rebuilds_per_1000);
 }
 
 static int measure_mode(const char *path, const options *o)
@@ -422,13 +443,13 @@ static int parse_row(const char *line, row *w)
 {
   char rng[32];
   int got = sscanf(line,
-                   "row,%zu,%31[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf",
+                   "row,%zu,%31[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf",
                    &w->n, rng, &w->bonds, &w->pairs, &w->contacts, &w->step,
-                   &w->floor, &w->ratio, &w->forces, &w->check, &w->rebuild,
-                   &w->rebuilds_per_1000);
+                   &w->floor, &w->ratio, &w->forces, &w->forces_all,
+                   &w->check, &w->rebuild, &w->rebuilds_per_1000);
   snprintf(w->rng, sizeof w->rng, "%s", rng);
   w->maxrss_kb = 0;
-  return got == 12 ? 0 : -1;
+  return got == 13 ? 0 : -1;
 }
 
 /* Runs one child process that must print exactly one line starting with
@@ -445,17 +466,18 @@ static int run_one(char *const args[], const char *prefix, char line[512])
 static void print_table(const options *o, const row *rows, int n_rows,
                         long empty_kb)
 {
-  printf("\n%6s %-8s %7s %7s %6s %7s %6s %8s %7s %6s %6s %7s %7s\n", "N",
-         "rng", "step", "floor", "step/", "forces", "check", "rebuild",
-         "reb per", "pairs", "cont-", "rss", "above");
-  printf("%6s %-8s %7s %7s %6s %7s %6s %8s %7s %6s %6s %7s %7s\n", "", "",
-         "ns/bs", "ns/bs", "floor", "ns/bs", "ns/bs", "ns/bead", "1000 st",
-         "/bead", "acts", "B/bead", "B/bead");
+  printf("\n%6s %-8s %7s %7s %6s %7s %7s %6s %8s %7s %6s %6s %7s %7s\n",
+         "N", "rng", "step", "floor", "step/", "forces", "all", "check",
+         "rebuild", "reb per", "pairs", "cont-", "rss", "above");
+  printf("%6s %-8s %7s %7s %6s %7s %7s %6s %8s %7s %6s %6s %7s %7s\n", "",
+         "", "ns/bs", "ns/bs", "floor", "ns/bs", "ns/bs", "ns/bs", "ns/bead",
+         "1000 st", "/bead", "acts", "B/bead", "B/bead");
   for (int k = 0; k < n_rows; k++) {
     const row *w = &rows[k];
-    printf("%6zu %-8s %7.1f %7.1f %6.2f %7.1f %6.2f %8.1f %7.2f %6.2f %6.2f "
-           "%7.0f %7.0f\n",
-           w->n, w->rng, w->step, w->floor, w->ratio, w->forces, w->check,
+    printf("%6zu %-8s %7.1f %7.1f %6.2f %7.1f %7.1f %6.2f %8.1f %7.2f %6.2f "
+           "%6.2f %7.0f %7.0f\n",
+           w->n, w->rng, w->step, w->floor, w->ratio, w->forces,
+           w->forces_all, w->check,
            w->rebuild, w->rebuilds_per_1000, w->pairs, w->contacts,
            1024.0 * (double) w->maxrss_kb / (double) w->n,
            1024.0 * (double) (w->maxrss_kb - empty_kb) / (double) w->n);
@@ -463,7 +485,9 @@ static void print_table(const options *o, const row *rows, int n_rows,
   printf("ns/bs: ns per bead-step (median of %d blocks); step/floor: median "
          "of the per-block ratios;\nrss: peak resident set of a process that "
          "reads the network and steps (as shellbd run);\nabove: less an empty "
-         "process (%ld kB); contacts: listed pairs closer than contact\n",
+         "process (%ld kB); forces: as the step (bonded pairs in the bond "
+         "pass);\nall: on a list of every pair; pairs, contacts: of that "
+         "list (contacts: closer than contact)\n",
          o->repeats, empty_kb);
 }
 
@@ -516,17 +540,18 @@ static int write_csv(const options *o, const row *rows, int n_rows,
           step_params.dt, step_params.drag, step_params.tension, o->skin,
           o->tau_build, o->settle, o->repeats, o->block);
   fprintf(csv, "N,rng,bonds_per_bead,pairs_per_bead,contacts_per_bead,"
-          "step_ns,floor_ns,step_over_floor,forces_ns,check_ns,"
+          "step_ns,floor_ns,step_over_floor,forces_ns,forces_all_pairs_ns,"
+          "check_ns,"
           "rebuild_ns_per_bead,rebuilds_per_1000_steps,run_maxrss_kB,"
           "empty_maxrss_kB,rss_B_per_bead,rss_above_empty_B_per_bead,"
           "build_s,build_maxrss_kB\n");
   for (int k = 0; k < n_rows; k++) {
     const row *w = &rows[k];
     int size_index = k / o->n_rngs;
-    fprintf(csv, "%zu,%s,%.3f,%.3f,%.3f,%.2f,%.2f,%.3f,%.2f,%.3f,%.2f,%.3f,"
-            "%ld,%ld,%.0f,%.0f,%.2f,%ld\n",
+    fprintf(csv, "%zu,%s,%.3f,%.3f,%.3f,%.2f,%.2f,%.3f,%.2f,%.2f,%.3f,%.2f,"
+            "%.3f,%ld,%ld,%.0f,%.0f,%.2f,%ld\n",
             w->n, w->rng, w->bonds, w->pairs, w->contacts, w->step, w->floor,
-            w->ratio, w->forces, w->check, w->rebuild, w->rebuilds_per_1000,
+            w->ratio, w->forces, w->forces_all, w->check, w->rebuild, w->rebuilds_per_1000,
             w->maxrss_kb, empty_kb,
             1024.0 * (double) w->maxrss_kb / (double) w->n,
             1024.0 * (double) (w->maxrss_kb - empty_kb) / (double) w->n,
