@@ -201,6 +201,24 @@ static size_t contacts(const shellbd_network *net, const double *r,
   return in;
 }
 
+/* CPU seconds of block force evaluations at r on nl into *seconds (the
+ * list, built at an earlier r, is rebuilt first, untimed).  Returns 0, or
+ * -1 if an evaluation failed. */
+static int time_forces(const shellbd_network *net, const double *r,
+                       shellbd_neighbours *nl, double *f, long block,
+                       double *seconds)
+{
+  shellbd_neighbours_invalidate(nl);
+  if (shellbd_neighbours_update(nl, r) != SHELLBD_OK)
+    return -1;
+  double t = cpu_seconds();
+  for (long s = 0; s < block; s++)
+    if (shellbd_forces_compute(net, r, 0.0, nl, f, NULL) != SHELLBD_OK)
+      return -1;
+  *seconds = cpu_seconds() - t;
+  return 0;
+}
+
 /* The measurements for one generator; fills *out. */
 static int measure_rng(const shellbd_network *net, const char *rng_name,
                        const options *o, row *out)
@@ -273,25 +291,11 @@ static int measure_rng(const shellbd_network *net, const char *rng_name,
     sink += buf[3 * n - 1];
     ratio[rep] = step[rep] / fl[rep];
 
-    /* the list of nl was built at an earlier r: rebuild it here, untimed */
-    shellbd_neighbours_invalidate(nl);
-    if (shellbd_neighbours_update(nl, r) != SHELLBD_OK)
+    if (time_forces(net, r, nl, f, block, &forces[rep])
+        || time_forces(net, r, all, f, block, &forces_all[rep]))
       goto done;
-    t = cpu_seconds();
-    for (long s = 0; s < block; s++)
-      if (shellbd_forces_compute(net, r, 0.0, nl, f, NULL) != SHELLBD_OK)
-        goto done;
-    forces[rep] = (cpu_seconds() - t) * per;
-    sink += f[0];
-
-    shellbd_neighbours_invalidate(all);
-    if (shellbd_neighbours_update(all, r) != SHELLBD_OK)
-      goto done;
-    t = cpu_seconds();
-    for (long s = 0; s < block; s++)
-      if (shellbd_forces_compute(net, r, 0.0, all, f, NULL) != SHELLBD_OK)
-        goto done;
-    forces_all[rep] = (cpu_seconds() - t) * per;
+    forces[rep] *= per;
+    forces_all[rep] *= per;
     sink += f[0];
 
     t = cpu_seconds();

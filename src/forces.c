@@ -250,7 +250,8 @@ static unsigned long long bond_stamp(const shellbd_network *net)
   const unsigned long long n = net->n_beads;
   unsigned long long stamp = net->n_bonds * 0x9e3779b97f4a7c15ULL + n;
   for (size_t b = 0; b < net->n_bonds; b++)
-    stamp += (net->bond_i[b] * n + net->bond_j[b]) * (2 * (unsigned long long) b + 1);
+    stamp += (net->bond_i[b] * n + net->bond_j[b])
+             * (2 * (unsigned long long) b + 1);
   return stamp;
 }
 

@@ -88,7 +88,9 @@ double shellbd_resources_network_bytes(double n_beads, double n_bonds)
 
 double shellbd_resources_run_bytes(double n_beads, double n_bonds)
 {
-  double bd = n_beads * (6 * sizeof(double)) + n_beads * neighbour_bead_bytes;
+  /* the BD list also holds the bonded pairs it leaves out (forces.h) */
+  double bd = n_beads * (6 * sizeof(double)) + n_beads * neighbour_bead_bytes
+              + (n_beads + 1 + n_bonds) * sizeof(size_t);
   double samples_list = n_beads * neighbour_bead_bytes;
   double positions = 2 * n_beads * 3 * sizeof(double);
   return shellbd_resources_network_bytes(n_beads, n_bonds) + bd + samples_list
