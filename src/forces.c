@@ -279,13 +279,16 @@ static int sync_exclusions(const shellbd_network *net, shellbd_neighbours *nl,
 int shellbd_forces_merge_bonds(shellbd_neighbours *nl,
                                const shellbd_network *net)
 {
+  if (!shellbd_neighbours_excluding(nl)) {
+    /* excluding, under a stamp the bonds do not have: the sync below makes
+     * the exclusions */
+    int status =
+        shellbd_neighbours_exclude(nl, 0, NULL, NULL, ~bond_stamp(net), NULL);
+    if (status != SHELLBD_OK)
+      return status;
+  }
   int merged;
-  if (shellbd_neighbours_excluding(nl))
-    return sync_exclusions(net, nl, &merged);
-  /* a stamp the bonds cannot have forces the first exclusion */
-  unsigned long long stamp = bond_stamp(net);
-  int status = shellbd_neighbours_exclude(nl, 0, NULL, NULL, ~stamp, NULL);
-  return status == SHELLBD_OK ? sync_exclusions(net, nl, &merged) : status;
+  return sync_exclusions(net, nl, &merged);
 }
 
 int shellbd_forces_compute(const shellbd_network *net, const double *r,

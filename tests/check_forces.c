@@ -529,12 +529,6 @@ START_TEST(test_cells_match_all_pairs) {
 }
 END_TEST
 
-/* Forces with f and e on a merging list, and on a list of every pair. */
-static void forces_both(const shellbd_network *net, const double *r,
-                        shellbd_neighbours *nl, double *f, shellbd_energy *e) {
-  ck_assert_int_eq(shellbd_forces_compute(net, r, 0.0, nl, f, e), SHELLBD_OK);
-}
-
 /* A merging list follows the bonds.  A bond added between two beads in
  * contact, or a bond moved in place to such a pair, would have its pair's
  * repulsion counted twice (bond pass and pair pass) by stale exclusions: an
@@ -597,9 +591,11 @@ START_TEST(test_merge_follows_bonds) {
   double *f = malloc(3 * n * sizeof *f), *g = malloc(3 * n * sizeof *g);
   ck_assert(f != NULL && g != NULL);
   shellbd_energy e, eplain;
-  forces_both(net, net->r, merged, f, &e);
+  ck_assert_int_eq(shellbd_forces_compute(net, net->r, 0.0, merged, f, &e),
+                   SHELLBD_OK);
   ck_assert_uint_eq(shellbd_neighbours_excluded(merged), 0);
-  forces_both(net, net->r, plain, g, &eplain);
+  ck_assert_int_eq(shellbd_forces_compute(net, net->r, 0.0, plain, g, &eplain),
+                   SHELLBD_OK);
   ck_assert_mem_eq(f, g, 3 * n * sizeof *f);
   ck_assert_mem_eq(&e, &eplain, sizeof e);
   free(f);

@@ -25,8 +25,12 @@ typedef struct {
  * pole tension F.  nl: a neighbour list with cutoff >= the network's largest
  * contact distance, updated here; NULL selects the O(N^2) all-pairs sum (the
  * reference the cell list is tested against).  f may be NULL to get only the
- * energy; with e NULL the energy is not computed (about 10 % faster).
- * Returns SHELLBD_OK or the status of the neighbour update. */
+ * energy; with e NULL the energy is not computed (about 10 % faster).  A
+ * list that leaves pairs out (shellbd_neighbours_exclude) is taken as one
+ * made to merge bonds: its exclusions are made the network's bonded pairs
+ * (shellbd_forces_merge_bonds, below).  Returns SHELLBD_OK, the status of
+ * the neighbour update, or SHELLBD_ENOMEM if the exclusions cannot be made
+ * again. */
 int shellbd_forces_compute(const shellbd_network *net, const double *r,
                            double tension, shellbd_neighbours *nl, double *f,
                            shellbd_energy *e);
@@ -46,8 +50,8 @@ shellbd_neighbours *shellbd_forces_neighbours_alloc(const shellbd_network *net,
  * of the network it is given differ from those they were made from (a
  * record of the bonds' bead pairs, O(bonds) per call).  A network with two
  * bonds on one pair is computed without merging.  Only the force
- * evaluation reads such a list: the Hessian and the stability estimate
- * refuse one.  SHELLBD_ENOMEM, or SHELLBD_EINVAL for a bond beyond the
+ * evaluation reads such a list: the Hessian refuses one (the stability
+ * estimate makes its own).  SHELLBD_ENOMEM, or SHELLBD_EINVAL for a bond beyond the
  * list's beads. */
 int shellbd_forces_merge_bonds(shellbd_neighbours *nl,
                                const shellbd_network *net);

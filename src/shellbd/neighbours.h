@@ -2,10 +2,11 @@
  *
  * Beads are binned into cubic cells of side >= cutoff + skin over their
  * bounding box; the pair list holds every pair (i < j) closer than
- * cutoff + skin, less any pairs excluded (shellbd_neighbours_exclude).  With skin > 0 the list is kept until some bead has moved
- * more than skin/2 since the last build (then no pair can have come closer
- * than cutoff unseen: each of the two beads moved at most skin/2), which is
- * the standard Verlet-list criterion; with skin = 0 it is rebuilt on every
+ * cutoff + skin, less any pairs excluded (shellbd_neighbours_exclude).
+ * With skin > 0 the list is kept until some bead has moved more than skin/2
+ * since the last build (then no pair can have come closer than cutoff
+ * unseen: each of the two beads moved at most skin/2), which is the
+ * standard Verlet-list criterion; with skin = 0 it is rebuilt on every
  * update.
  *
  * The list is kept sorted by (first, second), so a force sum over it adds the
