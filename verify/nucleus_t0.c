@@ -28,7 +28,7 @@
  *      the count either way by a few modes;
  *   4. k1 (0 when the share exceeds floppy_share: the load moves a
  *      mechanism), and the replication check of Fig. 4B at T = 0: k1
- *      filled - k1 empty > 0;
+ *      filled / k1 empty >= 1.5;
  *   5. the same F = 0 steady state by the minimiser (descent minimize,
  *      zerot.h), which the T = 0 curves of the filled shells need: the
  *      same energy as the flow's, a correctness check (the derivation is
@@ -329,18 +329,25 @@ int main(void)
     snprintf(id, sizeof id, "nucleus-t0-k1-%s", name);
     snprintf(claim, sizeof claim,
              "%s: at T = 0 the filled shell's small-tension stiffness k1 "
-             "exceeds the empty shell's", name);
-    verify_report(run, &(verify_check) {
-      .id = id, .item = "12", .kind = VERIFY_REPLICATION,
-      .compare = VERIFY_ABOVE, .claim = claim,
+             "is markedly higher than the empty shell's", name);
+    /* "Markedly stiffens" (Fig. 4B): k1 filled / k1 empty >= 1.5, a margin
+     * fixed before the data.  k1 = 0 is a floppy shell, so a rigid filled
+     * shell over a floppy empty one is infinitely stiffer, and two floppy
+     * shells are equally soft (ratio 1).  At T = 0 the value is exact. */
+    const double k1e = res[0].k1, k1f = res[1].k1;
+    const double ratio = k1e > 0.0 ? k1f / k1e : (k1f > 0.0 ? INFINITY : 1.0);
+    verify_replicate(run, &(verify_claim) {
+      .id = id, .item = "12", .claim = claim,
       .method = "shellbd_zerot_k1 (1/(e.H+e) at the F = 0 steady state; 0 "
                 "when the load moves a mechanism) of a shell and of the same "
-                "shell filled (same build seed); k1 filled - k1 empty",
-      .source = "Fig. 4B (chromatin stiffens the small-tension response)",
-      .derivation = "deterministic: any positive difference",
-      .unit = "f0/a",
-      .expected = 0, .tolerance = 0,
-      .measured = res[1].k1 - res[0].k1, .se = NAN });
+                "shell filled (same build seed); k1 filled / k1 empty (both "
+                "0: 1, equally floppy; only the empty one 0: inf)",
+      .source = "Fig. 4B (chromatin markedly stiffens the small-tension "
+                "response)",
+      .reason = "'markedly stiffer' read as at least 1.5 times as stiff",
+      .ci_method = "exact (deterministic T = 0 state)",
+      .unit = "", .paper = NAN, .region_low = 1.5, .region_high = INFINITY,
+      .measured = ratio, .se = NAN, .ci_low = ratio, .ci_high = ratio });
   }
   return verify_end(run);
 }

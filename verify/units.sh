@@ -32,11 +32,13 @@ verify_report units-f0 13 correctness within \
 verify_report units-kbond 13 correctness within \
   "k_bond = 100 f0/a converted correctly" "$method" "$hand_kb" \
   "hand calculation" "$tol_kb" "6 printed digits" "${kb:-missing}" - nN/um
-verify_report paper-f0 13 replication within \
-  "the paper's force unit f0 = 5.9 pN" "$method" 5.9 "Methods" 0.05 \
-  "the paper's last printed digit" "${f0:-missing}" - pN
-verify_report paper-kbond 13 replication within \
-  "the paper's bond stiffness k_bond = 0.8 nN/um" "$method" 0.8 "Methods" 0.05 \
-  "the paper's last printed digit" "${kb:-missing}" - nN/um
+# The paper's rounded values: an exact computation, so the CI is the value
+# itself and the margin is the rounding of the paper's last printed digit.
+verify_replicate paper-f0 13 "the paper's force unit f0 = 5.9 pN" "$method" \
+  5.9 "Methods" 5.85 5.95 "the paper's last printed digit (rounding: +-0.05)" \
+  "${f0:-missing}" - "${f0:--}" "${f0:--}" pN
+verify_replicate paper-kbond 13 "the paper's bond stiffness k_bond = 0.8 nN/um" "$method" \
+  0.8 "Methods" 0.75 0.85 "the paper's last printed digit (rounding: +-0.05)" \
+  "${kb:-missing}" - "${kb:--}" "${kb:--}" nN/um
 verify_end
 exit $?

@@ -11,7 +11,7 @@
 #include "shellbd/build.h"
 
 typedef struct {
-  char *fields[13];   /* the TSV columns after id (see verify/README.md) */
+  char *fields[15];   /* the TSV columns after id (see verify/README.md) */
   char *id;
 } verify_row;
 
@@ -77,8 +77,7 @@ static int passes(const verify_check *c)
 
 static const char *verdict(const verify_check *c, int ok)
 {
-  if (c->kind == VERIFY_REPLICATION)
-    return ok ? "REPRODUCED" : "NOT REPRODUCED";
+  (void) c;
   return ok ? "PASS" : "FAIL";
 }
 
@@ -99,7 +98,8 @@ static void number(char *buffer, size_t size, double x)
     snprintf(buffer, size, "%.6g", x);
 }
 
-static void add_row(verify_run *run, const verify_check *c, const char *v)
+/* Appends one row of the 15 TSV columns after id (values[0..14]). */
+static void add_fields(verify_run *run, const char *id, const char **values)
 {
   if (run->n == run->capacity) {
     size_t cap = run->capacity ? 2 * run->capacity : 16;
@@ -111,35 +111,45 @@ static void add_row(verify_run *run, const verify_check *c, const char *v)
     run->rows = rows;
     run->capacity = cap;
   }
-  char e[32], t[32], m[32], s[32];
-  number(e, sizeof e, c->expected);
-  number(t, sizeof t, c->tolerance);
-  number(m, sizeof m, c->measured);
-  number(s, sizeof s, c->se);
-  const char *values[13] = {
-    c->item, c->kind == VERIFY_CORRECTNESS ? "correctness" : "replication",
-    verify_tier_name(run->tier), v, c->claim, e, m, s, t, c->unit,
-    c->source, c->derivation, c->method
-  };
   verify_row *row = &run->rows[run->n];
-  row->id = copy_text(c->id);
+  row->id = copy_text(id);
   int ok = row->id != NULL;
-  for (int k = 0; k < 13; k++) {
+  for (int k = 0; k < 15; k++) {
     row->fields[k] = copy_text(values[k]);
     ok &= row->fields[k] != NULL;
   }
   if (!ok) {
     run->write_error = 1;
     free(row->id);
-    for (int k = 0; k < 13; k++)
+    for (int k = 0; k < 15; k++)
       free(row->fields[k]);
     return;
   }
   run->n++;
 }
 
+static void add_row(verify_run *run, const verify_check *c, const char *v)
+{
+  char e[32], t[32], m[32], s[32];
+  number(e, sizeof e, c->expected);
+  number(t, sizeof t, c->tolerance);
+  number(m, sizeof m, c->measured);
+  number(s, sizeof s, c->se);
+  const char *values[15] = {
+    c->item, "correctness", verify_tier_name(run->tier), v, c->claim, e, m,
+    s, t, c->unit, c->source, c->derivation, c->method, "-", "-"
+  };
+  add_fields(run, c->id, values);
+}
+
 int verify_report(verify_run *run, const verify_check *c)
 {
+  if (c->kind != VERIFY_CORRECTNESS) {
+    fprintf(stderr, "verify_report [%s]: a claim of the paper is reported "
+            "by verify_replicate\n", c->id);
+    run->failed++;
+    return 0;
+  }
   int ok = passes(c);
   const char *v = verdict(c, ok);
   char se[40] = "";
@@ -158,6 +168,79 @@ int verify_report(verify_run *run, const verify_check *c)
   }
   run->passed++;
   return 1;
+}
+
+verify_verdict verify_claim_verdict(const verify_claim *c)
+{
+  const double lo = c->region_low, hi = c->region_high;
+  if (isnan(lo) || isnan(hi) || lo > hi
+      || (!isnan(c->paper) && (c->paper < lo || c->paper > hi)))
+    return VERIFY_BAD_CLAIM;
+  if (isnan(c->ci_low) || isnan(c->ci_high))
+    return VERIFY_INCONCLUSIVE;
+  if (c->ci_low > c->ci_high)
+    return VERIFY_BAD_CLAIM;
+  if (c->ci_low >= lo && c->ci_high <= hi)
+    return VERIFY_REPRODUCED;
+  if (c->ci_high < lo || c->ci_low > hi)
+    return VERIFY_NOT_REPRODUCED;
+  return VERIFY_INCONCLUSIVE;
+}
+
+static const char *verdict_name(verify_verdict v)
+{
+  switch (v) {
+  case VERIFY_REPRODUCED: return "REPRODUCED";
+  case VERIFY_NOT_REPRODUCED: return "NOT REPRODUCED";
+  case VERIFY_INCONCLUSIVE: return "INCONCLUSIVE";
+  default: return "BAD CLAIM";
+  }
+}
+
+/* A bound as lib.sh writes it: inf, -inf or %.6g. */
+static void bound(char *buffer, size_t size, double x)
+{
+  if (isinf(x))
+    snprintf(buffer, size, "%sinf", x < 0 ? "-" : "");
+  else
+    number(buffer, size, x);
+}
+
+verify_verdict verify_replicate(verify_run *run, const verify_claim *c)
+{
+  const verify_verdict v = verify_claim_verdict(c);
+  char p[32], lo[32], hi[32], m[32], s[32], cl[32], ch[32], region[80],
+    method[1024];
+  number(p, sizeof p, c->paper);
+  bound(lo, sizeof lo, c->region_low);
+  bound(hi, sizeof hi, c->region_high);
+  number(m, sizeof m, c->measured);
+  number(s, sizeof s, c->se);
+  number(cl, sizeof cl, c->ci_low);
+  number(ch, sizeof ch, c->ci_high);
+  snprintf(region, sizeof region, "[%s, %s]", lo, hi);
+  snprintf(method, sizeof method, "%s; CI: %s", c->method,
+           c->ci_method != NULL ? c->ci_method : "exact");
+  if (v == VERIFY_BAD_CLAIM) {
+    fprintf(stderr, "verify_replicate [%s]: margin %s, paper %s, CI [%s, %s]:"
+            " an empty margin, the paper's value outside it, or an inverted"
+            " interval\n", c->id, region, p, cl, ch);
+    run->failed++;
+    return v;
+  }
+  printf("%s [%s] %s\n", verdict_name(v), c->id, c->claim);
+  printf("    method:    %s\n", method);
+  printf("    paper:     %s %s (%s)\n", p, c->unit, c->source);
+  printf("    margin:    %s (%s)\n", region, c->reason);
+  printf("    measured:  %s%s%s %s, 95%% CI [%s, %s]\n", m,
+         isnan(c->se) ? "" : " +- ", isnan(c->se) ? "" : s, c->unit, cl, ch);
+  const char *values[15] = {
+    c->item, "replication", verify_tier_name(run->tier), verdict_name(v),
+    c->claim, p, m, s, region, c->unit, c->source, c->reason, method, cl, ch
+  };
+  add_fields(run, c->id, values);
+  run->passed++;
+  return v;
 }
 
 void verify_info(verify_run *run, const char *format, ...)
@@ -201,7 +284,7 @@ static int write_table(const verify_run *run, const char *dir)
     fprintf(stderr, "%s: %s: %s\n", run->name, tmp, strerror(errno));
   for (size_t i = 0; ok && i < run->n; i++) {
     ok = fprintf(f, "%s\t%s", run->rows[i].id, run->name) > 0;
-    for (int k = 0; ok && k < 13; k++)
+    for (int k = 0; ok && k < 15; k++)
       ok = fprintf(f, "\t%s", run->rows[i].fields[k]) > 0;
     ok = ok && fputc('\n', f) != EOF;
   }
@@ -229,7 +312,7 @@ int verify_end(verify_run *run)
   printf("%d passed, %d failed\n", run->passed, run->failed);
   for (size_t i = 0; i < run->n; i++) {
     free(run->rows[i].id);
-    for (int k = 0; k < 13; k++)
+    for (int k = 0; k < 15; k++)
       free(run->rows[i].fields[k]);
   }
   free(run->rows);

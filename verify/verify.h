@@ -6,10 +6,11 @@
  *
  *   correctness (analytic, cross-method, invariance): PASS or FAIL; a FAIL
  *     makes the program exit 1, so `make check` fails;
- *   replication (a quantitative claim of the paper): REPRODUCED or NOT
- *     REPRODUCED, never a failure; both numbers go into the report.
+ *   replication (a quantitative claim of the paper): REPRODUCED, NOT
+ *     REPRODUCED or INCONCLUSIVE, never a failure; reported by
+ *     verify_replicate (below), never by verify_report.
  *
- * The comparison is one of
+ * The comparison of a correctness check is one of
  *   VERIFY_WITHIN  |measured - expected| <= tolerance
  *   VERIFY_ABOVE   measured - expected  >  tolerance  (e.g. stiffer by 3 SE)
  *   VERIFY_BELOW   expected - measured  >  tolerance
@@ -60,6 +61,38 @@ const char *verify_tier_name(verify_tier tier);
 /* Prints one check and records it; returns 1 when it passes (or is a
  * replication check), 0 for a FAIL.  The strings are copied. */
 int verify_report(verify_run *run, const verify_check *check);
+
+/* A claim of the paper, decided as an equivalence test: the margin
+ * [region_low, region_high] is fixed in the program before any data (reason:
+ * one line on why), holds the paper's value, and is compared with our 95 %
+ * CI [ci_low, ci_high] (both = measured for an exact value, NAN for none):
+ *   REPRODUCED      the CI lies inside the margin,
+ *   NOT REPRODUCED  the CI lies wholly outside it,
+ *   INCONCLUSIVE    the CI straddles an end of the margin, or there is none.
+ * Bounds may be -INFINITY / INFINITY (a one-sided claim).  The same rule as
+ * verify/lib.sh's verify_replicate. */
+typedef struct {
+  const char *id, *item, *claim, *method;
+  const char *source;      /* of the paper's value */
+  const char *reason;      /* of the margin */
+  const char *ci_method;   /* how the CI was made ("bootstrap over shells") */
+  const char *unit;
+  double paper;            /* NAN for a qualitative claim */
+  double region_low, region_high;
+  double measured, se;     /* se: NAN when exact */
+  double ci_low, ci_high;
+} verify_claim;
+
+typedef enum { VERIFY_REPRODUCED, VERIFY_NOT_REPRODUCED, VERIFY_INCONCLUSIVE,
+               VERIFY_BAD_CLAIM } verify_verdict;
+
+/* The verdict of the rule above; VERIFY_BAD_CLAIM for a margin that is
+ * empty or does not hold the paper's value, or an inverted CI. */
+verify_verdict verify_claim_verdict(const verify_claim *claim);
+
+/* Prints and records the claim; returns its verdict (a bad claim counts as a
+ * FAIL of the program). */
+verify_verdict verify_replicate(verify_run *run, const verify_claim *claim);
 
 /* A line of context ("INFO ...") printed but not recorded. */
 void verify_info(verify_run *run, const char *format, ...)
