@@ -385,7 +385,8 @@ struct shellbd_fit_bootstrap_workspace {
   size_t n, m, capacity;
   size_t *pick;    /* m */
   double *dL;      /* n */
-  double *values;  /* SHELLBD_FIT_QUANTITIES x capacity */
+  double *values;  /* SHELLBD_FIT_QUANTITIES x capacity, sorted */
+  double *ordered; /* the same in replicate order, NAN where a fit failed */
 };
 
 shellbd_fit_bootstrap_workspace *shellbd_fit_bootstrap_alloc(size_t n,
@@ -403,7 +404,9 @@ shellbd_fit_bootstrap_workspace *shellbd_fit_bootstrap_alloc(size_t n,
   b->pick = malloc(m * sizeof *b->pick);
   b->dL = malloc(n * sizeof *b->dL);
   b->values = malloc(SHELLBD_FIT_QUANTITIES * replicates * sizeof *b->values);
-  if (b->pick == NULL || b->dL == NULL || b->values == NULL) {
+  b->ordered = malloc(SHELLBD_FIT_QUANTITIES * replicates * sizeof *b->ordered);
+  if (b->pick == NULL || b->dL == NULL || b->values == NULL
+      || b->ordered == NULL) {
     shellbd_fit_bootstrap_free(b);
     return NULL;
   }
@@ -417,6 +420,7 @@ void shellbd_fit_bootstrap_free(shellbd_fit_bootstrap_workspace *b)
   free(b->pick);
   free(b->dL);
   free(b->values);
+  free(b->ordered);
   free(b);
 }
 
@@ -464,12 +468,17 @@ int shellbd_fit_eq3_bootstrap(shellbd_fit_workspace *w,
       b->dL[j] = L0 * strain / (double) m;
     }
     shellbd_fit_result r;
-    if (shellbd_fit_eq3(w, force, b->dL, sigma, p, &r, NULL) != SHELLBD_OK)
+    if (shellbd_fit_eq3(w, force, b->dL, sigma, p, &r, NULL) != SHELLBD_OK) {
+      for (int q = 0; q < SHELLBD_FIT_QUANTITIES; q++)
+        b->ordered[q * cap + rep] = NAN;
       continue;
+    }
     const double v[SHELLBD_FIT_QUANTITIES] = { r.k1, r.k2, r.F1, r.F2, r.l1,
                                                r.l2 };
-    for (int q = 0; q < SHELLBD_FIT_QUANTITIES; q++)
+    for (int q = 0; q < SHELLBD_FIT_QUANTITIES; q++) {
       b->values[q * cap + good] = v[q];
+      b->ordered[q * cap + rep] = v[q];
+    }
     good++;
   }
   out->replicates = replicates;
@@ -494,6 +503,14 @@ int shellbd_fit_eq3_bootstrap(shellbd_fit_workspace *w,
     out->high[q] = gsl_stats_quantile_from_sorted_data(v, 1, good, 0.975);
   }
   return SHELLBD_OK;
+}
+
+const double *shellbd_fit_bootstrap_replicates(
+    const shellbd_fit_bootstrap_workspace *b, int quantity)
+{
+  if (b == NULL || quantity < 0 || quantity >= SHELLBD_FIT_QUANTITIES)
+    return NULL;
+  return b->ordered + (size_t) quantity * b->capacity;
 }
 
 /* ------------------------------------------------------------ two lines */

@@ -29,7 +29,7 @@ static const unsigned long default_seed = 1;
 static const size_t default_min_points = 3;
 
 typedef struct {
-  const char *input, *shells, *output, *experiment;
+  const char *input, *shells, *output, *experiment, *replicates;
   size_t bootstrap, min_points;
   unsigned long seed;
   int physical, unweighted, scale_errors, skip_refused;
@@ -41,12 +41,13 @@ enum {
   OPT_PER_SHELL = 256, OPT_BOOTSTRAP, OPT_SEED, OPT_UNITS, OPT_A,
   OPT_TEMPERATURE, OPT_KT_SIM, OPT_UNWEIGHTED,
   OPT_SCALE_ERRORS, OPT_MIN_POINTS, OPT_SKIP_REFUSED, OPT_EXPERIMENT,
-  OPT_BREAK
+  OPT_BREAK, OPT_REPLICATES
 };
 
 static const struct option long_options[] = {
   { "per-shell", required_argument, NULL, OPT_PER_SHELL },
   { "bootstrap", required_argument, NULL, OPT_BOOTSTRAP },
+  { "replicates", required_argument, NULL, OPT_REPLICATES },
   { "seed", required_argument, NULL, OPT_SEED },
   { "units", required_argument, NULL, OPT_UNITS },
   { "a", required_argument, NULL, OPT_A },
@@ -91,6 +92,8 @@ static void print_help(void)
          "  -o, --output FILE     write fits.csv (columns below; simulation "
          "units)\n"
          "  --per-shell FILE      the sweep's shells.csv, for --bootstrap\n"
+         "  --replicates FILE     write every replicate's k1, k2, F1*, F2*, l1, l2\n"
+         "                        (empty where its fit failed), for derived quantities\n"
          "  --bootstrap B         B replicates resampling shells (default 0:"
          " none)\n"
          "  --seed S              seed of the resampling, > 0 (default %lu)\n"
@@ -153,6 +156,7 @@ static int parse_option(int c, fit_options *o)
   case OPT_PER_SHELL: o->shells = optarg; return CLI_EXIT_OK;
   case OPT_BOOTSTRAP:
     return cli_positive_size(cmd, "--bootstrap", optarg, &o->bootstrap);
+  case OPT_REPLICATES: o->replicates = optarg; return CLI_EXIT_OK;
   case OPT_SEED: return cli_positive_ulong(cmd, "--seed", optarg, &o->seed);
   case OPT_UNITS: return parse_units(optarg, &o->physical);
   case OPT_A:
@@ -223,6 +227,8 @@ static int parse_options(int argc, char **argv, fit_options *o)
   if (o->bootstrap > 0 && o->shells == NULL)
     return cli_usage_error(cmd, "--bootstrap: needs --per-shell shells.csv "
                            "(the shells to resample)");
+  if (o->replicates != NULL && o->bootstrap == 0)
+    return cli_usage_error(cmd, "--replicates: needs --bootstrap B");
   return CLI_EXIT_OK;
 }
 
@@ -289,6 +295,7 @@ typedef struct {
   shellbd_fit_result fit;
   shellbd_fit_bootstrap_result boot;
   int have_boot;
+  double *replicates;   /* SHELLBD_FIT_QUANTITIES x bootstrap, NAN: failed */
   size_t shells;
 } branch_fit;
 
@@ -384,6 +391,17 @@ static int fit_branch(const fit_options *o, const shellbd_fit_params *p,
         rc = cli_library_error(cmd, status, &err);
       else
         out->have_boot = 1;
+    }
+    if (rc == CLI_EXIT_OK && out->have_boot && o->replicates != NULL) {
+      const size_t B = o->bootstrap;
+      out->replicates = malloc(SHELLBD_FIT_QUANTITIES * B
+                               * sizeof *out->replicates);
+      if (out->replicates == NULL)
+        rc = cli_runtime_error(cmd, "out of memory for the replicates");
+      for (int q = 0; rc == CLI_EXIT_OK && q < SHELLBD_FIT_QUANTITIES; q++)
+        memcpy(out->replicates + (size_t) q * B,
+               shellbd_fit_bootstrap_replicates(b, q),
+               B * sizeof *out->replicates);
     }
     if (rc == CLI_EXIT_OK)
       out->shells = ext.m;
@@ -537,6 +555,9 @@ static int fit_curves(const fit_options *o, const char *command)
   shellbd_output *out = NULL;
   if (rc == CLI_EXIT_OK && o->output != NULL)
     rc = cli_open_output(cmd, "--output", o->output, &out);
+  shellbd_output *reps = NULL;
+  if (rc == CLI_EXIT_OK && o->replicates != NULL)
+    rc = cli_open_output(cmd, "--replicates", o->replicates, &reps);
   gsl_rng *rng = NULL;
   if (rc == CLI_EXIT_OK && o->bootstrap > 0) {
     shellbd_error err = { 0 };
@@ -597,9 +618,45 @@ static int fit_curves(const fit_options *o, const char *command)
                n_accepted == 1 ? "" : "s");
     }
   }
+  if (rc == CLI_EXIT_OK && reps != NULL) {
+    FILE *f = shellbd_output_stream(reps);
+    int ok = fprintf(f, "# program = shellbd %s\n# bootstrap = %zu\n"
+                     "# seed = %lu\n", shellbd_version(), o->bootstrap,
+                     o->seed) > 0
+             && fputs("beads,radius,kbond,kT,preset,direction,replicate,"
+                      "k1,k2,F1,F2,l1,l2\n", f) != EOF;
+    for (size_t k = 0; ok && k < set->n; k++) {
+      if (!accepted[k] || fits[k].replicates == NULL)
+        continue;
+      const cli_curve *c = &set->curve[k];
+      for (size_t r = 0; ok && r < o->bootstrap; r++) {
+        ok = fprintf(f, "%.17g,%.17g,%.17g,%.17g,%s,%s,%zu", c->beads,
+                     c->radius, c->kbond, c->kT, c->preset,
+                     c->direction[0] != '\0' ? c->direction : "up", r) > 0;
+        for (int q = 0; ok && q < SHELLBD_FIT_QUANTITIES; q++) {
+          ok = fputc(',', f) != EOF;
+          cli_print_cell(f, fits[k].replicates[(size_t) q * o->bootstrap + r]);
+        }
+        ok = ok && fputc('\n', f) != EOF;
+      }
+    }
+    shellbd_error err = { 0 };
+    if (!ok || ferror(f)) {
+      rc = cli_runtime_error(cmd, "%s: write error", o->replicates);
+      shellbd_output_abort(reps);
+    } else if (shellbd_output_commit(reps, &err) != SHELLBD_OK)
+      rc = cli_runtime_error(cmd, "%s", err.message);
+    else
+      printf("wrote %s (%zu replicates per branch)\n", o->replicates,
+             o->bootstrap);
+    reps = NULL;
+  }
   shellbd_output_abort(out);
+  shellbd_output_abort(reps);
   shellbd_fit_free(w);
   gsl_rng_free(rng);
+  for (size_t k = 0; fits != NULL && k < set->n; k++)
+    free(fits[k].replicates);
   free(fits);
   free(accepted);
   shellbd_table_free(shells);

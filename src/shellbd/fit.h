@@ -159,6 +159,14 @@ int shellbd_fit_eq3_bootstrap(shellbd_fit_workspace *w,
                               shellbd_fit_bootstrap_result *out,
                               shellbd_error *err);
 
+/* The `replicates` values of one quantity (SHELLBD_FIT_*) of the last
+ * shellbd_fit_eq3_bootstrap, in replicate order, NAN where that replicate's
+ * fit failed: the joint draws from which a derived quantity (a power law
+ * over radii, l2/l1) gets its own bootstrap distribution.  Owned by b, valid
+ * until its next bootstrap; NULL for a bad quantity. */
+const double *shellbd_fit_bootstrap_replicates(
+    const shellbd_fit_bootstrap_workspace *b, int quantity);
+
 /* ------------------------------------------------------------ two lines */
 
 typedef struct {
