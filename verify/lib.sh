@@ -11,6 +11,10 @@
 #       REASON its one-line why; -inf / inf for a one-sided claim) against
 #       our 95 % CI [CI_LOW, CI_HIGH] (CI_LOW = CI_HIGH = MEASURED for an
 #       exact value, '-' for none): REPRODUCED, NOT REPRODUCED, INCONCLUSIVE
+#   verify_note ID ITEM CLAIM METHOD EXPECTED SOURCE MEASURED SE UNIT WHY
+#       a number the report shows without a verdict (kind info), e.g. an
+#       unpaired comparison kept beside its correct, paired form; WHY says
+#       why it decides nothing
 #   verify_t_interval MEAN SE DOF [LEVEL]   # "low high", Student's t
 #   verify_t_quantile DOF LEVEL             # the two-sided t quantile
 #   verify_info TEXT...
@@ -52,6 +56,7 @@ verify_enter_work() {
   mkdir -p "$1" || exit 1
   case $SHELLBD in /*) ;; *) SHELLBD=$(pwd)/$SHELLBD ;; esac
   case ${SHELLBD_VERIFY_DIR:-} in ''|/*) ;; *) SHELLBD_VERIFY_DIR=$(pwd)/$SHELLBD_VERIFY_DIR ;; esac
+  case ${srcdir:-.} in /*) ;; *) srcdir=$(pwd)/${srcdir:-.} ;; esac
   cd "$1" || exit 1
 }
 
@@ -120,6 +125,17 @@ verify_report() {
     | tr -d '\r' >> "$verify_rows"
 }
 
+# A row without a verdict: counted neither as passed nor as failed.
+verify_note() {
+  echo "INFO [$1] $3"
+  echo "    method:    $4"
+  echo "    reference: $5 ${9} ($6)"
+  echo "    measured:  $7 +- $8 ${9}"
+  echo "    why no verdict: ${10}"
+  printf '%s\n' "$1	$verify_name	$2	info	$verify_tier	INFO	$3	$5	$7	$8	-	$9	$6	${10}	$4	-	-" \
+    | tr -d '\r' >> "$verify_rows"
+}
+
 # Student's t, exactly, for an integer number of degrees of freedom (the
 # finite sums of Abramowitz & Stegun 26.7.3-4 for A(t|nu) = P(|T| <= t)),
 # and its quantile by bisection.  Shared by verify_t_quantile,
@@ -172,7 +188,7 @@ verify_replicate() {
   v_id=$1 v_item=$2 v_claim=$3 v_method=$4 v_exp=$5 v_source=$6 v_lo=$7
   v_hi=$8 v_reason=$9
   shift 9
-  v_meas=$1 v_se=$2 v_cl=$3 v_ch=$4 v_unit=$5
+  v_meas=${1:-none} v_se=${2:--} v_cl=${3:--} v_ch=${4:--} v_unit=${5:-}
   v_verdict=$(awk -v e="$v_exp" -v lo="$v_lo" -v hi="$v_hi" -v cl="$v_cl" -v ch="$v_ch" '
     function num(x) { return x ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ || x ~ /^[-+]?inf$/ }
     function val(x) { return x ~ /^\+?inf$/ ? 1e308 * 10 : x == "-inf" ? -1e308 * 10 : x + 0 }
@@ -219,4 +235,14 @@ verify_end() {
   rm -f "$verify_rows"
   echo "$verify_passed passed, $verify_failed failed"
   return $v_status
+}
+
+# verify_jumps SHELLS.CSV: the strain-jump tests of verify/jumps.awk, one
+# line of key=value words per branch of a sweep's per-shell table.
+verify_jumps() {
+  awk "$verify_t_awk$(cat "${srcdir:-.}/verify/jumps.awk")" "$1"
+}
+# verify_field LINE NAME: the value of NAME=... in a line of verify_jumps.
+verify_field() {
+  printf '%s\n' "$1" | tr ' ' '\n' | awk -F= -v k="$2" '$1 == k { print $2; exit }'
 }
