@@ -332,7 +332,8 @@ VERIFY_COMMON = verify/verify.c verify/verify.h
 # The verdict rule of a claim of the paper, in C and in sh, on one table.
 CHECK_TESTS += tests/check_verdict
 tests_check_verdict_SOURCES = tests/check_verdict.c $(VERIFY_COMMON)
-SHELL_TESTS += tests/verdict_rules.sh
+SHELL_TESTS += tests/verdict_rules.sh tests/report_findings.sh \
+	tests/claims_analysis.sh
 check_PROGRAMS += $(VERIFY_TESTS)
 TESTS += $(VERIFY_TESTS)
 verify_zerot_crosscheck_SOURCES = verify/zerot_crosscheck.c $(VERIFY_COMMON)

@@ -6,16 +6,22 @@
 # verify/results/full/), else the fast tier; each row names its tier.  The
 # sentences on why a claim is not reproduced (or is reproduced only by a
 # weak test), or a correctness check failed, come from verify/findings.txt
-# (lines "id<TAB>sentence"), written by hand from the measurements.
+# (lines "id<TAB>tier<TAB>quotes<TAB>sentence"), written by hand from the
+# measurements: a note is printed only beside the row of its id and tier,
+# and "quotes" lists the row's numbers the sentence quotes (measured=...,
+# se=..., ci_low=..., ci_high=..., or "-"): the report refuses (exit 1) a
+# note whose quoted number no longer matches its row to the digits quoted,
+# so that no frozen sentence stands beside a rerun's numbers.
 # Exit status 1 when a group has no results in either tier.
 results=$1
 groups=$2
 figures=${3:-}    # a directory for the figures, drawn with $SHELLBD plot
 srcdir=${srcdir:-$(dirname "$0")/..}
-findings="$srcdir/verify/findings.txt"
+# (both overridable, for tests/report_findings.sh)
+findings=${SHELLBD_VERIFY_FINDINGS:-$srcdir/verify/findings.txt}
 # the committed full-tier results (make verify-archive), used for a group
 # whose full tier has not run in this build
-archive="$srcdir/verify/results/full"
+archive=${SHELLBD_VERIFY_ARCHIVE:-$srcdir/verify/results/full}
 rows=$(mktemp "${TMPDIR:-/tmp}/report.XXXXXX") || exit 1
 trap 'rm -f "$rows"' EXIT
 missing=""
@@ -45,9 +51,21 @@ fi
 awk -F'\t' -v tiers="$tiers" -v partial="$partial" -v date="$(date -u +%Y-%m-%d)" \
     -v findings="$findings" '
 function cell(s) { gsub(/\|/, "\\|", s); return s }
-function num(m, se, u) { return (se == "-" ? m : m " ± " se) (u == "" ? "" : " " u) }
+function num(m, se, u) { return (se == "-" || se == "" ? m : m " ± " se) (u == "" ? "" : " " u) }
 function numeric(x) { return x ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
 function abs(x) { return x < 0 ? -x : x }
+function ci(i) { return f[i, 16] == "-" || f[i, 16] == "" ? "none" : "[" f[i, 16] ", " f[i, 17] "]" }
+# the reading of a row: the preset its id names, else "both" (no preset)
+function reading(i) { return f[i, 1] ~ /-authors-code(-|$)/ ? "authors-code" : f[i, 1] ~ /-paper(-|$)/ ? "paper" : "either" }
+# does the quoted text q (as written in a note) match the value v to the
+# digits it was written with?  q = 0.0529 matches 0.05291 and 0.05288.
+function matches(q, v,    d, e, m, scale) {
+  if (!numeric(q) || !numeric(v)) return q == v
+  m = q; sub(/[eE].*/, "", m); e = (q ~ /[eE]/) ? substr(q, index(tolower(q), "e") + 1) + 0 : 0
+  d = index(m, ".") ? length(m) - index(m, ".") : 0
+  scale = 0.5 * 10 ^ (e - d)
+  return abs(v - q) <= scale * (1 + 1e-9)
+}
 # Issue 7, item 14: the rows measured under both presets, id "...-paper..."
 # against the same id with "-authors-code".  Two values differ when their
 # difference exceeds 3 SE of it (the SEs in quadrature, as for independent
@@ -77,9 +95,9 @@ function presets(    i, j, id, a, b, d, se, differs, only, pairs, ndiffer) {
     a = f[i, 9]; b = f[j, 9]
     if (numeric(a) && numeric(b)) {
       d = b - a
-      se = sqrt((f[i, 10] == "-" ? 0 : f[i, 10]^2) + (f[j, 10] == "-" ? 0 : f[j, 10]^2))
-      if (f[i, 10] == "-" && f[j, 10] == "-")
-        differs = abs(d) > (f[i, 11] + 0 > f[j, 11] + 0 ? f[i, 11] + 0 : f[j, 11] + 0)
+      se = sqrt((numeric(f[i, 10]) ? f[i, 10]^2 : 0) + (numeric(f[j, 10]) ? f[j, 10]^2 : 0))
+      if (!numeric(f[i, 10]) && !numeric(f[j, 10]))
+        differs = f[i, 4] == "correctness" ? abs(d) > (f[i, 11] + 0 > f[j, 11] + 0 ? f[i, 11] + 0 : f[j, 11] + 0) : d != 0
       else
         differs = abs(d) > 3 * se
       d = sprintf("%.4g", d) (se > 0 ? sprintf(" ± %.2g", se) : "") (f[i, 12] == "" ? "" : " " f[i, 12])
@@ -98,13 +116,36 @@ function presets(    i, j, id, a, b, d, se, differs, only, pairs, ndiffer) {
   }
 }
 BEGIN {
+  line_no = 0
   while ((getline line < findings) > 0) {
+    line_no++
     if (line ~ /^#/ || line == "") continue
-    i = index(line, "\t"); if (i > 0) why[substr(line, 1, i - 1)] = substr(line, i + 1)
+    if (split(line, part, "\t") < 4) { printf "report.sh: %s:%d: expected id<TAB>tier<TAB>quotes<TAB>sentence\n", findings, line_no > "/dev/stderr"; bad = 1; continue }
+    k = part[1] SUBSEP part[2]
+    why[k] = part[4]; quotes[k] = part[3]; note_line[k] = line_no
   }
 }
-{ n++; for (k = 1; k <= 15; k++) f[n, k] = $k; count[$6]++ }
+{ n++; for (k = 1; k <= 17; k++) f[n, k] = (k > NF ? "-" : $k)
+  count[$5, reading(n), $6]++; total[$6]++
+  if ($4 == "replication") claims[$5] = claims[$5] " " reading(n) }
 END {
+  # a note quoting numbers that no longer match its row is refused
+  for (i = 1; i <= n; i++) {
+    k = f[i, 1] SUBSEP f[i, 5]
+    if (!(k in why) || quotes[k] == "-") continue
+    m = split(quotes[k], q, " ")
+    for (j = 1; j <= m; j++) {
+      split(q[j], kv, "=")
+      col = kv[1] == "measured" ? 9 : kv[1] == "se" ? 10 : kv[1] == "ci_low" ? 16 : kv[1] == "ci_high" ? 17 : 0
+      if (col == 0) { printf "report.sh: %s:%d: %s (%s tier): unknown quote \"%s\"\n", findings, note_line[k], f[i, 1], f[i, 5], q[j] > "/dev/stderr"; bad = 1; continue }
+      if (!matches(kv[2], f[i, col])) {
+        printf "report.sh: %s:%d: %s (%s tier): the note quotes %s = %s, the row has %s: rewrite the note from the new numbers\n", \
+          findings, note_line[k], f[i, 1], f[i, 5], kv[1], kv[2], f[i, col] > "/dev/stderr"
+        bad = 1
+      }
+    }
+  }
+  if (bad) exit 1
   print "# Verification report"
   print ""
   print "Generated by `make verify-report` on " date " from the results of the"
@@ -131,32 +172,47 @@ END {
     }
   }
   print ""
-  printf "Correctness checks: %d PASS, %d FAIL.  Paper claims: %d REPRODUCED, %d NOT REPRODUCED.\n", \
-    count["PASS"], count["FAIL"], count["REPRODUCED"], count["NOT REPRODUCED"]
+  printf "Correctness checks: %d PASS, %d FAIL (and %d INFO rows without a verdict).\n", total["PASS"], total["FAIL"], total["INFO"]
+  print ""
+  print "Claims of the paper, by tier and reading (a claim is REPRODUCED when our 95 % CI"
+  print "lies inside the margin its check fixed before the data, NOT REPRODUCED when the CI"
+  print "lies wholly outside it, INCONCLUSIVE otherwise; verify/README.md, \"Margins\"):"
+  print ""
+  print "| tier | reading | REPRODUCED | NOT REPRODUCED | INCONCLUSIVE |"
+  print "|---|---|---|---|---|"
+  split("full fast", tl, " "); split("paper authors-code either", rl, " ")
+  for (a = 1; a <= 2; a++) for (b = 1; b <= 3; b++) {
+    t = tl[a]; r = rl[b]
+    if (count[t, r, "REPRODUCED"] + count[t, r, "NOT REPRODUCED"] + count[t, r, "INCONCLUSIVE"] == 0) continue
+    printf "| %s | %s | %d | %d | %d |\n", t, r == "either" ? "no preset named" : r, \
+      count[t, r, "REPRODUCED"], count[t, r, "NOT REPRODUCED"], count[t, r, "INCONCLUSIVE"]
+  }
   print ""
   print "## The paper'\''s claims"
   print ""
-  print "| # | claim | paper | measured | tolerance | verdict | tier |"
-  print "|---|---|---|---|---|---|---|"
+  print "| # | claim | paper | margin (why) | measured | 95 % CI | verdict | tier |"
+  print "|---|---|---|---|---|---|---|---|"
   for (i = 1; i <= n; i++) if (f[i, 4] == "replication")
-    printf "| %s | %s | %s %s (%s) | %s | %s (%s) | **%s** | %s |\n", f[i, 3], cell(f[i, 7]), \
-      f[i, 8], f[i, 12], cell(f[i, 13]), num(f[i, 9], f[i, 10], f[i, 12]), f[i, 11], \
-      cell(f[i, 14]), f[i, 6], f[i, 5]
+    printf "| %s | %s | %s (%s) | %s (%s) | %s | %s | **%s** | %s |\n", f[i, 3], cell(f[i, 7]), \
+      f[i, 8], cell(f[i, 13]), f[i, 11], cell(f[i, 14]), num(f[i, 9], f[i, 10], f[i, 12]), ci(i), \
+      f[i, 6], f[i, 5]
   print ""
-  for (i = 1; i <= n; i++) if (f[i, 6] == "NOT REPRODUCED")
-    printf "- **%s** (%s): %s\n", f[i, 1], cell(f[i, 7]), \
-      (f[i, 1] in why ? why[f[i, 1]] : "no explanation recorded in verify/findings.txt yet.")
-  # a reproduced claim has a note only where its verdict needs one (a
-  # weak test: a wide interval from few points)
-  for (i = 1; i <= n; i++) if (f[i, 6] == "REPRODUCED" && f[i, 1] in why)
-    printf "- **%s**, reproduced (%s): %s\n", f[i, 1], cell(f[i, 7]), why[f[i, 1]]
+  for (v = 1; v <= 3; v++) {
+    want = v == 1 ? "NOT REPRODUCED" : v == 2 ? "INCONCLUSIVE" : "REPRODUCED"
+    for (i = 1; i <= n; i++) if (f[i, 4] == "replication" && f[i, 6] == want) {
+      k = f[i, 1] SUBSEP f[i, 5]
+      if (want == "REPRODUCED" && !(k in why)) continue
+      printf "- **%s** (%s tier, %s): %s\n", f[i, 1], f[i, 5], tolower(want), \
+        (k in why ? why[k] : "no explanation recorded in verify/findings.txt yet.")
+    }
+  }
   presets()
   print ""
   print "## Correctness checks"
   print ""
   for (i = 1; i <= n; i++) if (f[i, 6] == "FAIL")
     printf "- **FAIL %s** (%s tier): %s\n", f[i, 1], f[i, 5], \
-      (f[i, 1] in why ? why[f[i, 1]] : "no explanation recorded in verify/findings.txt yet.")
+      (f[i, 1] SUBSEP f[i, 5] in why ? why[f[i, 1], f[i, 5]] : "no explanation recorded in verify/findings.txt yet.")
   print ""
   print "| # | check | claim | expected | measured | tolerance | verdict | tier |"
   print "|---|---|---|---|---|---|---|---|"
@@ -164,12 +220,29 @@ END {
     printf "| %s | `%s` | %s | %s (%s) | %s | %s (%s) | %s | %s |\n", f[i, 3], f[i, 1], \
       cell(f[i, 7]), f[i, 8], cell(f[i, 13]), num(f[i, 9], f[i, 10], f[i, 12]), f[i, 11], \
       cell(f[i, 14]), f[i, 6], f[i, 5]
+  info = 0
+  for (i = 1; i <= n; i++) if (f[i, 4] == "info") {
+    if (!info++) {
+      print ""
+      print "### Numbers without a verdict"
+      print ""
+      print "Kept beside the checks that decide, with the reason they decide nothing."
+      print ""
+      print "| # | id | what | reference | measured | why no verdict | tier |"
+      print "|---|---|---|---|---|---|---|"
+    }
+    printf "| %s | `%s` | %s | %s (%s) | %s | %s | %s |\n", f[i, 3], f[i, 1], cell(f[i, 7]), \
+      f[i, 8], cell(f[i, 13]), num(f[i, 9], f[i, 10], f[i, 12]), cell(f[i, 14]), f[i, 5]
+    k = f[i, 1] SUBSEP f[i, 5]
+    if (k in why) notes_info = notes_info sprintf("- **%s** (%s tier): %s\n", f[i, 1], f[i, 5], why[k])
+  }
+  if (notes_info != "") { print ""; printf "%s", notes_info }
   print ""
   print "## Methods"
   print ""
   for (i = 1; i <= n; i++)
     printf "- `%s` (%s): %s\n", f[i, 1], f[i, 2], cell(f[i, 15])
-}' "$rows"
+}' "$rows" || exit 1
 
 # Figures named after the paper's, from the data paper_claims.sh (the
 # empty shell, paper preset), buckling_kt.sh (the same at several kT) and
