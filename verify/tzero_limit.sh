@@ -21,12 +21,12 @@
 #     Tolerance on 1/k1: 3 times that estimate (h = 0.05);
 #  c. Brownian dynamics at kT = 1e-4 (preset paper) at F = 0 and F_load
 #     from the T = 0 states: the secant stiffness F_load / (<d>(F_load) -
-#     <d>(0)) against the T = 0 secant F_load / (d_0(F_load) - d_0(0));
-#     tolerance 4 SE (propagated from the two means).
+#     <d>(0)) against the T = 0 secant F_load / (d_0(F_load) - d_0(0)),
+#     an INFO row (below).
 # Check 5, the T -> 0 limit: <d>(F_load) at kT = 1e-4, 3e-4, 1e-3 from the
 #  T = 0 state; the deviation <d> - d_0 is fitted by a + b kT (weighted
-#  least squares); a must vanish within 4 SE: the BD law tends to the T = 0
-#  solution, linearly in kT.  The issue names kT = 1e-2 too: there the N = 60
+#  least squares), an INFO row: the intercept a is what the correct, paired
+#  form in verify/tzero_quench.c tests.  The issue names kT = 1e-2 too: there the N = 60
 #  shell leaves the T = 0 branch (measured: <d> - d_0 = -0.052 a, 460 SE,
 #  against -4e-5 a at 1e-3), so a line through it says nothing about the
 #  limit; the full tier runs kT = 1e-2 and prints its deviation.
@@ -34,10 +34,15 @@
 #  each BD sample's own basin, which hops between minima do not disturb.
 # Standard errors of a BD mean: the series (sampled every 0.05 tau) after
 # its first 10% is cut into 20 batches; SE = sd(batch means) / sqrt(20).
-# The batches are 18 (fast) or 225 (full) tau long, many times the
-# slowest relaxation time of the shell (1 / lambda_min ~ 3 tau here), so
-# the batch means are nearly independent; their lag-one correlation is
-# printed.
+# The batches are 18 (fast) or 225 (full) tau long, but the slowest mode of
+# the branch's minimum relaxes in 1 / lambda_min = 70 (fast) and 685 (full)
+# tau (verify/tzero_quench.c measures it), longer than the batches: these
+# SEs understate the error, and the comparison is with the minimum of the
+# continuation branch, which BD leaves for nearby ones at these kT.  So
+# checks 5 and 6c are INFO rows here (verify_note); their correctness
+# checks are tzero_quench's quench-paired forms (tzero-limit-quench,
+# k1-bd-quench), with SEs by block averaging over measured autocorrelation
+# times.
 SHELLBD=${SHELLBD:-./shellbd}
 . "${srcdir:-.}/verify/lib.sh"
 verify_begin tzero_limit
@@ -119,11 +124,11 @@ verify_info "BD kT = 1e-4, F = 0: <d> = $m_free +- $se_free a"
 
 set -- $(awk -v a=$m_free -v sa=$se_free -v b=$m_load -v sb=$se_load -v F=$load 'BEGIN {
   k = F / (b - a); se = k * sqrt(sa * sa + sb * sb) / (b - a); printf "%.8g %.4g\n", k, se }')
-verify_report k1-bd-secant 6 correctness within \
-  "BD at kT = 1e-4 gives the T = 0 secant stiffness between F = 0 and $load" \
-  "N = $beads shell; BD $bd_time tau at F = 0 and $load from the T = 0 states" \
-  "$k_secant_t0" "T = 0 solutions (solve)" \
-  "$(awk -v s=$2 'BEGIN { printf "%.4g", 4 * s }')" "4 SE of the BD secant" "$1" "$2" f0/a
+verify_note k1-bd-secant 6 \
+  "BD at kT = 1e-4 against the T = 0 secant stiffness of the continuation branch between F = 0 and $load (unpaired)" \
+  "N = $beads shell; BD $bd_time tau at F = 0 and $load from the T = 0 states; SE from 20 batches" \
+  "$k_secant_t0" "T = 0 solutions (solve)" "$1" "$2" f0/a \
+  "compares BD with one path-dependent minimum, with batches shorter than the slowest relaxation; the check is tzero_quench's k1-bd-quench"
 
 # a + b kT through the three deviations, weights 1/SE^2.
 set -- $(printf '%s' "$rows" | awk -v d=$dload '{ x = $1; y = $2 - d; w = 1 / ($3 * $3)
@@ -131,10 +136,10 @@ set -- $(printf '%s' "$rows" | awk -v d=$dload '{ x = $1; y = $2 - d; w = 1 / ($
   END { D = S * Sxx - Sx * Sx; a = (Sxx * Sy - Sx * Sxy) / D; b = (S * Sxy - Sx * Sy) / D
     printf "%.6g %.4g %.6g %.4g\n", a, sqrt(Sxx / D), b, sqrt(S / D) }')
 verify_info "fit <d> - d_0 = a + b kT: a = $1 +- $2 a, b = $3 +- $4 a/(f0 a)"
-verify_report tzero-limit 5 correctness within \
-  "BD mean pole separation tends to the T = 0 solution as kT -> 0, linearly in kT" \
-  "N = $beads shell at F = $load; BD at kT = 1e-4, 3e-4, 1e-3 (paper preset), $bd_time tau each" \
-  0 "the T = 0 solution (intercept of the fit in kT)" \
-  "$(awk -v s=$2 'BEGIN { printf "%.4g", 4 * s }')" "4 SE of the intercept" "$1" "$2" a
+verify_note tzero-limit 5 \
+  "BD mean pole separation against the T = 0 solution of the continuation branch as kT -> 0: intercept of a + b kT (unpaired)" \
+  "N = $beads shell at F = $load; BD at kT = 1e-4, 3e-4, 1e-3 (paper preset), $bd_time tau each; SEs from 20 batches" \
+  0 "the T = 0 branch's solution" "$1" "$2" a \
+  "compares BD with one path-dependent minimum, with batches shorter than the slowest relaxation; the check is tzero_quench's tzero-limit-quench"
 verify_end
 exit $?

@@ -38,7 +38,19 @@
  * mode of the branch's minimum relaxes in 1 / lambda_min = 70 (fast) or
  * 685 (full) tau, so the correlation of the series is measured, not
  * assumed, and a series shorter than 20 autocorrelation times is named.
- * Seeds: shellbd_seed_derive(1, "tzero-quench-kT<kT>"). */
+ * Seeds: shellbd_seed_derive(1, "tzero-quench-kT<kT>").
+ *
+ * k1 by BD, quench-paired (check 6c in the form of check 5): the BD
+ * secant F / (<d>_F - <d>_0) against the secant of the samples' own minima,
+ * F / (<d(q)>_F - <d(q)>_0), where the F = 0 samples come from a second run
+ * at each kT from the F = 0 minimum of the same shell (seeds
+ * "tzero-quench-F0-kT<kT>", independent of the loaded runs).  Their
+ * inverse secants differ by D = (<Y>_F - <Y>_0) / F, and by the same
+ * expansion D = a + b kT with a = 0: the intercept of the weighted line
+ * through D at the three kT must vanish within 4 SE (the two series are
+ * independent, so the SEs add in quadrature).  tzero_limit.sh's unpaired
+ * secant, against the continuation branch's, is kept there as an INFO
+ * row. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -116,11 +128,11 @@ typedef struct {
 static int run_kt(const shellbd_network *net, shellbd_zerot *z,
                   const double *start, double d0, double u0, double tension,
                   double kT, unsigned long long every, size_t samples,
-                  kt_result *out, shellbd_error *err)
+                  const char *stream, kt_result *out, shellbd_error *err)
 {
   size_t dim = 3 * net->n_beads;
   char key[64];
-  snprintf(key, sizeof key, "tzero-quench-kT%g", kT);
+  snprintf(key, sizeof key, "%s%g", stream, kT);
   unsigned long seed = shellbd_seed_for_gsl(shellbd_seed_derive(1, key));
   shellbd_bd *bd = shellbd_bd_alloc(net, SHELLBD_RNG_DEFAULT, seed, 0.3, err);
   double *r = malloc(dim * sizeof *r), *q = malloc(dim * sizeof *q);
@@ -199,10 +211,11 @@ int main(void)
   const unsigned long long every =
     (unsigned long long) llround(sample_time / SHELLBD_DT_DEFAULT);
   const size_t samples = (size_t) llround(bd_time / sample_time);
-  char method[256];
+  char method[512];
   snprintf(method, sizeof method, "N = %zu shell (seed 1) at F = %g; BD at "
-           "kT = 1e-4, 3e-4, 1e-3 (paper preset), %g tau each, every %g tau "
-           "a sample quenched by the T = 0 steady state from it", n, tension,
+           "kT = 1e-4, 3e-4, 1e-3 (paper preset), %g tau each at F and at "
+           "F = 0, every %g tau a sample quenched by the T = 0 steady state "
+           "from it", n, tension,
            bd_time, sample_time);
 
   shellbd_network *net = NULL;
@@ -213,10 +226,13 @@ int main(void)
   shellbd_zerot_params_default(&zp);
   double k1, lambda;
   shellbd_zerot_stats branch;
+  double *start0 = NULL;
   if (verify_build_shell(n, 1, &net, &err) != SHELLBD_OK
       || (z = shellbd_zerot_alloc(net, &zp, &err)) == NULL
       || (start = malloc(3 * n * sizeof *start)) == NULL
+      || (start0 = malloc(3 * n * sizeof *start0)) == NULL
       || shellbd_zerot_k1(z, net, net->r, &k1, start, NULL, &err)
+      || (memcpy(start0, start, 3 * n * sizeof *start0), 0)
       || shellbd_zerot_follow(z, net, start, 0.0, tension, &branch, &err)
       || shellbd_zerot_lambda_min(z, net, start, tension, &lambda, NULL,
                                   &err)) {
@@ -224,8 +240,9 @@ int main(void)
                  err.message[0] ? err.message : "out of memory");
     goto done;
   }
-  double d0;
-  if (pole_distance(net, start, &d0) != SHELLBD_OK) {
+  double d0, d00;
+  if (pole_distance(net, start, &d0) != SHELLBD_OK
+      || pole_distance(net, start0, &d00) != SHELLBD_OK) {
     verify_error(run, "tzero-limit-quench", "5", "no shell bead");
     goto done;
   }
@@ -233,14 +250,36 @@ int main(void)
               "continuation branch; lambda_min there %.4g f0/a", tension, d0,
               branch.energy, lambda);
 
-  shellbd_series_stats paired[N_KT], unpaired[N_KT];
+  shellbd_series_stats paired[N_KT], unpaired[N_KT], secant[N_KT];
   for (int k = 0; k < N_KT; k++) {
-    kt_result res = { 0 };
+    kt_result res = { 0 }, free_res = { 0 };
     if (run_kt(net, z, start, d0, branch.energy, tension, kTs[k], every,
-               samples, &res, &err) != SHELLBD_OK) {
+               samples, "tzero-quench-kT", &res, &err) != SHELLBD_OK) {
       verify_error(run, "tzero-limit-quench", "5", err.message);
       goto done;
     }
+    if (run_kt(net, z, start0, d00, NAN, 0.0, kTs[k], every, samples,
+               "tzero-quench-F0-kT", &free_res, &err) != SHELLBD_OK) {
+      verify_error(run, "k1-bd-quench", "6", err.message);
+      goto done;
+    }
+    /* D = (<Y>_F - <Y>_0) / F, its SE from the two independent series */
+    secant[k] = (shellbd_series_stats) {
+      .mean = (res.paired.mean - free_res.paired.mean) / tension,
+      .se = hypot(res.paired.se, free_res.paired.se) / tension
+    };
+    verify_info(run, "kT = %g, F = 0: <d - d(q)> = %.4g +- %.2g a (tau_int "
+                "%.3g tau%s), %zu distinct minima; BD secant %.6g f0/a "
+                "against the secant of the samples' minima %.6g f0/a",
+                kTs[k], free_res.paired.mean, free_res.paired.se,
+                free_res.paired.tau_int * sample_time,
+                free_res.paired.reliable ? "" : ", SHORTER than 20 tau_int",
+                free_res.minima,
+                tension / (res.unpaired.mean + d0 - free_res.unpaired.mean
+                           - d00),
+                tension / (res.unpaired.mean + d0 - res.paired.mean
+                           - (free_res.unpaired.mean + d00
+                              - free_res.paired.mean)));
     char first_off[32] = "none";
     if (isfinite(res.first_off))
       snprintf(first_off, sizeof first_off, "t = %g tau", res.first_off);
@@ -281,8 +320,23 @@ int main(void)
     .source = "expansion of U about each minimum; Euler bias O(kT dt)",
     .derivation = "4 SE of the intercept", .unit = "a",
     .expected = 0.0, .tolerance = 4 * se_a, .measured = a, .se = se_a });
+  if (fit_intercept(kTs, secant, &a, &se_a)) {
+    verify_error(run, "k1-bd-quench", "6", "the line fit failed");
+    goto done;
+  }
+  verify_report(run, &(verify_check) {
+    .id = "k1-bd-quench", .item = "6", .kind = VERIFY_CORRECTNESS,
+    .compare = VERIFY_WITHIN,
+    .claim = "k1 by BD: the BD secant tends to the secant of the samples' "
+             "own minima, linearly in kT: the intercept of "
+             "(<d - d(q)>_F - <d - d(q)>_0) / F = a + b kT vanishes",
+    .method = method,
+    .source = "expansion of U about each minimum; Euler bias O(kT dt)",
+    .derivation = "4 SE of the intercept", .unit = "a/f0",
+    .expected = 0.0, .tolerance = 4 * se_a, .measured = a, .se = se_a });
 done:
   shellbd_zerot_free(z);
+  free(start0);
   free(start);
   shellbd_network_free(net);
   return verify_end(run);
