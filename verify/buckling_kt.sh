@@ -1,7 +1,7 @@
 #!/bin/sh
 # verify/buckling_kt.sh: Fig. 2 C, the strain jump at several temperatures
-# (issue 7, check 11; replication: REPRODUCED or NOT REPRODUCED, never a
-# failure of the build).
+# (issue 7, check 11; replication: REPRODUCED, NOT REPRODUCED or
+# INCONCLUSIVE, never a failure of the build).
 #
 # The paper (Results, Fig. 2 C): "the tension-strain curve exhibits a
 # signature of the buckling transition, with a jump in strain that
@@ -11,21 +11,20 @@
 # One `shellbd sweep` of one shell size over those kT (kT = 0 is Euler
 # without noise, the paper's "no Langevin noise"), then `shellbd buckling`
 # on every kT's curve: the largest strain jump beyond the local trend of
-# its neighbours, with its SE paired over shells (the same shells at every
-# tension; docs/analysis.md).  Two claims:
-#   a. the jump grows with kT: J(kT_max) - J(kT_min) > 3 SE, the SE of the
-#      difference from the two paired SEs in quadrature (the curves of
-#      different kT are independent ensembles: their seeds derive from the
-#      point, kT included).  The same 3 SE as paper_claims.sh's jump, and
-#      as weak: each J is the largest of the curve's 15 inner intervals and
-#      its SE is estimated from M shells, so with no jump at all J(kT_max)
-#      exceeds 3 of its SE with probability up to 15 P(t_{M-1} > 3) (a
-#      union bound): ~10 % with the full tier's 11 shells, and no useful
-#      bound with the fast tier's 3 (P(t_2 > 3) = 4.8 %).  The INFO lines
-#      print every kT's jump and tension, to be read beside the verdict;
-#   b. at kT = 1 the jump is ~20 % in strain: |J(1) - 0.2| <= 0.05 + 2 SE,
-#      0.05 the half-width of the paper's one-figure "20 %" and 2 SE the
-#      95 % normal interval of ours.
+# its neighbours (shellbd/buckling.h), tested on the per-shell strains by
+# verify/jumps.awk: the interval located on the even-numbered shells and
+# the step measured on the odd-numbered ones, so that no estimate picks its
+# own interval (the largest of 15 intervals tested on the same shells has
+# up to 72 % false positives at 3 SE with 3 shells).  Margins, fixed here
+# before the data (verify/README.md, "Margins"):
+#   a. the jump grows with kT: J(kT_max) - J(kT_min) of the detrended jumps
+#      at least 0.05, a quarter of the 20 % that separates "relatively
+#      smooth" from the hot curves; CI: t with the smaller half's dof, the
+#      two SEs in quadrature (the kT are independent ensembles: their seeds
+#      derive from the point, kT included);
+#   b. at kT = 1 the jump is ~20 % in strain, on the paper's definition,
+#      the raw step e_{i+1} - e_i at the jump: 0.20 +- 0.05, the rounding of
+#      a one-figure "20 %"; the detrended jump is printed beside it.
 # Under the authors-code preset (full tier) the kT flag sets the mobility,
 # not the sampled temperature (kT_eff = 1 at every flag; docs/model.md), so
 # claim a. there asks whether a time scale, not a temperature, makes the
@@ -56,7 +55,8 @@ if [ "$verify_tier" = full ]; then
   presets="paper authors-code"
   protocol="--shells 11 --tau-build 100 --tau-zero 1000 --tau-sim ${SHELLBD_VERIFY_TAU_SIM:-7500} --window ${SHELLBD_VERIFY_WINDOW:-2500}"
 else
-  work=$tmp
+  # SHELLBD_VERIFY_FAST_WORK: keep the fast tier's sweeps there
+  work=${SHELLBD_VERIFY_FAST_WORK:-$tmp}
   size="--radius 4 --density 20"
   presets=paper
   protocol="--shells 3 --tau-build 10 --tau-zero 2 --tau-sim 5 --window 10"
@@ -74,46 +74,41 @@ for preset in $presets; do
       --jobs ${SHELLBD_VERIFY_JOBS:-2} --quiet $resume -o "$curve" > "$tmp/out" 2> "$tmp/err" \
       || verify_die "sweep ($preset)"
   fi
-  "$SHELLBD" buckling "$curve" --per-shell "${curve%.csv}-shells.csv" -o "$tmp/modes.csv" \
-    > "$tmp/buckling.out" 2> "$tmp/err" || verify_die "buckling ($preset)"
-  # One line per branch (one kT each): kT, the jump beyond the trend, its
-  # paired SE, the raw step and the interval, from `buckling`'s text:
-  #   N=... kT=0.001 paper up: ...
-  #     largest strain jump: F = 4..6 f0 (at 5): +0.01 +- 0.029 beyond the
-  #     local trend (0.36 SE; step +0.019) [paired over shells: +- 0.0046, 2.31 SE]
-  awk '/^N=/ { for (i = 1; i <= NF; i++) if ($i ~ /^kT=/) kT = substr($i, 4) }
-    /largest strain jump/ {
-      range = jump = step = se = ""   # nothing carried over from a branch before
-      for (i = 1; i <= NF; i++) {
-        if ($i == "F" && $(i + 1) == "=") range = $(i + 2)
-        if ($i == "beyond") jump = $(i - 3)
-        if ($i == "step") { step = $(i + 1); sub(/\)$/, "", step) }
-        if ($i == "shells:") { se = $(i + 2); sub(/,$/, "", se) }
-      }
-      if (jump == "" || se == "") { print "unparsed"; exit }
-      printf "%s %.6g %s %.6g %s\n", kT, jump, se, step, range }' "$tmp/buckling.out" \
-    | sort -g > "$tmp/jumps"
-  grep -q unparsed "$tmp/jumps" && verify_die "buckling ($preset): a jump without its paired SE"
-  [ "$(wc -l < "$tmp/jumps")" -ge 2 ] || verify_die "buckling ($preset): fewer than two kT branches with a jump"
-  while read -r kT jump se step range; do
-    verify_info "$preset, kT = $kT: largest jump $jump +- $se (paired) beyond the trend at F = $range f0 (raw step $step)"
-  done < "$tmp/jumps"
+  verify_jumps "${curve%.csv}-shells.csv" > "$tmp/jumps" || verify_die "jumps ($preset)"
+  [ "$(wc -l < "$tmp/jumps")" -ge 2 ] || verify_die "jumps ($preset): fewer than two kT branches"
+  # kT of each line (branch=beads/radius/kT/preset/direction), lowest first
+  awk '{ split($1, k, "/"); print k[3], $0 }' "$tmp/jumps" | sort -g > "$tmp/bykT"
+  while read -r kT line; do
+    J() { verify_field "$line" "$1"; }
+    verify_info "$preset, kT = $kT: split (even shells locate F = $(J split_F_low)..$(J split_F_high), odd shells measure): detrended $(J split_jump) +- $(J split_jump_se), raw $(J split_raw) +- $(J split_raw_se); all shells: largest detrended $(J all_jump) +- $(J all_jump_se) at F = $(J all_F_low)..$(J all_F_high) (raw $(J all_raw))"
+  done < "$tmp/bykT"
+  lowline=$(head -n 1 "$tmp/bykT") highline=$(tail -n 1 "$tmp/bykT")
+  kTlo=${lowline%% *} kThi=${highline%% *}
+  lowline=${lowline#* } highline=${highline#* }
 
   # a. the jump grows with kT: the highest against the lowest temperature
-  set -- $(awk 'NR == 1 { lo = $1; jl = $2; sl = $3 } { hi = $1; jh = $2; sh = $3 }
-    END { printf "%s %s %.6g %.3g\n", lo, hi, jh - jl, sqrt(sl * sl + sh * sh) }' "$tmp/jumps")
-  verify_report "jump-grows-with-kT-$preset" 11 replication above \
-    "the strain jump grows with temperature: larger at kT = $2 than at kT = $1 ($preset preset)" "$method" \
-    0 "Fig. 2 C; Results" "$(awk -v s="$4" 'BEGIN { printf "%.3g", 3 * s }')" \
-    "3 SE of the difference; each jump's SE paired over shells, combined in quadrature" "$3" "$4" ""
+  set -- $(awk -v a="$(verify_field "$highline" split_jump)" -v sa="$(verify_field "$highline" split_jump_se)" \
+                -v b="$(verify_field "$lowline" split_jump)" -v sb="$(verify_field "$lowline" split_jump_se)" \
+                -v na="$(verify_field "$highline" B)" -v nb="$(verify_field "$lowline" B)" '
+    BEGIN { if (sa == "-" || sb == "-") { print "- - 0"; exit }
+            n = (na < nb ? na : nb) - 1; printf "%.6g %.4g %d\n", a - b, sqrt(sa * sa + sb * sb), n }')
+  d=$1 dse=$2 ddof=$3
+  if [ "$ddof" -ge 1 ]; then set -- $(verify_t_interval "$d" "$dse" "$ddof"); else set -- - -; fi
+  verify_replicate "jump-grows-with-kT-$preset" 11 \
+    "the strain jump grows with temperature: larger at kT = $kThi than at kT = $kTlo ($preset preset)" \
+    "$method; verify/jumps.awk split (located on the even shells, measured on the odd ones); CI: t, $ddof dof, SEs in quadrature" \
+    - "Fig. 2 C; Results" 0.05 inf "at least 0.05 larger: a quarter of the 20 % between 'relatively smooth' and the hot curves" \
+    "$d" "$dse" "$1" "$2" ""
 
-  # b. at kT = 1 the jump is ~20 % in strain
-  set -- $(awk '$1 + 0 == 1 { print $2, $3 }' "$tmp/jumps")
-  if [ $# -eq 2 ]; then
-    verify_report "jump-20pc-kT1-$preset" 11 replication within \
-      "at kT = 1 the strain jump is ~20 % in strain ($preset preset)" "$method" \
-      0.2 "Results (Fig. 2 C, purple)" "$(awk -v s="$2" 'BEGIN { printf "%.3g", 0.05 + 2 * s }')" \
-      "0.05, the half-width of the paper's one-figure 20 %, plus 2 SE (95 %) of ours" "$1" "$2" ""
+  # b. at kT = 1 the jump is ~20 % in strain (the raw step)
+  line=$(awk '$1 + 0 == 1 { sub(/^[^ ]* /, ""); print }' "$tmp/bykT")
+  if [ -n "$line" ]; then
+    J() { verify_field "$line" "$1"; }
+    verify_replicate "jump-20pc-kT1-$preset" 11 \
+      "at kT = 1 the strain jump is ~20 % in strain, the raw step at the jump (detrended: $(J split_jump) +- $(J split_jump_se)) ($preset preset)" \
+      "$method; verify/jumps.awk split: located on the even shells at F = $(J split_F_low)..$(J split_F_high), the raw step of the $(J B) odd shells; CI: t, $(( $(J B) - 1 )) dof" \
+      0.2 "Results (Fig. 2 C, purple)" 0.15 0.25 "0.20 +- 0.05, the rounding of a one-figure 20 %" \
+      "$(J split_raw)" "$(J split_raw_se)" "$(J split_raw_lo)" "$(J split_raw_hi)" ""
   fi
 done
 # The curves behind the report's Fig. 2 C (verify/report.sh).

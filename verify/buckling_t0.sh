@@ -205,11 +205,14 @@ set -- $(paste -d ' ' "$tmp/h" "$tmp/c" | awk '
     printf "%.6g %.3g %.6g %.6g %.5g %.5g %d\n", m, sqrt(v / n), Lh / n, Lc / n, Th / n, Tc / n, n }')
 [ "$1" = unpaired ] && verify_die "the two studies do not have the same shells and seeds"
 verify_info "F = $force f0, $7 shells: mean extension $3 a (heated) against $4 a (control); mean transverse diameter $5 a against $6 a"
-verify_report hysteresis-kT1-transient 11 replication above \
+# Margin: the sign (the heated shells "remain in the larger extension
+# state"), fixed before the data; CI: t over the paired shells.
+set -- "$1" "$2" $(verify_t_interval "$1" "$2" $(($7 - 1))) "$7"
+verify_replicate hysteresis-kT1-transient 11 \
   "after a kT = 1 transient, shells brought back to kT = $kT stay more extended than shells always at $kT (N = $beads, F = $force)" \
-  "two sweeps, same shells and seeds: zero stage, kT = 1 for $tau_tr tau, kT = $kT for $tau_sim tau, window $window; against kT = $kT for $((tau_tr + tau_sim)) tau, window $window" \
-  0 "Fig. 2 C, black squares; Results" "$(awk -v s="$2" 'BEGIN { printf "%.3g", 3 * s }')" \
-  "3 paired SE over shells" "$1" "$2" a
+  "two sweeps, same shells and seeds: zero stage, kT = 1 for $tau_tr tau, kT = $kT for $tau_sim tau, window $window; against kT = $kT for $((tau_tr + tau_sim)) tau, window $window; CI: t over the $5 paired shells" \
+  - "Fig. 2 C, black squares; Results" 0 inf "the sign: the heated shells remain in the larger extension state" \
+  "$1" "$2" "$3" "$4" a
 if [ -n "${fold1:-}" ]; then
   verify_info "the first T = 0 fold of the seed-1 shell (F* = $fold1 f0) lies far below the tensions of the BD jump (the hysteresis tension F = $force f0 sits in the kT = 1 jump): it is a local snap, not the buckling; a BD curve of this shell, not run here, would place the jump"
 fi

@@ -11,14 +11,23 @@
 #      largest strain jump (paired SE over shells) and the modes F_n (Eq. 8);
 # The T = 0 reference of the same shells (k1 at T = 0, which is 0 for both
 # interiors: the z = 4 shells are floppy) is verify/nucleus_t0.c.
-# Claims (replication: REPRODUCED / NOT REPRODUCED, never a failure):
-#   (a) k1 filled - k1 empty > 3 SE (Fig. 4B: chromatin stiffens the
-#       small-tension response);
-#   (b) |k2 filled - k2 empty| <= 3 SE (Fig. 4B: similar large-tension
-#       slopes);
-#   (c) jump empty - jump filled > 3 SE (Fig. 4B/C: the strain jump of the
-#       empty shell is absent in the filled one);
-#   (d) rise of the n >= 2 modes, empty - filled > 3 SE (Fig. 4D).
+# Claims (replication: REPRODUCED, NOT REPRODUCED or INCONCLUSIVE, never a
+# failure), each with its margin fixed here before the data
+# (verify/README.md, "Margins"):
+#   (a) "markedly stiffens" (Fig. 4B): k1 filled / k1 empty >= 1.5;
+#   (b) "similar slopes at large tension" (Fig. 4B): k2 filled / k2 empty in
+#       [0.8, 1.2], +-20 % on a ratio of spring constants;
+#   (c) the filled shell "does not display the jump" (Fig. 4B, C): its
+#       detrended jump below 0.01, the smallest step Fig. 2C resolves
+#       (Bonferroni interval over the intervals scanned, verify/jumps.awk);
+#   (d) the rise of the n >= 2 modes "greatly suppressed" (Fig. 4D): the
+#       filled shell's rise at most half the empty one's,
+#       rise_filled - rise_empty / 2 <= 0.
+# CIs: (a), (b) from a bootstrap over shells of both fits (`fit --bootstrap
+# --replicates`, the same seed and shell count, so replicate r resamples
+# the same shell numbers of both studies: paired), failed replicates
+# counted at both ends, none below 5 shells (verify/bootstrap.awk); (d) a
+# t interval, shells - 1 dof, the two SEs in quadrature.
 # Spring constants in nN/um (a = 0.7 um, f0 = 5.9 pN: `shellbd units
 # --kT-sim 1e-3`) beside the paper's isolated laminas (~0.1 nN/um small,
 # ~1 nN/um large extension).
@@ -53,8 +62,14 @@ if [ "$verify_tier" = full ]; then
   forces=0,1,2,5,10,20,50,100,200,300,400,500,600
   stages="--tau-zero 1000 --tau-sim 7500 --window 2500"
 else
-  work=$(mktemp -d "${TMPDIR:-/tmp}/nucleus_fig4.XXXXXX") || exit 1
-  trap 'rm -rf "$work"' EXIT
+  if [ -n "${SHELLBD_VERIFY_FAST_WORK:-}" ]; then
+    # keep the fast tier's sweeps there, and use them when present
+    work=$SHELLBD_VERIFY_FAST_WORK/nucleus_fig4.work
+    mkdir -p "$work" || exit 1
+  else
+    work=$(mktemp -d "${TMPDIR:-/tmp}/nucleus_fig4.XXXXXX") || exit 1
+    trap 'rm -rf "$work"' EXIT
+  fi
   resume=
   shells=3
   forces=0,0.25,0.5,1,2,4,8,16,32,60
@@ -80,26 +95,36 @@ csv_value() {
       print $c[want]; exit }'
 }
 
-# a - b and sqrt(sa^2 + sb^2), or "n/a" when a number is missing.
-difference() { awk -v a="$1" -v b="$2" 'BEGIN {
-  if (a == "" || b == "") print "n/a"; else printf "%.6g\n", a - b }'; }
-combined() { awk -v a="$1" -v b="$2" 'BEGIN {
-  if (a == "" || b == "") print "n/a"; else printf "%.6g\n", sqrt(a * a + b * b) }'; }
-times3() { awk -v s="$1" 'BEGIN { if (s == "n/a" || s == "") print "n/a";
-  else printf "%.6g\n", 3 * s }'; }
+# A stiffness in nN/um (f0/a times $unit), or "n/a".
 nn_um() { awk -v k="$1" -v u="$unit" 'BEGIN { if (k == "") print "n/a";
   else printf "%.3g\n", k * u }'; }
 
-# The largest strain jump of `shellbd buckling` output $1: "size se", the
-# paired SE over shells when printed.
-jump_of() {
-  awk '/largest strain jump:/ {
-         for (i = 1; i <= NF; i++) {
-           if ($i == "+-" && size == "") { size = $(i - 1); se = $(i + 1) }
-           if ($i == "shells:" && $(i + 1) == "+-") { paired = $(i + 2); sub(/,$/, "", paired) }
-         }
-         if (paired != "") se = paired
-         print size, se; exit }' "$1"
+# k1 or k2 of fit $2 over fit $3 (file stems), and the bootstrap percentile
+# interval of the ratio from their replicates (replicate r of both resamples
+# the same shell numbers): "ratio low high failures replicates", "none - -"
+# when a fit was refused.
+ratio_boot() {
+  [ -s "$2-fit.csv" ] && [ -s "$3-fit.csv" ] || { echo "none - - 0 0"; return; }
+  awk -F, -v q="$1" '
+    FNR == 1 { file++; header = 0 }
+    /^#/ { next }
+    !header { delete c; for (i = 1; i <= NF; i++) c[$i] = i; header = 1; next }
+    $c["direction"] != "up" { next }
+    file == 1 { num = $c[q]; m1 = $c["shells"] } file == 2 { den = $c[q]; m2 = $c["shells"] }
+    file == 3 { a[$c["replicate"]] = $c[q]; if ($c["replicate"] + 1 > B) B = $c["replicate"] + 1 }
+    file == 4 { b[$c["replicate"]] = $c[q] }
+    END {
+      for (r = 0; r < B; r++)
+        if (a[r] == "" || b[r] == "" || !(b[r] > 0)) fails++; else v[++good] = a[r] / b[r]
+      for (i = 2; i <= good; i++) { t = v[i]; for (j = i - 1; j >= 1 && v[j] > t; j--) v[j + 1] = v[j]; v[j + 1] = t }
+      kl = int(0.025 * B); if (kl < 0.025 * B) kl++; if (kl < 1) kl = 1
+      kh = B + 1 - kl
+      lo = kl - fails >= 1 ? sprintf("%.6g", v[kl - fails]) : "-"
+      hi = kh <= good ? sprintf("%.6g", v[kh]) : "-"
+      if (!(den > 0)) { print "none - - " fails + 0, B + 0; exit }
+      if (m1 < 5 || m2 < 5) lo = hi = "-"   # as verify/bootstrap.awk: no CI below 5 shells
+      printf "%.6g %s %s %d %d\n", num / den, lo, hi, fails, B }' \
+    "$2-fit.csv" "$3-fit.csv" "$2-replicates.csv" "$3-replicates.csv"
 }
 
 # The rise of the n >= 2 modes of buckling's modes table $1: the mean over
@@ -136,7 +161,9 @@ for preset in paper authors-code; do
     out="$work/$preset-$interior"
     t0=$(date +%s)
     # shellcheck disable=SC2086
-    if ! verify_sweep $common $extra --workdir "$out.work" -o "$out.csv" \
+    if [ -f "$out.csv" ] && [ -z "$resume" ]; then
+      verify_info "$preset $interior: the kept sweep $out.csv"
+    elif ! verify_sweep $common $extra --workdir "$out.work" -o "$out.csv" \
          > "$out.sweep.log" 2>&1; then
       cat "$out.sweep.log"
       verify_report "nucleus-sweep-$preset-$interior" 12 correctness within \
@@ -146,9 +173,11 @@ for preset in paper authors-code; do
       continue
     fi
     verify_info "$preset $interior: sweep done in $(( $(date +%s) - t0 )) s wall"
-    if ! "$SHELLBD" fit "$out.csv" -o "$out-fit.csv" > "$out.fit.log" 2>&1; then
+    if ! "$SHELLBD" fit "$out.csv" --per-shell "$out-shells.csv" --bootstrap 1000 \
+         --seed 20171 --replicates "$out-replicates.csv" -o "$out-fit.csv" > "$out.fit.log" 2>&1; then
       verify_info "$preset $interior: fit refused: $(tail -n 1 "$out.fit.log")"
       : > "$out-fit.csv"
+      : > "$out-replicates.csv"
     fi
     "$SHELLBD" buckling "$out.csv" --per-shell "$out-shells.csv" \
       -o "$out-modes.csv" > "$out.buckling.log" 2>&1 \
@@ -191,31 +220,32 @@ for preset in paper authors-code; do
     "k1 empty $(nn_um "$k1e"), filled $(nn_um "$k1f") nN/um (isolated laminas ~0.1);" \
     "k2 empty $(nn_um "$k2e"), filled $(nn_um "$k2f") nN/um (isolated laminas ~1)"
 
-  d=$(difference "$k1f" "$k1e"); s=$(combined "$k1f_se" "$k1e_se")
-  verify_report "nucleus-k1-$preset" 12 replication above \
-    "$preset: the filled shell's small-tension stiffness k1 is markedly higher than the empty shell's" \
-    "shellbd fit (Eq. 3) of a sweep and a sweep --nucleus, same seeds; k1 filled - k1 empty" \
-    0 "Fig. 4B (chromatin stiffens the small-tension response)" "$(times3 "$s")" \
-    "3 SE of the difference; SE = sqrt(SE_filled^2 + SE_empty^2) from the fits' covariances (the paired shells' positive correlation ignored: conservative)" \
-    "$d" "$s" "f0/a"
+  for q in k1 k2; do
+    if [ $q = k1 ]; then
+      lo=1.5 hi=inf paper=- reason="'markedly stiffer' read as at least 1.5 times as stiff"
+      claim="$preset: the filled shell's small-tension stiffness k1 is markedly higher than the empty shell's (k1 filled / k1 empty)"
+      src="Fig. 4B (chromatin stiffens the small-tension response)"
+    else
+      lo=0.8 hi=1.2 paper=1 reason="+-20 % on a ratio of spring constants"
+      claim="$preset: the large-tension slopes k2 of filled and empty shells are similar (k2 filled / k2 empty)"
+      src="Fig. 4B (parallel curves at large tension)"
+    fi
+    set -- $(ratio_boot $q "$f" "$e")
+    verify_replicate "nucleus-$q-$preset" 12 "$claim" \
+      "shellbd fit (Eq. 3) of a sweep and a sweep --nucleus, same seeds; CI: bootstrap percentile over shells (paired), $4 of $5 replicates failed (counted at both ends)" \
+      "$paper" "$src" "$lo" "$hi" "$reason" "$1" - "$2" "$3" ""
+  done
 
-  d=$(difference "$k2f" "$k2e"); s=$(combined "$k2f_se" "$k2e_se")
-  verify_report "nucleus-k2-$preset" 12 replication within \
-    "$preset: the large-tension slopes k2 of filled and empty shells are similar" \
-    "shellbd fit (Eq. 3); k2 filled - k2 empty" \
-    0 "Fig. 4B (parallel curves at large tension)" "$(times3 "$s")" \
-    "3 combined SE, sqrt(SE_filled^2 + SE_empty^2) from the fits" "$d" "$s" "f0/a"
-
-  set -- $(jump_of "$e.buckling.log") ; je=${1:-}; je_se=${2:-}
-  set -- $(jump_of "$f.buckling.log") ; jf=${1:-}; jf_se=${2:-}
-  verify_info "$preset: largest strain jump empty ${je:-n/a} +- ${je_se:-n/a}, filled ${jf:-n/a} +- ${jf_se:-n/a}"
-  d=$(difference "$je" "$jf"); s=$(combined "$je_se" "$jf_se")
-  verify_report "nucleus-jump-$preset" 12 replication above \
-    "$preset: the empty shell's strain jump is absent in the filled one" \
-    "shellbd buckling --per-shell: the largest strain rise beyond the local trend; jump empty - jump filled" \
-    0 "Fig. 4B, C" "$(times3 "$s")" \
-    "3 SE of the difference; each jump's SE paired over shells (buckling), combined in quadrature" \
-    "$d" "$s" ""
+  jf_line=$(verify_jumps "$f-shells.csv" | tail -n 1)
+  je_line=$(verify_jumps "$e-shells.csv" | tail -n 1)
+  verify_info "$preset: largest strain jump empty $(verify_field "$je_line" all_jump) +- $(verify_field "$je_line" all_jump_se)," \
+    "filled $(verify_field "$jf_line" all_jump) +- $(verify_field "$jf_line" all_jump_se) (paired over shells)"
+  J() { verify_field "$jf_line" "$1"; }
+  verify_replicate "nucleus-jump-$preset" 12 \
+    "$preset: the filled shell shows no strain jump (empty: $(verify_field "$je_line" all_jump) [$(verify_field "$je_line" all_jump_lo), $(verify_field "$je_line" all_jump_hi)])" \
+    "verify/jumps.awk on the filled shells: the largest mean detrended jump over $(J intervals) intervals at F = $(J all_F_low)..$(J all_F_high), paired over $(J shells) shells; CI: Bonferroni over the intervals" \
+    - "Fig. 4B, C" -inf 0.01 "below 0.01 in strain, the smallest step Fig. 2C resolves" \
+    "$(J all_jump)" "$(J all_jump_se)" "$(J all_jump_lo)" "$(J all_jump_hi)" ""
 
   set -- $(rise_of "$e-modes.csv"); re=${1:-}; re_se=${2:-}
   set -- $(rise_of "$f-modes.csv"); rf=${1:-}; rf_se=${2:-}
@@ -223,14 +253,16 @@ for preset in paper authors-code; do
   [ "$rf" = n/a ] && rf=
   verify_info "$preset: rise of F_2..F_8 (mean, largest tension - 0) empty ${re:-n/a} +- ${re_se:-n/a}," \
     "filled ${rf:-n/a} +- ${rf_se:-n/a} 1/a"
-  d=$(difference "$re" "$rf"); s=$(combined "$re_se" "$rf_se")
-  verify_report "nucleus-modes-$preset" 12 replication above \
-    "$preset: the rise of the n >= 2 Fourier modes with tension is suppressed in the filled shell" \
-    "shellbd buckling modes table: mean over n = 2..8 of F_n(F_max) - F_n(0); empty - filled" \
-    0 "Fig. 4D" "$(times3 "$s")" \
-    "3 SE of the difference; SEs of the ensemble means (shells) in quadrature over modes, tensions and studies" \
-    "$d" "$s" "1/a"
-
+  set -- $(awk -v a="$rf" -v sa="$rf_se" -v b="$re" -v sb="$re_se" 'BEGIN {
+    if (a == "" || b == "" || sa == "" || sb == "") { print "none -"; exit }
+    printf "%.6g %.4g\n", a - b / 2, sqrt(sa * sa + sb * sb / 4) }')
+  d=$1 dse=$2
+  if [ "$d" = none ]; then set -- - -; else set -- $(verify_t_interval "$d" "$dse" $((shells - 1))); fi
+  verify_replicate "nucleus-modes-$preset" 12 \
+    "$preset: the rise of the n >= 2 Fourier modes with tension is greatly suppressed in the filled shell (rise filled - rise empty / 2)" \
+    "shellbd buckling modes table: mean over n = 2..8 of F_n(F_max) - F_n(0); CI: t, $((shells - 1)) dof, SEs of the ensemble means in quadrature" \
+    - "Fig. 4D" -inf 0 "'greatly suppressed' read as at most half the empty shell's rise" \
+    "$d" "$dse" "$1" "$2" "1/a"
 done
 
 verify_end

@@ -13,21 +13,33 @@
 #   11. a significant strain jump (Fig. 2 C), with L_perp (Fig. 2 B) and F_0
 #       dropping and the modes n >= 2 rising at it (Fig. 2 D);
 #   14. the full tier repeats the sweep under the authors-code preset.
-# Tolerances: an exponent is reproduced when the paper's value lies inside
-# the 95% t interval of the fitted one (`shellbd scaling`: weighted least
-# squares of ln y on ln R, covariance scaled by chi^2/dof, points - 2 dof),
-# so the tolerance is the interval's half-width; l2/l1 and the mode exponent
-# within 2 SE (95% normal); the jump must exceed 3 SE (`shellbd buckling`,
-# paired over shells).
+# Verdicts (verify/README.md, "Margins"): each claim has a margin fixed
+# here before any data, and is REPRODUCED when our 95 % CI lies inside it,
+# NOT REPRODUCED when the CI lies wholly outside, INCONCLUSIVE otherwise.
+#   exponents (Eqs. 6, 7, l1, l2, f_n(0)): the paper's +- 0.15, which
+#     separates Eq. 7's -0.25 from both 0 and -0.5;
+#   l2 / l1 ~ 4 (Fig. 1B): 4 +- 20 % = [3.2, 4.8], a ratio read off a figure;
+#   the strain jump (Fig. 2C): a detrended step of at least 0.01 in strain,
+#     the smallest step Fig. 2C's scale resolves;
+#   at the jump L_perp and F_0 drop, F_2..F_8 rise (Fig. 2B, D): the sign
+#     (a CI wholly below, resp. above, 0).
+# CIs: the power laws and l2/l1 = 4 k2^2 / (k1 + k2)^2 (Eqs. 4-5, which
+# carries the covariance of k1 and k2) from a bootstrap over shells (`fit
+# --bootstrap --replicates`, verify/bootstrap.awk: OLS of ln y on ln R, a
+# failed replicate counted at both ends), f_n(0) likewise over the shells'
+# F = 0 amplitudes; the jump with a Bonferroni interval over the intervals
+# scanned, and the changes at it located on the even shells and measured on
+# the odd ones (verify/jumps.awk), so that no test picks its own interval.
 # Tiers.  fast (make check): R = 2, 2.8, 3.2, 4 (N = 80, 157, 205, 320),
 # 3 shells, tau_build 10, tau_zero 2, tau_sim 5, window 10 — a smoke test
-# of the whole chain whose verdicts are those of tiny shells and short
-# runs, not of the paper's.  Four radii, because `fit` refuses the R = 2.8
-# curve of these short runs (its F1* lies beyond the tensions) and a power
-# law needs three fitted radii; the seeds derive from each point's
-# parameters, so adding R = 3.2 left the other radii's curves unchanged.  full (make verify): the paper's scale, R = 5, 7.07, 10
-# (N = 500, 1000, 2000), 11 shells, tau_build 100, tau_zero 1000, tau_sim
-# 7500, window 2500, both presets; SHELLBD_VERIFY_TAU_SIM and
+# of the whole chain: with 3 shells and tiny shells its verdicts are
+# mostly INCONCLUSIVE, which is honest.  Four radii, because `fit` refuses
+# the R = 2.8 curve of these short runs (its F1* lies beyond the
+# tensions) and a power law needs three fitted radii; the seeds derive from
+# each point's parameters, so adding R = 3.2 left the other radii's curves
+# unchanged.  full (make verify): the paper's scale, 5 radii at sigma = 20,
+# N = 250, 500, 1000, 1500, 2000, 11 shells, tau_build 100, tau_zero 1000,
+# tau_sim 7500, window 2500, both presets; SHELLBD_VERIFY_TAU_SIM and
 # SHELLBD_VERIFY_WINDOW shorten it (the cost estimate is in
 # verify/README.md).  The sweep resumes from its work directory.
 SHELLBD=${SHELLBD:-./shellbd}
@@ -38,13 +50,17 @@ verify_scratch
 forces=0,1,2,3,4,6,8,10,13,16,20,25,30,40,50,60,80,100
 if [ "$verify_tier" = full ]; then
   work=${SHELLBD_VERIFY_WORK:-.}/paper_claims
-  radii=5,7.0710678118654755,10
+  radii=3.5355339059327378,5,7.0710678118654755,8.6602540378443873,10
   presets="paper authors-code"
+  boot=2000
   protocol="--shells 11 --tau-build 100 --tau-zero 1000 --tau-sim ${SHELLBD_VERIFY_TAU_SIM:-7500} --window ${SHELLBD_VERIFY_WINDOW:-2500}"
 else
-  work=$tmp
+  # SHELLBD_VERIFY_FAST_WORK: keep the fast tier's sweeps there (to study
+  # them, or to analyse them again without running them again)
+  work=${SHELLBD_VERIFY_FAST_WORK:-$tmp}
   radii=2,2.8,3.2,4
   presets=paper
+  boot=1000
   protocol="--shells 3 --tau-build 10 --tau-zero 2 --tau-sim 5 --window 10"
 fi
 verify_enter_work "$work"
@@ -59,96 +75,73 @@ for preset in $presets; do
       --preset $preset $protocol --jobs ${SHELLBD_VERIFY_JOBS:-2} --quiet $resume \
       -o "$curve" > "$tmp/out" 2> "$tmp/err" || verify_die "sweep ($preset)"
   fi
-  "$SHELLBD" fit "$curve" --skip-refused -o "fits-$preset.csv" > "$tmp/fit.out" 2> "$tmp/err" \
-    || verify_die "fit ($preset)"
+  "$SHELLBD" fit "$curve" --skip-refused --per-shell "${curve%.csv}-shells.csv" \
+    --bootstrap $boot --seed 20171 --replicates "replicates-$preset.csv" \
+    -o "fits-$preset.csv" > "$tmp/fit.out" 2> "$tmp/err" || verify_die "fit ($preset)"
   cat "$tmp/err"
   nfits=$(grep -v '^#' "fits-$preset.csv" | awk 'END { print NR - 1 }')
   verify_info "$preset: Eq. 3 fitted on $nfits of the radii $radii"
-
-  # 7, 8, 9: the power laws (rows of scaling.csv: quantity, points,
-  # exponent, exponent_se, ci_low, ci_high, ...)
+  # the weighted fit of `shellbd scaling`, for comparison only
   if [ "$nfits" -ge 3 ] && "$SHELLBD" scaling "fits-$preset.csv" -o "$tmp/scaling.csv" \
        > "$tmp/out" 2> "$tmp/err"; then
-    for law in "k1_scaled 7 -1 Eq._6:_k1/(sigma_sqrt(kbond))_~_R^-1" \
-               "k2_scaled 8 -0.25 Eq._7:_k2/kbond_~_R^-0.25" \
-               "l1 9 1 Fig._1B:_l1_~_R" "l2 9 1 Fig._1B:_l2_~_R"; do
-      set -- $law
-      row=$(grep -v '^#' "$tmp/scaling.csv" | awk -F, -v q=$1 '$1 == q { printf "%.6g %.4g %.4g %d", $3, $4, $6 - $3, $2 }')
-      set -- $1 $2 $3 "$(echo "$4" | tr _ ' ')" $row
-      verify_report "$1-exponent-$preset" $2 replication within "$4 ($preset preset)" "$method" \
-        $3 "the paper" "$7" "95% t interval half-width, $8 radii ($(($8 - 2)) dof)" "$5" "$6" ""
-    done
-  else
-    verify_info "$preset: fewer than 3 radii fitted: no power laws (the fit's reasons above)"
-    for law in "k1_scaled 7 -1 Eq._6:_k1/(sigma_sqrt(kbond))_~_R^-1" \
-               "k2_scaled 8 -0.25 Eq._7:_k2/kbond_~_R^-0.25" \
-               "l1 9 1 Fig._1B:_l1_~_R" "l2 9 1 Fig._1B:_l2_~_R"; do
-      set -- $law
-      verify_report "$1-exponent-$preset" $2 replication within \
-        "$(echo "$4" | tr _ ' ') ($preset preset)" "$method" $3 "the paper" - \
-        "no fit: Eq. 3 constrained on fewer than 3 radii" none - ""
-    done
+    verify_info "$preset: shellbd scaling (weighted, chi2/dof-scaled t interval): $(grep -v '^#' "$tmp/scaling.csv" | awk -F, 'NR > 1 { printf "%s%s %.3g [%.3g, %.3g]", sep, $1, $3, $5, $6; sep = "; " }')"
   fi
-  # l2 / l1, weighted mean over radii (SE of each ratio from the two SEs)
-  set -- $(grep -v '^#' "fits-$preset.csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-    { r = $c["l2"] / $c["l1"]; se = r * sqrt(($c["l2_se"] / $c["l2"]) ^ 2 + ($c["l1_se"] / $c["l1"]) ^ 2)
-      w = 1 / (se * se); S += w; Sy += w * r }
-    END { if (S > 0) printf "%.4g %.3g\n", Sy / S, 1 / sqrt(S); else print "none -" }')
-  verify_report "l2-over-l1-$preset" 9 replication within "l2 / l1 ~ 4 ($preset preset)" "$method" \
-    4 "Fig. 1B" "$(awk -v s="$2" 'BEGIN { printf "%.3g", 2 * s }')" "2 SE" "$1" "$2" ""
 
-  # 10: f_n(0) ~ n^-1, weighted log-log fit over n = 2..8 at F = 0 of each
-  # radius, the exponents combined by their weighted mean
-  set -- $(grep -v '^#' "$curve" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-    $c["force"] == 0 { S = Sx = Sy = Sxx = Sxy = 0
-      for (n = 2; n <= 8; n++) { f = $c["f" n]; se = $c["f" n "_se"]
-        if (f <= 0 || se <= 0) continue
-        x = log(n); y = log(f); w = (f / se) ^ 2
-        S += w; Sx += w * x; Sy += w * y; Sxx += w * x * x; Sxy += w * x * y }
-      D = S * Sxx - Sx * Sx; if (D <= 0) next
-      b = (S * Sxy - Sx * Sy) / D; v = S / D; W += 1 / v; Wb += b / v }
-    END { if (W > 0) printf "%.4g %.3g\n", Wb / W, 1 / sqrt(W); else print "none -" }')
-  verify_report "mode-exponent-$preset" 10 replication within \
-    "zero-tension Fourier amplitudes f_n(0) ~ n^-1, n = 2..8 ($preset preset)" "$method" \
-    -1 "Results, Fig. 2" "$(awk -v s="$2" 'BEGIN { printf "%.3g", 2 * s }')" "2 SE" "$1" "$2" ""
+  # 7, 8, 9: the power laws, and l2 / l1, from the bootstrap over shells
+  for law in "k1_scaled 7 -1 -1.15 -0.85 Eq._6:_k1/(sigma_sqrt(kbond))_~_R^-1 Eq._6 exponent" \
+             "k2_scaled 8 -0.25 -0.4 -0.1 Eq._7:_k2/kbond_~_R^-0.25 Eq._7 exponent" \
+             "l1 9 1 0.85 1.15 Fig._1B:_l1_~_R Fig._1B exponent" \
+             "l2 9 1 0.85 1.15 Fig._1B:_l2_~_R Fig._1B exponent" \
+             "l2_over_l1 9 4 3.2 4.8 l2_/_l1_~_4_(4_k2^2/(k1_+_k2)^2,_Eqs._4-5,_mean_over_radii) Fig._1B ratio"; do
+    set -- $law
+    q=$1 item=$2 paper=$3 lo=$4 hi=$5 claim=$(echo "$6" | tr _ ' ') src=$(echo "$7" | tr _ ' ') what=$8
+    boot_out=$(awk -v quantity="$q" -f "$srcdir/verify/bootstrap.awk" "fits-$preset.csv" "replicates-$preset.csv") \
+      || verify_die "bootstrap of $q ($preset)"
+    set -- $boot_out
+    if [ "$what" = exponent ]; then
+      id="$q-exponent-$preset"
+      reason="+-0.15 on every exponent: separates Eq. 7's -0.25 from both 0 and -0.5"
+    else
+      id="l2-over-l1-$preset"
+      reason="+-20 %: a ratio read off Fig. 1B"
+    fi
+    verify_replicate "$id" $item "$claim ($preset preset)" \
+      "$method; fit --bootstrap $boot; $what over $6 radii by OLS on logs; CI: bootstrap percentile over shells, $4 of $5 replicates failed (counted at both ends)" \
+      "$paper" "$src" "$lo" "$hi" "$reason" "$1" - "$2" "$3" ""
+  done
 
-  # 11: the strain jump of the largest radius (paired SE over shells)
-  "$SHELLBD" buckling "$curve" --per-shell "${curve%.csv}-shells.csv" -o "$tmp/modes.csv" \
-    > "$tmp/buckling.out" 2> "$tmp/err" || verify_die "buckling ($preset)"
-  z=$(awk '/largest strain jump/ { for (i = 1; i < NF; i++) if ($(i + 1) == "SE]") v = $i } END { print v + 0 }' "$tmp/buckling.out" | tail -n 1)
-  verify_info "$(grep 'largest strain jump' "$tmp/buckling.out" | tail -n 1)"
-  verify_report "strain-jump-$preset" 11 replication above \
-    "a first-order strain jump in the tension-strain curve of the largest shell ($preset preset)" "$method" \
-    0 "Fig. 2 C" 3 "3 SE, paired over shells" "$z" - "SE"
+  # 10: f_n(0) ~ n^-1, n = 2..8, at F = 0, the exponent averaged over radii
+  boot_out=$(awk -v mode=modes -v replicates=$boot -v seed=20171 -f "$srcdir/verify/bootstrap.awk" "${curve%.csv}-shells.csv") \
+    || verify_die "bootstrap of f_n(0) ($preset)"
+  set -- $boot_out
+  verify_replicate "mode-exponent-$preset" 10 \
+    "zero-tension Fourier amplitudes f_n(0) ~ n^-1, n = 2..8 ($preset preset)" \
+    "$method; OLS of ln f_n on ln n of the shells' mean f_n(0), averaged over $6 radii; CI: bootstrap percentile over shells ($5 replicates)" \
+    -1 "Results, Fig. 2" -1.15 -0.85 "+-0.15 on every exponent" "$1" - "$2" "$3" ""
 
-  # 11 (Fig. 2 B, D): at that jump L_perp and F_0 drop and the modes
-  # n >= 2 rise.  Each change is `buckling`'s contrast beyond the local
-  # trend over the jump's interval, read from the largest radius's block:
-  #   L_perp: -0.0027 +- 0.077 a beyond the trend (step ...) [paired: +- 0.001]
-  #   F_0: +6.4e-05 +- 0.0021 1/a beyond the trend (step ...)
-  #   changes F_n (1/a): 0:+6.45e-05(0.0021) 1:... 2:-0.00923(0.19) ...
-  # L_perp's SE is paired over shells; those of F_0 and F_n are of the
-  # ensemble means, which overstates a contrast's SE when the shells are
-  # positively correlated across tensions (conservative).  The rise of the
-  # modes is the sum of the changes of F_2..F_8, its SE theirs in
-  # quadrature.  Each claim is decided at 3 SE.
-  set -- $(awk '/^N=/ { lp = lps = f0 = f0s = ""; rise = var = 0 }
-    $1 == "L_perp:" { lp = $2; for (i = 1; i < NF; i++) if ($i == "[paired:") lps = $(i + 2) }
-    $1 == "F_0:" { f0 = $2; f0s = $4 }
-    $1 == "changes" { rise = var = 0
-      for (i = 4; i <= NF; i++) { split($i, a, /[:()]/); if (a[1] + 0 >= 2) { rise += a[2]; var += a[3] * a[3] } } }
-    END { sub(/]$/, "", lps); printf "%.6g %s %.6g %s %.6g %.3g\n", lp, lps, f0, f0s, rise, sqrt(var) }' \
-    "$tmp/buckling.out")
-  tol3() { awk -v s="$1" 'BEGIN { printf "%.3g", 3 * s }'; }
-  verify_report "transverse-drop-$preset" 11 replication below \
-    "L_perp drops at the strain jump of the largest shell ($preset preset)" "$method" \
-    0 "Fig. 2 B" "$(tol3 "$2")" "3 SE, paired over shells" "$1" "$2" a
-  verify_report "F0-drop-$preset" 11 replication below \
-    "the normalised mode F_0 drops at the strain jump of the largest shell ($preset preset)" "$method" \
-    0 "Fig. 2 D; Results" "$(tol3 "$4")" "3 SE of the ensemble means' contrast" "$3" "$4" 1/a
-  verify_report "modes-rise-$preset" 11 replication above \
-    "the modes n >= 2 rise at the strain jump of the largest shell: sum of the changes of F_2..F_8 ($preset preset)" "$method" \
-    0 "Fig. 2 D; Results" "$(tol3 "$6")" "3 SE, the modes' SEs in quadrature" "$5" "$6" 1/a
+  # 11: the strain jump of the largest radius, tested on the per-shell strains
+  jumps=$(verify_jumps "${curve%.csv}-shells.csv" | tail -n 1) || verify_die "jumps ($preset)"
+  verify_info "$preset: jumps of the largest radius: $jumps"
+  J() { verify_field "$jumps" "$1"; }
+  m=$(J intervals) S=$(J shells)
+  verify_replicate "strain-jump-$preset" 11 \
+    "a strain jump at moderate tension beyond the local trend, largest shell ($preset preset; raw step $(J all_raw) [$(J all_raw_lo), $(J all_raw_hi)])" \
+    "$method; verify/jumps.awk: largest mean detrended jump over $m intervals at F = $(J all_F_low)..$(J all_F_high), paired over $S shells; CI: Bonferroni over the $m intervals (t at 1 - 0.05/$m)" \
+    - "Fig. 2 C" 0.01 inf "at least 0.01 in strain, the smallest step Fig. 2C's scale resolves" \
+    "$(J all_jump)" "$(J all_jump_se)" "$(J all_jump_lo)" "$(J all_jump_hi)" ""
+  split="located on the even shells at F = $(J split_F_low)..$(J split_F_high), measured on the $(J B) odd shells; CI: t, $(( $(J B) - 1 )) dof"
+  verify_replicate "transverse-drop-$preset" 11 \
+    "L_perp drops at the strain jump of the largest shell ($preset preset)" "$method; $split" \
+    - "Fig. 2 B" -inf 0 "the sign: a drop" \
+    "$(J split_Lperp)" "$(J split_Lperp_se)" "$(J split_Lperp_lo)" "$(J split_Lperp_hi)" a
+  verify_replicate "F0-drop-$preset" 11 \
+    "the normalised mode F_0 drops at the strain jump of the largest shell ($preset preset)" "$method; $split" \
+    - "Fig. 2 D; Results" -inf 0 "the sign: a drop" \
+    "$(J split_F0)" "$(J split_F0_se)" "$(J split_F0_lo)" "$(J split_F0_hi)" 1/a
+  verify_replicate "modes-rise-$preset" 11 \
+    "the modes n >= 2 rise at the strain jump of the largest shell: sum of the changes of F_2..F_8 ($preset preset)" "$method; $split" \
+    - "Fig. 2 D; Results" 0 inf "the sign: a rise" \
+    "$(J split_rise)" "$(J split_rise_se)" "$(J split_rise_lo)" "$(J split_rise_hi)" 1/a
 done
 # The data behind the report's figures (verify/report.sh): the curves, the
 # per-shell tables and the fits, kept beside the results.
@@ -157,7 +150,7 @@ if [ -n "${SHELLBD_VERIFY_DIR:-}" ]; then
   mkdir -p "$keep" || exit 1
   for preset in $presets; do
     cp "curve-$preset.csv" "curve-$preset-shells.csv" "fits-$preset.csv" \
-       "$keep/" || exit 1
+       "replicates-$preset.csv" "$keep/" || exit 1
   done
 fi
 verify_end
