@@ -90,7 +90,8 @@ for preset in $presets; do
   set -- $(awk -v a="$(verify_field "$highline" split_jump)" -v sa="$(verify_field "$highline" split_jump_se)" \
                 -v b="$(verify_field "$lowline" split_jump)" -v sb="$(verify_field "$lowline" split_jump_se)" \
                 -v na="$(verify_field "$highline" B)" -v nb="$(verify_field "$lowline" B)" '
-    BEGIN { if (sa == "-" || sb == "-") { print "- - 0"; exit }
+    BEGIN { if (a == "-" || b == "-") { print "- - 0"; exit }
+            if (sa == "-" || sb == "-") { printf "%.6g - 0\n", a - b; exit }
             n = (na < nb ? na : nb) - 1; printf "%.6g %.4g %d\n", a - b, sqrt(sa * sa + sb * sb), n }')
   d=$1 dse=$2 ddof=$3
   if [ "$ddof" -ge 1 ]; then set -- $(verify_t_interval "$d" "$dse" "$ddof"); else set -- - -; fi

@@ -18,8 +18,8 @@
 #          t interval, since B did not choose it: J, the raw step, and the
 #          same contrast of L_perp, of F_0 and of F_2 + ... + F_8 (Eq. 8,
 #          F_n = f_n / (L_perp f_n(0)), f_n(0) the mean of B at F = 0).
-# Output: one line per branch, "key=value" words; "-" where a half has
-# fewer than 2 shells.
+# Output: one line per branch, "key=value" words; the SE and interval "-"
+# where a half has fewer than 2 shells (the mean "-" where it has none).
 BEGIN { FS = "," }
 /^#/ { next }
 !header { for (i = 1; i <= NF; i++) col[$i] = i; header = 1; next }
@@ -42,8 +42,9 @@ function contrast(v, s, i,    k, sum) {   # v[s, j]: sum_k c_k v_{i-1+k}
 }
 # mean, paired SE and interval of the values w[1..nw] at two-sided level lev
 function summary(name, lev,    k, m, ss, se, q) {
-  if (nw < 2) { out = out " " name "=- " name "_se=- " name "_lo=- " name "_hi=-"; return }
+  if (nw < 1) { out = out " " name "=- " name "_se=- " name "_lo=- " name "_hi=-"; return }
   m = 0; for (k = 1; k <= nw; k++) m += w[k]; m /= nw
+  if (nw < 2) { out = out sprintf(" %s=%.6g %s_se=- %s_lo=- %s_hi=-", name, m, name, name, name); return }
   ss = 0; for (k = 1; k <= nw; k++) ss += (w[k] - m) ^ 2
   se = sqrt(ss / (nw - 1) / nw); q = tquantile(nw - 1, lev)
   out = out sprintf(" %s=%.6g %s_se=%.4g %s_lo=%.6g %s_hi=%.6g", name, m, name, se, name, m - q * se, name, m + q * se)
