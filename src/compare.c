@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_cdf.h>
+
 #include "shellbd/compare.h"
 #include "shellbd/parse.h"
 
@@ -17,6 +19,7 @@ void shellbd_compare_params_default(shellbd_compare_params *p)
   p->z = -1.0;
   p->key = NULL;
   p->ignore = NULL;
+  p->count = NULL;
 }
 
 void shellbd_compare_result_free(shellbd_compare_result *r)
@@ -272,9 +275,38 @@ static int split_key_list(const shellbd_table *ref, const shellbd_table *cand,
 }
 
 /* Compares one reference column with the candidate's; fills q. */
+/* Welch's t = diff / se with nu degrees of freedom (compare.h, count) as the
+ * normal z of the same one-sided tail: Q(z) = Q_t(t; nu). */
+static double welch_z(double t, double sa, double na, double sb, double nb)
+{
+  double va = sa * sa, vb = sb * sb;
+  double denominator = va * va / (na - 1.0)
+                       + (isinf(nb) ? 0.0 : vb * vb / (nb - 1.0));
+  if (!(denominator > 0.0))
+    return t;
+  double nu = (va + vb) * (va + vb) / denominator;
+  return gsl_cdf_ugaussian_Qinv(gsl_cdf_tdist_Q(t, nu));
+}
+
+/* The sample count of a row (compare.h, count): a number >= 2. */
+static int row_count(const shellbd_table *t, size_t row, long col, double *n,
+                     shellbd_error *err)
+{
+  int status = shellbd_table_double(t, row, (size_t) col, n, err);
+  if (status == SHELLBD_OK && !(*n >= 2.0))
+    return shellbd_error_set(err, SHELLBD_EFORMAT,
+                             "%s:%zu: %s: a standard error needs a sample "
+                             "count >= 2, got '%s'", shellbd_table_name(t),
+                             shellbd_table_line(t, row),
+                             shellbd_table_column_name(t, (size_t) col),
+                             shellbd_table_cell(t, row, (size_t) col));
+  return status;
+}
+
 static int compare_column(const shellbd_table *ref, const shellbd_table *cand,
                           size_t col, const size_t *match, const long *key_cols,
-                          size_t n_key, const shellbd_compare_result *r,
+                          size_t n_key, long ref_count, long cand_count,
+                          const shellbd_compare_result *r,
                           shellbd_compare_quantity *q, shellbd_error *err)
 {
   const char *name = shellbd_table_column_name(ref, col);
@@ -309,9 +341,8 @@ static int compare_column(const shellbd_table *ref, const shellbd_table *cand,
       if (status != SHELLBD_OK)
         return status;
       double diff = fabs(b - a);
-      double se = 0.0;
+      double se = 0.0, sa = 0.0, sb = 0.0;
       if (ref_se >= 0) {
-        double sa = 0.0, sb = 0.0;
         status = shellbd_table_double(ref, row, (size_t) ref_se, &sa, err);
         if (status == SHELLBD_OK && cand_se >= 0)
           status = shellbd_table_double(cand, crow, (size_t) cand_se, &sb, err);
@@ -321,6 +352,15 @@ static int compare_column(const shellbd_table *ref, const shellbd_table *cand,
       }
       if (se > 0.0) {
         score = diff / se;
+        if (ref_count >= 0) {
+          double na, nb = HUGE_VAL;
+          status = row_count(ref, row, ref_count, &na, err);
+          if (status == SHELLBD_OK && cand_count >= 0 && cand_se >= 0)
+            status = row_count(cand, crow, cand_count, &nb, err);
+          if (status != SHELLBD_OK)
+            return status;
+          score = welch_z(score, sa, na, sb, nb);
+        }
         failed = !(score <= r->z);
       } else {
         double bound = r->atol + r->rtol * fabs(a);
@@ -367,6 +407,15 @@ int shellbd_compare_tables(const shellbd_table *ref, const shellbd_table *cand,
   if (status == SHELLBD_OK)
     status = split_key_list(ref, cand, key_list, p->ignore, meta_ignore,
                             &ref_keys, &cand_keys, &n_key, err);
+  long ref_count = -1, cand_count = -1;
+  if (status == SHELLBD_OK && p->count != NULL) {
+    ref_count = shellbd_table_find(ref, p->count);
+    cand_count = shellbd_table_find(cand, p->count);
+    if (ref_count < 0)
+      status = shellbd_error_set(err, SHELLBD_EINVAL,
+                                 "%s: sample-count column '%s' missing",
+                                 shellbd_table_name(ref), p->count);
+  }
   match = malloc((n_ref > 0 ? n_ref : 1) * sizeof *match);
   if (status == SHELLBD_OK && match == NULL)
     status = shellbd_error_set(err, SHELLBD_ENOMEM, "out of memory");
@@ -411,7 +460,8 @@ int shellbd_compare_tables(const shellbd_table *ref, const shellbd_table *cand,
       if (skip)
         continue;
       shellbd_compare_quantity *q = &r->quantity[r->n_quantities++];
-      status = compare_column(ref, cand, c, match, ref_keys, n_key, r, q, err);
+      status = compare_column(ref, cand, c, match, ref_keys, n_key, ref_count,
+                              cand_count, r, q, err);
     }
     if (status == SHELLBD_OK && r->missing_rows > 0) {
       shellbd_compare_quantity *q = &r->quantity[r->n_quantities++];

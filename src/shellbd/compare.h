@@ -47,6 +47,16 @@ typedef struct {
                            keys, in addition to the reference's
                            compare.ignore and the default ones (NULL:
                            none) */
+  const char *count;    /* NULL, or the column holding the number n of
+                           independent samples behind each row's means
+                           (a sweep's "shells"): the z-score of a
+                           stochastic cell is then Welch's t with
+                           nu = (s_r^2 + s_c^2)^2 / (s_r^4/(n_r - 1)
+                           + s_c^4/(n_c - 1)) degrees of freedom, reported
+                           as the normal z of the same two-sided p-value,
+                           so that z_max keeps its meaning when the SEs
+                           come from a few samples (a candidate without the
+                           column counts as n_c = infinity) */
 } shellbd_compare_params;
 
 void shellbd_compare_params_default(shellbd_compare_params *p);
