@@ -36,9 +36,6 @@ static const char cmd[] = "reference";
 #define MAX_STATES 16
 #define MAX_TENSIONS 256
 
-enum { DEFORM_BUILT, DEFORM_STRETCH, DEFORM_WAVE };
-static const char *const deform_names[] = { "built", "stretch", "wave" };
-
 typedef struct {
   int deformation;
   double amplitude;   /* S or A; 0 for built */
@@ -80,79 +77,34 @@ static void print_help(void)
 
 static int parse_state(const char *text, state_spec *s)
 {
-  const char *at = strrchr(text, '@');
-  if (at == NULL || strlen(text) >= sizeof s->text)
+  if (strlen(text) >= sizeof s->text)
     return cli_usage_error(cmd, "--state: expected DEFORMATION@TENSION, got "
                            "'%s'", text);
   snprintf(s->text, sizeof s->text, "%s", text);
-  if (shellbd_parse_double(at + 1, &s->tension) != SHELLBD_OK)
-    return cli_usage_error(cmd, "--state: '%s': tension: expected a finite "
-                           "number", text);
-  char deformation[64];
-  snprintf(deformation, sizeof deformation, "%.*s", (int) (at - text), text);
-  char *colon = strchr(deformation, ':');
-  if (colon != NULL)
-    *colon++ = '\0';
-  s->deformation = -1;
-  for (int d = 0; d < 3; d++)
-    if (strcmp(deformation, deform_names[d]) == 0)
-      s->deformation = d;
-  if (s->deformation < 0)
-    return cli_usage_error(cmd, "--state: '%s': expected built, stretch:S or "
-                           "wave:A before '@'", text);
-  s->amplitude = 0.0;
-  if (s->deformation == DEFORM_BUILT) {
-    if (colon != NULL)
-      return cli_usage_error(cmd, "--state: '%s': built takes no amplitude",
-                             text);
-    return CLI_EXIT_OK;
-  }
-  if (colon == NULL || shellbd_parse_double(colon, &s->amplitude) != SHELLBD_OK)
-    return cli_usage_error(cmd, "--state: '%s': expected an amplitude after "
-                           "':'", text);
-  if (s->deformation == DEFORM_STRETCH && !(s->amplitude > -1.0))
-    return cli_usage_error(cmd, "--state: '%s': stretch needs S > -1", text);
+  shellbd_state st;
+  shellbd_error err = { 0 };
+  if (shellbd_state_parse(text, &st, &err) != SHELLBD_OK)
+    return cli_usage_error(cmd, "--state: %s", err.message);
+  s->deformation = st.deformation;
+  s->amplitude = st.amplitude;
+  s->tension = st.tension;
   return CLI_EXIT_OK;
 }
 
+/* The formulas live in validate.c (shellbd_state_positions), shared with
+ * `shellbd validate --init`. */
 static void deform(const shellbd_network *net, const state_spec *s,
                    double *r)
 {
-  const size_t n = net->n_beads;
-  const double *r0 = net->r;
-  memcpy(r, r0, 3 * n * sizeof *r);
-  if (s->deformation == DEFORM_STRETCH) {
-    double c[3] = { 0.0, 0.0, 0.0 };
-    for (int a = 0; a < 3; a++) {
-      for (size_t i = 0; i < n; i++)
-        c[a] += r0[a * n + i];
-      c[a] /= (double) n;
-    }
-    double along = 1.0 + s->amplitude, across = 1.0 / sqrt(1.0 + s->amplitude);
-    for (size_t i = 0; i < n; i++) {
-      r[i] = c[0] + along * (r0[i] - c[0]);
-      r[n + i] = c[1] + across * (r0[n + i] - c[1]);
-      r[2 * n + i] = c[2] + across * (r0[2 * n + i] - c[2]);
-    }
-  } else if (s->deformation == DEFORM_WAVE) {
-    const double a = s->amplitude;
-    for (size_t i = 0; i < n; i++) {
-      double x = r0[i], y = r0[n + i], z = r0[2 * n + i];
-      r[i] = x + a * sin(3.1 * y + 1.7 * z);
-      r[n + i] = y + a * sin(2.3 * z + 1.3 * x);
-      r[2 * n + i] = z + a * sin(2.9 * x + 1.1 * y);
-    }
-  }
+  const shellbd_state st = { .deformation = s->deformation,
+                             .amplitude = s->amplitude,
+                             .tension = s->tension };
+  shellbd_state_positions(net, &st, r);
 }
 
 static void product_vector(size_t n, double *v)
 {
-  for (size_t i = 0; i < n; i++) {
-    double k = (double) i;
-    v[i] = sin(1.1 * k + 0.3);
-    v[n + i] = sin(0.7 * k + 1.2);
-    v[2 * n + i] = sin(0.37 * k + 2.1);
-  }
+  shellbd_state_vector(n, v);
 }
 
 /* ---- output helpers ------------------------------------------------------- */
@@ -309,7 +261,7 @@ static int run_forces(int argc, char **argv, const char *command)
                         k, i, f[i], f[n + i], f[2 * n + i], hv[i], hv[n + i],
                         hv[2 * n + i]) < 0;
     failed |= fprintf(es, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", k,
-                      deform_names[s->deformation], s->amplitude, s->tension,
+                      shellbd_state_name(s->deformation), s->amplitude, s->tension,
                       e.total, e.bond, e.repulsion, e.load) < 0;
   }
   if (rc == CLI_EXIT_OK && failed)
