@@ -305,6 +305,15 @@ CLI_SOURCES += src/cli/validate.c src/cli/validate.h src/cli/cmd_export.c \
 CHECK_TESTS += tests/check_export
 SHELL_TESTS += tests/reference_check.sh tests/lammps_crosscheck.sh
 
+# `shellbd validate` (issue 32): the ladder of verify/reference/manifest.ini
+# run on a candidate's files; the numpy candidate of tests/validate_numpy.py
+# (SKIP, exit 77, without numpy).
+LIB_SOURCES += src/validate.c
+PUBLIC_HEADER_FILES += src/shellbd/validate.h
+CLI_SOURCES += src/cli/cmd_validate.c
+SHELL_TESTS += tests/validate_check.sh
+EXTRA_DIST += tests/validate_numpy.py
+
 # ---------------------------------------------------------------- zero temperature
 # The SUNDIALS force balance (issue 3, docs/zerot.md): `solve`, `relax`, the
 # Hessian and solver tests, the three-way T = 0 cross-validation and the

@@ -29,4 +29,5 @@
 #include "shellbd/stability.h"
 #include "shellbd/export.h"
 #include "shellbd/compare.h"
+#include "shellbd/validate.h"
 #endif

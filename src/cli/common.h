@@ -41,6 +41,7 @@ int shellbd_cli_export(int argc, char **argv);
 int shellbd_cli_import(int argc, char **argv);
 int shellbd_cli_compare(int argc, char **argv);
 int shellbd_cli_reference(int argc, char **argv);
+int shellbd_cli_validate(int argc, char **argv);
 
 /* ---- error reporting ---------------------------------------------------- */
 

@@ -36,6 +36,8 @@ static const command_entry commands[] = {
   { "import", shellbd_cli_import, "a network from an XYZ frame and a bond list" },
   { "compare", shellbd_cli_compare, "a result against reference data (tolerance, z)" },
   { "reference", shellbd_cli_reference, "reference energies, forces, T = 0 curves" },
+  { "validate", shellbd_cli_validate,
+    "another implementation against the whole reference ladder" },
 };
 
 static const size_t n_commands = sizeof commands / sizeof commands[0];
