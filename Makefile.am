@@ -306,12 +306,14 @@ CHECK_TESTS += tests/check_export
 SHELL_TESTS += tests/reference_check.sh tests/lammps_crosscheck.sh
 
 # `shellbd validate` (issue 32): the ladder of verify/reference/manifest.ini
-# run on a candidate's files; the numpy candidate of tests/validate_numpy.py
-# (SKIP, exit 77, without numpy).
+# run on a candidate's files: shellbd's own and perturbed ones
+# (validate_check.sh), and the independent numpy candidate of
+# tests/validate_numpy.py with its two wrong variants (validate_numpy.sh;
+# SKIP, exit 77, without a Python with numpy).
 LIB_SOURCES += src/validate.c
 PUBLIC_HEADER_FILES += src/shellbd/validate.h
 CLI_SOURCES += src/cli/cmd_validate.c
-SHELL_TESTS += tests/validate_check.sh
+SHELL_TESTS += tests/validate_check.sh tests/validate_numpy.sh
 EXTRA_DIST += tests/validate_numpy.py
 
 # ---------------------------------------------------------------- zero temperature
