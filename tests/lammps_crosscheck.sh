@@ -1,33 +1,22 @@
 #!/bin/sh
-# tests/lammps_crosscheck.sh: the same network in LAMMPS and in shellbd
-# (issue 8; docs/validating.md).  For the stored N = 80 and N = 250 shells:
-#  1. shellbd's T = 0 path (`reference tzero`): the steady state at F = 0
-#     from the built state, then continuation through the tensions, all on
-#     the unique branch (Newton continuation, "kinsol", on every row; the
-#     N = 250 branch folds near F = 1.4, so it stops at 1);
-#  2. the F = 0 equilibrium exported (`export --format lammps`) and LAMMPS
-#     `minimize` (CG) through the same tensions in turn, in steps small
-#     enough to stay on the branch (below);
-#  3. at each tension, with e = |f|_lammps + sqrt(N) r_shellbd the sum of
-#     the two residual force norms (|f|_2 <= sqrt(N) max_i |f_i| for
-#     shellbd's residual r):
-#     - pole distance P (invariant under every rigid motion):
-#       |dP| <= 4 e / lambda_shape.  A state with residual force f is
-#       |f|_2 / lambda_shape from the balance along the shape modes
-#       (lambda_shape: the smallest eigenvalue of H off the six rigid
-#       modes, a column of the curve), twice that once the soft rotations
-#       about y and z (not exact symmetries under load: H (A r) = F A e)
-#       feed back into the shape; P moves by at most twice the largest
-#       displacement;
-#     - extension L = max x - min x, which a rotation about y or z changes:
-#       |dL| <= 2 e / lambda_shape + 2 R^2 sqrt(N) e / (F P) for F > 0.  The
-#       residual torque is at most sqrt(N) R e (R: the shell's half-size),
-#       the load resists a rotation with stiffness F P, and a rotation by
-#       theta moves the extremal beads along x by at most 2 R theta;
-#     - energy: LAMMPS's pe at its final state equals shellbd's energy of
-#       the same coordinates (read back through `import`) to 1e-10
-#       relative: the pair table's spline error (~1e-14 k c per pair,
-#       src/shellbd/export.h) and rounding are far below it.
+# tests/lammps_crosscheck.sh: LAMMPS as a candidate implementation of
+# `shellbd validate` (issues 8 and 32; docs/validating.md), on shellbd's
+# own export (`shellbd export --format lammps`) of the networks that
+# `shellbd validate --init` writes:
+#  level 1  energy and forces (`run 0`, the pair table of Eq. 1, the load as
+#           two `fix addforce` with fix_modify energy yes) at every state of
+#           inputs/NET-states.csv, for the two shells.  LAMMPS computes no
+#           H v, and its pull-only bonds (the nucleus) are a linear table,
+#           exact only to k h^2/8: those checks are not run.
+#  level 2  `minimize` (CG) from shellbd's F = 0 equilibrium
+#           (inputs/NET-start.net) through the tensions of the path in
+#           sub-steps of at most 0.1 f0, each from the state before; the
+#           extension (LAMMPS's bound()), the pole distance (from its frame)
+#           and pe at the listed tensions.
+# `shellbd validate` must agree at both levels.  Two deliberately wrong
+# LAMMPS inputs must fail at level 1 naming the quantity: K = k in
+# bond_style harmonic (the 1/2 missing: LAMMPS's E = K (r - r0)^2) and
+# LAMMPS's default special_bonds lj 0 0 0 (bonded pairs out of Eq. 1).
 # Without lmp (Debian package lammps) the test is skipped (exit 77).  Last
 # line: "N passed, M failed".
 set -u
@@ -36,7 +25,7 @@ case $SHELLBD in
 */*) SHELLBD=$(cd "$(dirname "$SHELLBD")" && pwd)/$(basename "$SHELLBD") ;;
 esac
 srcdir=${srcdir:-.}
-ref=$(cd "$srcdir/verify/reference" && pwd)
+manifest=$(cd "$srcdir/verify/reference" && pwd)/manifest.ini
 LMP=${LMP:-lmp}
 if ! command -v "$LMP" > /dev/null 2>&1; then
   echo "SKIP: $LMP not installed (Debian: apt-get install lammps)"
@@ -50,95 +39,138 @@ passed=0
 failed=0
 ok() { passed=$((passed + 1)); echo "ok: $1"; }
 bad() { failed=$((failed + 1)); echo "FAIL: $1"; }
+v() { "$SHELLBD" validate --manifest "$manifest" "$@"; }
 
-crosscheck() { # name tensions
-  name=$1
-  tensions=$2
-  dir="$tmp/$name"
-  mkdir -p "$dir"
-  cd "$dir" || return
-  if ! "$SHELLBD" reference tzero "$ref/networks/$name.net" \
-         --tensions "$tensions" --save-states eq -o curve.csv > /dev/null; then
-    bad "$name: shellbd reference tzero failed"
-    return
-  fi
-  if grep -v '^#' curve.csv | sed 1d | cut -d, -f10 | grep -qv kinsol; then
-    bad "$name: the T = 0 branch is not unique (a fold) below F = $tensions"
-    return
-  fi
-  if ! "$SHELLBD" export eq-0.net --format lammps --tension "$tensions" \
-         -o lmp > /dev/null; then
-    bad "$name: shellbd export failed"
-    return
-  fi
-  (cd lmp && "$LMP" -in in.shellbd -log none -screen lmp.out > /dev/null 2>&1)
-  status=$?
-  grep '^shellbd_result' lmp/lmp.out > results.txt
-  if [ $status -ne 0 ] || [ ! -s results.txt ]; then
-    bad "$name: lmp failed (exit $status)"
-    grep ERROR lmp/lmp.out | head -n 5
-    return
-  fi
-  n=$(sed -n 's/^beads = //p' eq-0.net)
-  pmin=$(sed -n 's/^pole_min = //p' eq-0.net)
-  pmax=$(sed -n 's/^pole_max = //p' eq-0.net)
+init="$tmp/init"
+if ! v --init "$init" > /dev/null; then
+  bad "shellbd validate --init failed"
+  echo "$passed passed, $failed failed"
+  exit 1
+fi
+
+# level1 NET OUTDIR [WRONG]: energy-NET.csv and forces-NET.csv in OUTDIR.
+level1() {
+  net=$1
+  out=$2
+  wrong=${3:-}
+  work="$out/lmp1-$net"
+  "$SHELLBD" export "$init/inputs/$net.net" --format lammps -o "$work" \
+    > /dev/null || return 1
+  case $wrong in
+  half-bond)
+    # K = k: E = k (r - r0)^2, the 1/2 missing.
+    awk '/^Bond Coeffs/ { on = 1; print; next }
+         on && NF == 0 && seen { on = 0 }
+         on && NF >= 3 { $2 = 2 * $2; seen = 1 } { print }' \
+      "$work/shell.data" > "$work/wrong.data" \
+      && mv "$work/wrong.data" "$work/shell.data" || return 1 ;;
+  exclude-bonded)
+    sed -i 's/^special_bonds lj 1 1 1$/special_bonds lj 0 0 0/' \
+      "$work/in.shellbd" || return 1 ;;
+  esac
+  # The force field of the export (everything before its minimiser), then
+  # per state: positions (LAMMPS ids are beads + 1), the load, run 0.
+  {
+    sed '/^min_style/,$d' "$work/in.shellbd"
+    grep -v '^#' "$init/inputs/$net-states.csv" | sed 1d | awk -F, '
+      function finish() {
+        printf "fix load_min pole_min addforce %.17g 0 0\n", -F
+        printf "fix load_max pole_max addforce %.17g 0 0\n", F
+        print "fix_modify load_min energy yes"
+        print "fix_modify load_max energy yes"
+        print "run 0"
+        printf "print \"shellbd_state %d energy $(pe:%%.17g)\"\n", s
+        printf "write_dump all custom forces_%d.txt id fx fy fz modify sort id format float %%.17g\n", s
+        print "unfix load_min"
+        print "unfix load_max"
+      }
+      NR > 1 && $1 != s { finish() }
+      { s = $1; F = $2; printf "set atom %d x %s y %s z %s\n", $3 + 1, $4, $5, $6 }
+      END { finish() }'
+  } > "$work/in.states"
+  (cd "$work" && "$LMP" -in in.states -log none -screen lmp.out > /dev/null 2>&1) \
+    || { grep ERROR "$work/lmp.out" | head -n 3; return 1; }
+  { echo "state,energy"
+    sed -n 's/^shellbd_state \([0-9]*\) energy \(.*\)$/\1,\2/p' "$work/lmp.out"
+  } > "$out/energy-$net.csv"
+  { echo "state,bead,fx,fy,fz"
+    for f in "$work"/forces_*.txt; do
+      s=$(basename "$f" .txt | sed 's/^forces_//')
+      awk -v s="$s" 'p { printf "%d,%d,%s,%s,%s\n", s, $1 - 1, $2, $3, $4 }
+        /^ITEM: ATOMS/ { p = 1 }' "$f"
+    done
+  } > "$out/forces-$net.csv"
+}
+
+# level2 NET OUTDIR: tzero-NET.csv in OUTDIR.
+level2() {
+  net=$1
+  out=$2
+  work="$out/lmp2-$net"
+  points=$(grep -v '^#' "$init/inputs/tzero-$net-points.csv" | sed 1d)
+  # The path: every point, with sub-steps of at most 0.1 f0 between them.
+  path=$(echo "$points" | awk 'NR == 1 { print $1; a = $1; next }
+    { n = int(($1 - a) / 0.1 - 1e-9) + 1
+      for (k = 1; k <= n; k++) printf "%.17g\n", a + ($1 - a) * k / n
+      a = $1 }' | tr '\n' ' ')
+  "$SHELLBD" export "$init/inputs/$net-start.net" --format lammps \
+    --tension "$(echo "$path" | tr ' ' ',' | sed 's/,$//')" -o "$work" \
+    > /dev/null || return 1
+  (cd "$work" && "$LMP" -in in.shellbd -log none -screen lmp.out > /dev/null 2>&1) \
+    || { grep ERROR "$work/lmp.out" | head -n 3; return 1; }
+  pmin=$(sed -n 's/^pole_min = //p' "$init/inputs/$net-start.net")
+  pmax=$(sed -n 's/^pole_max = //p' "$init/inputs/$net-start.net")
+  echo "tension,extension,pole_distance,energy,fnorm" > "$out/tzero-$net.csv"
   k=0
-  echo "$name: F, L (lammps), |dL|, tolerance, P (lammps), |dP|, tolerance, U (lammps), U (shellbd, same coordinates), relative"
-  while read -r _ _ force _ energy _ extension _ fnorm; do
+  grep '^shellbd_result' "$work/lmp.out" | while read -r _ _ force _ energy _ extension _ fnorm; do
     k=$((k + 1))
-    row=$(grep -v '^#' curve.csv | sed -n "$((k + 1))p")
-    if ! "$SHELLBD" import "lmp/shellbd_$k.xyz" --network eq-0.net \
-           -o "lammps-$k.net" > /dev/null \
-       || ! "$SHELLBD" reference forces "lammps-$k.net" --state "built@$force" \
-              -o "forces-$k.csv" > /dev/null; then
-      bad "$name F = $force: reading LAMMPS's state back failed"
-      continue
-    fi
-    mine=$(grep -v '^#' "forces-$k-energy.csv" | sed -n 2p | cut -d, -f5)
-    # LAMMPS's pole distance |r_pole_max - r_pole_min| from its frame
-    # (atom i on line i + 3).
+    # Only the listed tensions (the sub-steps are the path).
+    echo "$points" | awk -v F="$force" '$1 + 0 == F + 0 { found = 1 }
+      END { exit !found }' || continue
     pole=$(awk -v a="$pmin" -v b="$pmax" 'NR == a + 3 { x = $2; y = $3; z = $4 }
       NR == b + 3 { u = $2; v = $3; w = $4 }
       END { printf "%.17g", sqrt((u - x)^2 + (v - y)^2 + (w - z)^2) }' \
-      "lmp/shellbd_$k.xyz")
-    verdict=$(echo "$row" | awk -F, -v F="$force" -v L="$extension" \
-      -v P="$pole" -v E="$energy" -v fn="$fnorm" -v n="$n" -v Es="$mine" '{
-        e = fn + sqrt(n) * $9
-        R = $2; if ($4 > R) R = $4; if ($5 > R) R = $5; R = R / 2
-        dL = L - $2; if (dL < 0) dL = -dL
-        dP = P - $3; if (dP < 0) dP = -dP
-        tolP = 4 * e / $7
-        tolL = 2 * e / $7
-        if (F > 0) tolL += 2 * R * R * sqrt(n) * e / (F * $3)
-        dE = E - Es; if (dE < 0) dE = -dE
-        rel = dE / (Es < 0 ? -Es : Es)
-        printf "  %-5.3g %.15g %.3g %.3g %.15g %.3g %.3g %.17g %.17g %.3g\n", F, L, dL, tolL, P, dP, tolP, E, Es, rel
-        if ($1 + 0 != F + 0) print "MISMATCH"
-        else if (dP > tolP) print "POLE"
-        else if (dL > tolL) print "EXTENSION"
-        else if (rel > 1e-10) print "ENERGY"
-        else print "OK" }')
-    echo "$verdict" | sed -n 1p
-    case $(echo "$verdict" | sed -n 2p) in
-    OK) ok "$name F = $force: extension and energy agree" ;;
-    POLE) bad "$name F = $force: pole distance differs beyond the tolerance" ;;
-    EXTENSION) bad "$name F = $force: extension differs beyond the tolerance" ;;
-    ENERGY) bad "$name F = $force: energy differs beyond 1e-10 relative" ;;
-    *) bad "$name F = $force: result and curve rows do not match" ;;
-    esac
-  done < results.txt
-  expected=$(grep -v '^#' curve.csv | sed 1d | wc -l)
-  [ "$k" -eq "$expected" ] \
-    || bad "$name: LAMMPS reported $k tensions, expected $expected"
+      "$work/shellbd_$k.xyz")
+    echo "$force,$extension,$pole,$energy,$fnorm"
+  done >> "$out/tzero-$net.csv"
 }
 
-# LAMMPS minimises at every tension of the list, each from the last state,
-# so the list is the continuation path: steps no larger than shellbd's
-# sub-steps (0.1 f0 for N = 250) keep both on the same branch.  (A jump
-# straight from 0 to 0.5 lets CG reach another, lower minimum of the N = 250
-# shell: L = 7.40693 instead of 7.40594, U = 449.183 instead of 449.251.)
-crosscheck shell-N80 0:0.5:5
-crosscheck shell-N250 0:0.1:1
+good="$tmp/lammps"
+mkdir "$good"
+for net in shell-N80 shell-N250; do
+  level1 "$net" "$good" || bad "$net: LAMMPS at the level-1 states failed"
+  level2 "$net" "$good" || bad "$net: LAMMPS along the T = 0 path failed"
+done
+v "$good" > "$tmp/out" 2>&1
+status=$?
+cat "$tmp/out"
+cat "$good"/tzero-*.csv
+if [ "$status" -eq 0 ] \
+   && grep -q '^level 1: agree (4 of 9 checks run' "$tmp/out" \
+   && grep -q '^level 2: agree (2 of 2 checks run' "$tmp/out"; then
+  ok "LAMMPS agrees at levels 1 (energy, forces of two shells) and 2"
+else
+  bad "LAMMPS does not agree at levels 1-2 (exit $status)"
+fi
+
+for wrong in half-bond exclude-bonded; do
+  d="$tmp/$wrong"
+  mkdir "$d"
+  level1 shell-N80 "$d" "$wrong" || bad "$wrong: LAMMPS failed"
+  v "$d" > "$tmp/out" 2>&1
+  status=$?
+  cat "$tmp/out"
+  case $wrong in
+  half-bond) needle="level 1 energy-shell-N80: energy disagrees in 2 of 3" ;;
+  *) needle="level 1 energy-shell-N80: energy disagrees in 3 of 3" ;;
+  esac
+  if [ "$status" -eq 1 ] && grep -q "$needle" "$tmp/out" \
+     && grep -q "level 1 forces-shell-N80: fx disagrees" "$tmp/out"; then
+    ok "LAMMPS with $wrong fails at level 1 in the energy and the forces"
+  else
+    bad "LAMMPS with $wrong: exit $status, no '$needle' and fx"
+  fi
+done
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
