@@ -942,9 +942,9 @@ static int write_readme(const char *path, const shellbd_validate_manifest *m,
           failed |= fprintf(s, "; run the protocol whose parameters are the "
                             "`#` lines of `inputs/%s-points.csv` at each of "
                             "its rows, with your own random numbers, and "
-                            "write each mean with its standard error `X_se` "
-                            "over the %s independent shells and the column "
-                            "`%s`", c->name, c->count != NULL ? c->count : "n",
+                            "write each mean X with its standard error "
+                            "`X_se` over independent samples and their "
+                            "number in the column `%s`", c->name,
                             c->count != NULL ? c->count : "n") < 0;
         else if (c->input != NULL)
           failed |= fprintf(s, "; inputs: `inputs/%s-points.csv`", c->name) < 0;
