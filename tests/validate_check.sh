@@ -93,6 +93,17 @@ check "missing column and rows" 1 \
   "level 1 forces-shell-N80: fz: the candidate has no such column" \
   "level 1 hv-shell-N80: 80 of 240 reference rows missing"
 
+# Welch's z (compare --count, level 4): means 0 and 3, SEs 1, 3 samples
+# each: t = 3 / sqrt 2 = 2.121 with nu = (1 + 1)^2 / (1/2 + 1/2) = 4; the
+# Student tail Q_4(2.121) = 0.05060 (numerical integration) is the normal
+# tail of z = 1.639.  (The normal z would be 2.12.)
+printf 'point,x,x_se,n\n0,0,1,3\n' > "$work/wa.csv"
+printf 'point,x,x_se,n\n0,3,1,3\n' > "$work/wb.csv"
+"$SHELLBD" compare "$work/wa.csv" "$work/wb.csv" --key point --count n \
+  > "$work/out" 2>&1
+status=$?
+check "Welch z" 0 "^x  *z  *1  *0 1.64 "
+
 # Unreadable input: exit 2, one line naming the file, its line, the field.
 new_case_dir
 mkdir "$work/badcell"

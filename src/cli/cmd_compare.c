@@ -11,7 +11,8 @@
 
 static const char cmd[] = "compare";
 
-enum { OPT_RTOL = 256, OPT_ATOL, OPT_Z, OPT_KEY, OPT_IGNORE, OPT_QUIET };
+enum { OPT_RTOL = 256, OPT_ATOL, OPT_Z, OPT_KEY, OPT_IGNORE, OPT_COUNT,
+       OPT_QUIET };
 
 static const struct option long_options[] = {
   { "rtol", required_argument, NULL, OPT_RTOL },
@@ -19,6 +20,7 @@ static const struct option long_options[] = {
   { "z", required_argument, NULL, OPT_Z },
   { "key", required_argument, NULL, OPT_KEY },
   { "ignore", required_argument, NULL, OPT_IGNORE },
+  { "count", required_argument, NULL, OPT_COUNT },
   { "quiet", no_argument, NULL, OPT_QUIET },
   { "help", no_argument, NULL, 'h' },
   { NULL, 0, NULL, 0 }
@@ -46,6 +48,10 @@ static void print_help(void)
       "                radius, kbond, kT, preset, force, tension, direction,\n"
       "                shell; none: rows by position)\n"
       "  --ignore COLS columns not compared\n"
+      "  --count COL   the column of sample counts n behind each mean (a\n"
+      "                sweep's shells): z becomes Welch's t with the Welch-\n"
+      "                Satterthwaite degrees of freedom, as the normal z of\n"
+      "                the same p-value\n"
       "  --quiet       no table, only the summary line\n"
       "  -h, --help    this help\n"
       "\n"
@@ -70,6 +76,7 @@ int shellbd_cli_compare(int argc, char **argv)
     case OPT_Z: rc = cli_positive_double(cmd, "--z", optarg, &p.z); break;
     case OPT_KEY: p.key = optarg; break;
     case OPT_IGNORE: p.ignore = optarg; break;
+    case OPT_COUNT: p.count = optarg; break;
     case OPT_QUIET: quiet = 1; break;
     default: return cli_getopt_error(cmd, c, argv);
     }
