@@ -124,6 +124,8 @@ expect_failure 2 "no manifest" "nowhere.ini" \
   "$SHELLBD" validate --manifest "$work/nowhere.ini" "$dir"
 expect_failure 2 "no directory" "expected the candidate's directory" \
   "$SHELLBD" validate --manifest "$manifest"
+expect_failure 2 "a directory that is not there" "nowhere: No such file" \
+  v "$work/nowhere"
 
 # --init: the inputs, and the states are those of the reference (built@0
 # is the network's own positions).

@@ -2,9 +2,12 @@
  * verify/reference/manifest.ini run on a candidate implementation's files
  * (shellbd/validate.h; docs/validating.md), and `shellbd validate --init
  * DIR`, the inputs the candidate needs. */
+#include <errno.h>
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
 
 #include "common.h"
 #include "validate.h"
@@ -94,6 +97,18 @@ int shellbd_cli_validate(int argc, char **argv)
     printf("%s: inputs in %s/inputs; what to write back: %s/README.md\n", cmd,
            dir, dir);
     return CLI_EXIT_OK;
+  }
+  /* A candidate directory that is not there is bad input, not a candidate
+   * that wrote nothing. */
+  struct stat st;
+  const char *problem = NULL;
+  if (stat(dir, &st) != 0)
+    problem = strerror(errno);
+  else if (!S_ISDIR(st.st_mode))
+    problem = "not a directory";
+  if (problem != NULL) {
+    shellbd_validate_manifest_free(m);
+    return cli_usage_error(cmd, "%s: %s", dir, problem);
   }
   shellbd_validate_outcome *o = calloc(m->n_checks, sizeof *o);
   if (o == NULL) {
