@@ -814,9 +814,11 @@ static int write_states(const char *path, const shellbd_network *net,
 }
 
 /* inputs/<check>-points.csv: the reference's metadata and the key columns
- * of its rows: the points at which the candidate reports. */
+ * of its rows, the points at which the candidate reports (rows = 0: the
+ * column names only, for a trajectory whose rows are every bead at every
+ * step). */
 static int write_points(const char *path, const shellbd_table *ref,
-                        const char *key, shellbd_error *err)
+                        const char *key, int rows, shellbd_error *err)
 {
   shellbd_output *out = shellbd_output_open(path, err);
   if (out == NULL)
@@ -833,7 +835,8 @@ static int write_points(const char *path, const shellbd_table *ref,
     failed |= fprintf(s, "%s%s", k > 0 ? "," : "",
                       shellbd_table_column_name(ref, (size_t) cols[k])) < 0;
   failed |= fputc('\n', s) == EOF;
-  for (size_t row = 0; row < shellbd_table_rows(ref) && !failed; row++) {
+  for (size_t row = 0; rows && row < shellbd_table_rows(ref) && !failed;
+       row++) {
     for (size_t k = 0; k < n_cols && !failed; k++)
       failed |= fprintf(s, "%s%s", k > 0 ? "," : "",
                         shellbd_table_cell(ref, row, (size_t) cols[k])) < 0;
@@ -946,6 +949,12 @@ static int write_readme(const char *path, const shellbd_validate_manifest *m,
                             "`X_se` over independent samples and their "
                             "number in the column `%s`", c->name,
                             c->count != NULL ? c->count : "n") < 0;
+        else if (c->input != NULL && strcmp(c->input, "trajectory") == 0)
+          failed |= fprintf(s, "; from `inputs/%s.net`, the trajectory whose "
+                            "parameters (seed, kT, time step, steps, the "
+                            "noise) are the `#` lines of "
+                            "`inputs/%s-points.csv`, with the documented "
+                            "noise (docs/model.md)", base, c->name) < 0;
         else if (c->input != NULL)
           failed |= fprintf(s, "; inputs: `inputs/%s-points.csv`", c->name) < 0;
         if (c->alpha > 0.0)
@@ -1012,14 +1021,15 @@ int shellbd_validate_init(const shellbd_validate_manifest *m, const char *dir,
         status = input_path(path, sizeof path, inputs, c->name,
                             "-points.csv", err);
       if (status == SHELLBD_OK)
-        status = write_points(path, ref, c->key, err);
+        status = write_points(path, ref, c->key, 1, err);
     } else if (status == SHELLBD_OK && (strcmp(c->input, "protocol") == 0
                                         || strcmp(c->input, "trajectory")
                                            == 0)) {
       status = input_path(path, sizeof path, inputs, c->name, "-points.csv",
                           err);
       if (status == SHELLBD_OK)
-        status = write_points(path, ref, c->key, err);
+        status = write_points(path, ref, c->key,
+                              strcmp(c->input, "protocol") == 0, err);
     } else if (status == SHELLBD_OK)
       status = shellbd_error_set(err, SHELLBD_EFORMAT, "%s:%zu: [%s]: input: "
                                  "expected states, path, protocol or "

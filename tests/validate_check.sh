@@ -147,4 +147,50 @@ x1=$(grep '^0,0,0,' "$init/inputs/shell-N80-states.csv" | cut -d, -f4)
 grep -q '^- \*\*`forces-shell-N80.csv`\*\* (forces): columns `state,bead,fx,fy,fz`' \
   "$init/README.md" && pass || fail "README.md: no forces-shell-N80.csv entry"
 
+# Level 3 is one more check: once a same-noise trajectory is stored and
+# its check not pending, --init writes its network and parameters and
+# validate compares positions.  A stand-in ladder with a made-up
+# trajectory (the N = 80 network's positions at steps 0 and 1).
+ladder="$work/ladder"
+mkdir -p "$ladder/networks" "$ladder/trajectory"
+cp "$ref/networks/shell-N80.net" "$ladder/networks/"
+{ printf '# seed = 7\n# kT = 1\nstep,bead,x,y,z\n'
+  for step in 0 1; do
+    sed -n '/^\[positions\]/,/^\[bonds\]/p' "$ref/networks/shell-N80.net" \
+      | sed '1d;$d' | awk -v s="$step" '{ printf "%d,%d,%s,%s,%s\n", s, NR - 1, $1, $2, $3 }'
+  done; } > "$ladder/trajectory/t.csv"
+cat > "$ladder/manifest.ini" <<'INI'
+[traj-N80]
+level = 3
+quantity = positions, same noise
+reference = trajectory/t.csv
+candidate = traj-N80.csv
+key = step,bead
+columns = x,y,z
+rtol = 0
+atol = 1e-12
+network = networks/shell-N80.net
+input = trajectory
+why = a stand-in for the test
+INI
+"$SHELLBD" validate --manifest "$ladder/manifest.ini" --init "$work/l3" \
+  > /dev/null 2>&1 || fail "level 3 --init failed"
+if grep -q '^# seed = 7$' "$work/l3/inputs/traj-N80-points.csv" \
+   && [ "$(grep -v '^#' "$work/l3/inputs/traj-N80-points.csv")" = "step,bead" ] \
+   && [ -s "$work/l3/inputs/shell-N80.net" ]; then
+  pass
+else
+  fail "level 3 --init: no parameters or network"
+fi
+cp "$ladder/trajectory/t.csv" "$work/l3/traj-N80.csv"
+"$SHELLBD" validate --manifest "$ladder/manifest.ini" "$work/l3" > "$work/out" 2>&1
+status=$?
+check "level 3 stand-in" 0 "level 3: agree (1 of 1"
+awk -F, -v OFS=, '$1 == "1" && $2 == "5" { $3 = $3 + 1e-9 } { print }' \
+  "$ladder/trajectory/t.csv" > "$work/l3/traj-N80.csv"
+"$SHELLBD" validate --manifest "$ladder/manifest.ini" "$work/l3" > "$work/out" 2>&1
+status=$?
+check "level 3 stand-in, one position off by 1e-9" 1 \
+  "level 3 traj-N80: x disagrees in 1 of 160 cells; worst at step=1 bead=5"
+
 test_end
