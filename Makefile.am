@@ -315,6 +315,9 @@ PUBLIC_HEADER_FILES += src/shellbd/validate.h
 CLI_SOURCES += src/cli/cmd_validate.c
 SHELL_TESTS += tests/validate_check.sh tests/validate_numpy.sh
 EXTRA_DIST += tests/validate_numpy.py
+# The manifest reader is a parser: a fuzz target, replayed by make check.
+FUZZ_TARGETS += manifest
+tests_check_fuzz_regressions_SOURCES += fuzz/fuzz_manifest.c
 
 # ---------------------------------------------------------------- zero temperature
 # The SUNDIALS force balance (issue 3, docs/zerot.md): `solve`, `relax`, the

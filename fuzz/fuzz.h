@@ -60,6 +60,7 @@ int shellbd_fuzz_numbers(const uint8_t *data, size_t size);
 int shellbd_fuzz_linescan(const uint8_t *data, size_t size);
 int shellbd_fuzz_checkpoint(const uint8_t *data, size_t size);
 int shellbd_fuzz_plan(const uint8_t *data, size_t size);
+int shellbd_fuzz_manifest(const uint8_t *data, size_t size);
 
 #ifdef SHELLBD_FUZZ_LIBFUZZER
 #define SHELLBD_FUZZ_ENTRY(name)                                         \

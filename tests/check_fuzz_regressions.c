@@ -21,6 +21,7 @@ static const target targets[] = {
   { "curves", shellbd_fuzz_curves },     { "meta", shellbd_fuzz_meta },
   { "numbers", shellbd_fuzz_numbers },   { "linescan", shellbd_fuzz_linescan },
   { "checkpoint", shellbd_fuzz_checkpoint }, { "plan", shellbd_fuzz_plan },
+  { "manifest", shellbd_fuzz_manifest },
 };
 enum { N_TARGETS = sizeof targets / sizeof targets[0] };
 
