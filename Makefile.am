@@ -305,6 +305,20 @@ CLI_SOURCES += src/cli/validate.c src/cli/validate.h src/cli/cmd_export.c \
 CHECK_TESTS += tests/check_export
 SHELL_TESTS += tests/reference_check.sh tests/lammps_crosscheck.sh
 
+# `shellbd validate` (issue 32): the ladder of verify/reference/manifest.ini
+# run on a candidate's files: shellbd's own and perturbed ones
+# (validate_check.sh), and the independent numpy candidate of
+# tests/validate_numpy.py with its two wrong variants (validate_numpy.sh;
+# SKIP, exit 77, without a Python with numpy).
+LIB_SOURCES += src/validate.c
+PUBLIC_HEADER_FILES += src/shellbd/validate.h
+CLI_SOURCES += src/cli/cmd_validate.c
+SHELL_TESTS += tests/validate_check.sh tests/validate_numpy.sh
+EXTRA_DIST += tests/validate_numpy.py
+# The manifest reader is a parser: a fuzz target, replayed by make check.
+FUZZ_TARGETS += manifest
+tests_check_fuzz_regressions_SOURCES += fuzz/fuzz_manifest.c
+
 # ---------------------------------------------------------------- zero temperature
 # The SUNDIALS force balance (issue 3, docs/zerot.md): `solve`, `relax`, the
 # Hessian and solver tests, the three-way T = 0 cross-validation and the
