@@ -389,7 +389,7 @@ verify: all $(VERIFY_TESTS)
 	  case $$t in *.sh) run="$(SHELL) $(srcdir)/$$t" ;; *) run="./$$t" ;; esac; \
 	  echo "== $$name: running (log: verify-results/full/$$name.log)"; \
 	  $(SHELL) $(srcdir)/verify/partial.sh restore "$$dir/work" "$$name" \
-	    '$(VERIFY_PARTIAL)' '$(srcdir)' || exit 1; \
+	    '$(VERIFY_PARTIAL)' '$(abs_top_builddir)/shellbd' || exit 1; \
 	  start=`date +%s`; \
 	  SHELLBD='$(abs_top_builddir)/shellbd' srcdir='$(srcdir)' \
 	  SHELLBD_VERIFY_TIER=full SHELLBD_VERIFY_DIR="$$dir" \
@@ -418,7 +418,9 @@ verify-report: shellbd$(EXEEXT)
 # them for a group whose full tier a later build has not run; and, of a
 # group not finished, the finished part of its sweeps
 # (verify/results/full/partial/NAME, verify/partial.sh), from which a later
-# make verify goes on.  A finished group's partial archive is dropped.
+# make verify goes on.  A finished group's partial archive is dropped.  The
+# archive is keyed by the fingerprint of ./shellbd as it is (partial.sh),
+# the program that made the results: verify-archive does not rebuild it.
 verify-archive:
 	@$(MKDIR_P) '$(srcdir)/verify/results/full' || exit 1; \
 	for f in verify-results/full/*.tsv; do \
@@ -434,7 +436,7 @@ verify-archive:
 	    $(SHELL) $(srcdir)/verify/partial.sh drop "$$name" '$(VERIFY_PARTIAL)' || exit 1; \
 	  else \
 	    $(SHELL) $(srcdir)/verify/partial.sh save verify-results/full/work "$$name" \
-	      '$(VERIFY_PARTIAL)' '$(srcdir)' || exit 1; \
+	      '$(VERIFY_PARTIAL)' '$(abs_top_builddir)/shellbd' || exit 1; \
 	  fi; \
 	done
 

@@ -263,14 +263,15 @@ fi
 # as make verify-archive keeps an unfinished full-tier group, and restored
 # into another, empty work tree as make verify does in a later build: only
 # the plan, results and checkpoints travel, the shells are built again, and
-# the resumed run gives the same bits.  An archive made from other sources
-# is not used.
+# the resumed run gives the same bits.  An archive made by a program that
+# computes otherwise (here: a fingerprint with one digest changed) is not
+# used; tests/archive_fingerprint.sh tests the fingerprint itself.
 partial="${srcdir:-.}/verify/partial.sh"
 mkdir "$tmp/moved" "$tmp/stale"
 kept=$(ls "$tmp/stopped/curve.csv.work" | grep -c -e '^result-' -e '^checkpoint-')
-if sh "$partial" save "$tmp/stopped" curve.csv "$tmp/archive" "${srcdir:-.}" > /dev/null \
+if sh "$partial" save "$tmp/stopped" curve.csv "$tmp/archive" "$SHELLBD" > /dev/null \
    && [ -z "$(ls "$tmp/archive/curve.csv/curve.csv.work" | grep -v -e '^plan\.txt$' -e '^result-' -e '^checkpoint-')" ] \
-   && sh "$partial" restore "$tmp/moved" curve.csv "$tmp/archive" "${srcdir:-.}" > /dev/null \
+   && sh "$partial" restore "$tmp/moved" curve.csv "$tmp/archive" "$SHELLBD" > /dev/null \
    && [ "$(ls "$tmp/moved/curve.csv.work" | grep -c -e '^result-' -e '^checkpoint-')" -eq "$kept" ] \
    && $SHELLBD sweep $args --resume -o "$tmp/moved/curve.csv" > /dev/null \
    && same "$tmp/one/curve.csv" "$tmp/moved/curve.csv" \
@@ -279,17 +280,18 @@ if sh "$partial" save "$tmp/stopped" curve.csv "$tmp/archive" "${srcdir:-.}" > /
 else
   bad "stopped run kept and restored by verify/partial.sh: failed or differs"
 fi
-if [ -f "$tmp/archive/curve.csv/source.cksum" ]; then
-  echo "0 0" > "$tmp/archive/curve.csv/source.cksum"
-  msg=$(sh "$partial" restore "$tmp/stale" curve.csv "$tmp/archive" "${srcdir:-.}")
+if grep -q '^bd/paper/mt19937/kT=1/' "$tmp/archive/curve.csv/fingerprint.txt" 2> /dev/null; then
+  sed 's,^\(bd/paper/mt19937/kT=1/[^ ]*\) .*,\1 0 0,' "$tmp/archive/curve.csv/fingerprint.txt" > "$tmp/fp" \
+    && mv "$tmp/fp" "$tmp/archive/curve.csv/fingerprint.txt"
+  msg=$(sh "$partial" restore "$tmp/stale" curve.csv "$tmp/archive" "$SHELLBD")
   if [ $? -eq 0 ] && [ -z "$(ls "$tmp/stale")" ] \
-     && printf '%s\n' "$msg" | grep -q 'made from other sources.*; not used'; then
-    ok "a partial archive made from other sources is not restored"
+     && printf '%s\n' "$msg" | grep -q 'computes otherwise; not used'; then
+    ok "a partial archive made by a program that computes otherwise is not restored"
   else
-    bad "a partial archive made from other sources was restored (or no message)"
+    bad "a partial archive made by a program that computes otherwise was restored (or no message)"
   fi
 else
-  bad "verify/partial.sh save wrote no source.cksum"
+  bad "verify/partial.sh save wrote no fingerprint.txt with the BD run under paper, mt19937, kT = 1"
 fi
 
 # MPI: two ranks on this machine, when the MPI driver was built.
