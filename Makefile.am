@@ -132,7 +132,8 @@ CHECK_TESTS = \
 SHELL_TESTS = \
 	tests/cli_errors.sh \
 	tests/cli_analysis.sh \
-	tests/sweep_invariance.sh
+	tests/sweep_invariance.sh \
+	tests/archive_fingerprint.sh
 # sourced by cli_errors.sh and cli_analysis.sh
 SHELL_TEST_SOURCED = tests/lib.sh
 
