@@ -7,7 +7,9 @@ ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) \
 	-D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE \
 	$(GSL_CFLAGS) $(SUNDIALS_CPPFLAGS) $(CHECK_CFLAGS)
-AM_CFLAGS = -std=c11 -Wall -Wextra
+# SHELLBD_FP_CFLAGS (configure): no fused multiply-adds, so the noise and
+# the forces round the same on every machine (docs/model.md).
+AM_CFLAGS = -std=c11 -Wall -Wextra $(SHELLBD_FP_CFLAGS)
 
 # ---------------------------------------------------------------- library
 LIB_SOURCES = \
@@ -16,6 +18,7 @@ LIB_SOURCES = \
 	src/parse.c \
 	src/output.c \
 	src/rng.c \
+	src/noise.c \
 	src/network.c \
 	src/network_io.c \
 	src/neighbours.c \
@@ -48,6 +51,8 @@ PUBLIC_HEADER_FILES = \
 	src/shellbd/parse.h \
 	src/shellbd/output.h \
 	src/shellbd/rng.h \
+	src/shellbd/noise.h \
+	src/shellbd/streams.h \
 	src/shellbd/network.h \
 	src/shellbd/neighbours.h \
 	src/shellbd/forces.h \

@@ -32,6 +32,24 @@ PKG_CHECK_MODULES([GSL], [gsl >= 2.0], [],
 $GSL_PKG_ERRORS])])
 AC_DEFINE([SHELLBD_HAVE_GSL], [1], [Define to 1 when GSL is available.])
 
+# Random123 (header-only): Philox4x64-10, the counter-based noise of BD runs
+# (src/noise.c).
+AC_CHECK_HEADER([Random123/philox.h], [],
+  [AC_MSG_ERROR([Random123 not found: install librandom123-dev (Debian: apt-get install librandom123-dev)])])
+
+# No contraction of a * b + c into fused multiply-adds: the counter-based
+# noise is specified in IEEE-754 operations that another implementation
+# (numpy in tests/noise_numpy.sh) repeats bit for bit.
+SHELLBD_FP_CFLAGS=
+AC_MSG_CHECKING([whether $CC accepts -ffp-contract=off])
+shellbd_save_CFLAGS=$CFLAGS
+CFLAGS="$CFLAGS -ffp-contract=off -Werror"
+AC_COMPILE_IFELSE([AC_LANG_PROGRAM([], [])],
+  [SHELLBD_FP_CFLAGS=-ffp-contract=off; AC_MSG_RESULT([yes])],
+  [AC_MSG_RESULT([no])])
+CFLAGS=$shellbd_save_CFLAGS
+AC_SUBST([SHELLBD_FP_CFLAGS])
+
 # SUNDIALS (CVODE, KINSOL, KLU) and SuiteSparse KLU: m4/shellbd_sundials.m4.
 SHELLBD_CHECK_SUNDIALS
 

@@ -11,6 +11,8 @@
 #include "shellbd/forces.h"
 #include "shellbd/preset.h"
 #include "shellbd/build.h"
+#include "shellbd/noise.h"
+#include "shellbd/streams.h"
 #include "shellbd/bd.h"
 #include "shellbd/observe.h"
 #include "shellbd/stats.h"

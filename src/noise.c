@@ -1,0 +1,220 @@
+/* noise.c: the Gaussian noise of Eq. 2 (shellbd/noise.h).
+ *
+ * Counter-based draws (docs/model.md, "Counter-based noise", is the
+ * specification; this file follows it line by line):
+ *   w = Philox4x64-10(counter = (bead, step, stage, 0),
+ *                     key = (seed, SHELLBD_STREAM_BD_NOISE))
+ *   rho_a   = sqrt(-2 ln u(w[a])),   u(w) = ((w >> 11) + 1) 2^-53 in (0, 1]
+ *   theta_a = q pi/2 + y,  j = w[a+1] >> 11,  q = j >> 51,
+ *             y = ((j & (2^51 - 1)) - 2^50) (pi 2^-52) in [-pi/4, pi/4)
+ *   xi_x = rho_0 cos theta_0,  xi_y = rho_0 sin theta_0,
+ *   xi_z = rho_2 cos theta_2   (a = 0 and a = 2; sin theta_2 is not used)
+ * ln, sin and cos are the fixed polynomials below, not libm's, so the bits
+ * do not depend on the C library; the file must be compiled without
+ * contraction of a * b + c into fused multiply-adds (configure adds
+ * -ffp-contract=off where the compiler knows it). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <Random123/philox.h>
+#include <gsl/gsl_randist.h>
+
+#include "shellbd/noise.h"
+#include "shellbd/rng.h"
+#include "shellbd/streams.h"
+
+struct shellbd_noise {
+  gsl_rng *gsl;      /* NULL: counter-based */
+  uint64_t seed;
+};
+
+static int is_philox(const char *name)
+{
+  return name != NULL && strcmp(name, SHELLBD_NOISE_PHILOX) == 0;
+}
+
+int shellbd_noise_name_counter_based(const char *name)
+{
+  return is_philox(name != NULL ? name : SHELLBD_NOISE_DEFAULT);
+}
+
+shellbd_noise *shellbd_noise_alloc(const char *name, uint64_t seed,
+                                   shellbd_error *err)
+{
+  if (name == NULL)
+    name = SHELLBD_NOISE_DEFAULT;
+  shellbd_noise *noise = calloc(1, sizeof *noise);
+  if (noise == NULL) {
+    shellbd_error_set(err, SHELLBD_ENOMEM, "generator %s: out of memory",
+                      name);
+    return NULL;
+  }
+  noise->seed = seed;
+  if (!is_philox(name)) {
+    noise->gsl = shellbd_rng_alloc(name, (unsigned long) seed, err);
+    if (noise->gsl == NULL) {
+      if (err != NULL && err->status == SHELLBD_EINVAL)
+        shellbd_error_set(err, SHELLBD_EINVAL,
+                          "unknown generator '%s' (%s, or a GSL generator: "
+                          "mt19937, taus2, ranlxd1, ...)",
+                          name, SHELLBD_NOISE_PHILOX);
+      free(noise);
+      return NULL;
+    }
+  }
+  return noise;
+}
+
+void shellbd_noise_free(shellbd_noise *noise)
+{
+  if (noise == NULL)
+    return;
+  if (noise->gsl != NULL)
+    gsl_rng_free(noise->gsl);
+  free(noise);
+}
+
+int shellbd_noise_name_check(const char *name, shellbd_error *err)
+{
+  shellbd_noise *noise = shellbd_noise_alloc(name, 1, err);
+  if (noise == NULL)
+    return err != NULL ? err->status : SHELLBD_EINVAL;
+  shellbd_noise_free(noise);
+  return SHELLBD_OK;
+}
+
+const char *shellbd_noise_name(const shellbd_noise *noise)
+{
+  return noise->gsl != NULL ? gsl_rng_name(noise->gsl) : SHELLBD_NOISE_PHILOX;
+}
+
+gsl_rng *shellbd_noise_gsl(shellbd_noise *noise)
+{
+  return noise->gsl;
+}
+
+void shellbd_noise_philox(const uint64_t key[2], const uint64_t counter[4],
+                          uint64_t out[4])
+{
+  philox4x64_key_t k = { { key[0], key[1] } };
+  philox4x64_ctr_t c = { { counter[0], counter[1], counter[2], counter[3] } };
+  philox4x64_ctr_t r = philox4x64_R(10, c, k);
+  for (int a = 0; a < 4; a++)
+    out[a] = r.v[a];
+}
+
+/* ln u, 0 < u <= 1: u = m 2^e with m in [sqrt(1/2), sqrt(2)) (frexp, then
+ * one doubling, both exact); ln m = 2 atanh(s), s = (m - 1)/(m + 1),
+ * |s| <= 0.1716, summed to s^21 (the first term left out is below 2^-54
+ * relative); ln 2 split as fdlibm's ln2_hi (e ln2_hi exact) + ln2_lo. */
+static const double log_coefficient[10] = { /* 2/(2k + 1), k = 1..10 */
+  0x1.5555555555555p-1, 0x1.999999999999ap-2, 0x1.2492492492492p-2,
+  0x1.c71c71c71c71cp-3, 0x1.745d1745d1746p-3, 0x1.3b13b13b13b14p-3,
+  0x1.1111111111111p-3, 0x1.e1e1e1e1e1e1ep-4, 0x1.af286bca1af28p-4,
+  0x1.8618618618618p-4
+};
+static const double ln2_hi = 0x1.62e42fee00000p-1,
+                    ln2_lo = 0x1.a39ef35793c76p-33,
+                    sqrt_half = 0x1.6a09e667f3bcdp-1;
+
+double shellbd_noise_log(double u)
+{
+  int e;
+  double m = frexp(u, &e);
+  if (m < sqrt_half) {
+    m = 2 * m;
+    e = e - 1;
+  }
+  double f = m - 1;
+  double s = f / (m + 1);
+  double z = s * s;
+  double p = log_coefficient[9];
+  for (int k = 8; k >= 0; k--)
+    p = p * z + log_coefficient[k];
+  double ln_m = 2 * s + s * (z * p);
+  return e * ln2_hi + (e * ln2_lo + ln_m);
+}
+
+/* Taylor polynomials on |y| <= pi/4: sin to y^17, cos to y^18 (the first
+ * terms left out are below 2^-60 relative), coefficients the doubles
+ * nearest (-1)^k / (2k+1)! and (-1)^k / (2k)!. */
+static const double sin_coefficient[8] = { /* k = 1..8 */
+  -0x1.5555555555555p-3, 0x1.1111111111111p-7, -0x1.a01a01a01a01ap-13,
+  0x1.71de3a556c734p-19, -0x1.ae64567f544e4p-26, 0x1.6124613a86d09p-33,
+  -0x1.ae7f3e733b81fp-41, 0x1.952c77030ad4ap-49
+};
+static const double cos_coefficient[9] = { /* k = 1..9 */
+  -0x1.0000000000000p-1, 0x1.5555555555555p-5, -0x1.6c16c16c16c17p-10,
+  0x1.a01a01a01a01ap-16, -0x1.27e4fb7789f5cp-22, 0x1.1eed8eff8d898p-29,
+  -0x1.93974a8c07c9dp-37, 0x1.ae7f3e733b81fp-45, -0x1.6827863b97d97p-53
+};
+
+void shellbd_noise_sincos(double y, double *s, double *c)
+{
+  double z = y * y;
+  double ps = sin_coefficient[7];
+  for (int k = 6; k >= 0; k--)
+    ps = ps * z + sin_coefficient[k];
+  double pc = cos_coefficient[8];
+  for (int k = 7; k >= 0; k--)
+    pc = pc * z + cos_coefficient[k];
+  *s = y + y * (z * ps);
+  *c = 1 + z * pc;
+}
+
+/* u in (0, 1] from the top 53 bits of w: exact. */
+static double uniform_open0(uint64_t w)
+{
+  return (double) ((w >> 11) + 1) * 0x1p-53;
+}
+
+/* cos and sin of the angle of w: q pi/2 + y, exact reduction. */
+static void angle(uint64_t w, double *cos_theta, double *sin_theta)
+{
+  uint64_t j = w >> 11;
+  unsigned q = (unsigned) (j >> 51);
+  int64_t t = (int64_t) (j & ((UINT64_C(1) << 51) - 1)) - (INT64_C(1) << 50);
+  double y = (double) t * 0x1.921fb54442d18p-51; /* pi 2^-52 */
+  double s, c;
+  shellbd_noise_sincos(y, &s, &c);
+  switch (q) {
+  case 0: *cos_theta = c; *sin_theta = s; break;
+  case 1: *cos_theta = -s; *sin_theta = c; break;
+  case 2: *cos_theta = -c; *sin_theta = -s; break;
+  default: *cos_theta = s; *sin_theta = -c; break;
+  }
+}
+
+void shellbd_noise_block_gaussians(const uint64_t w[4], double xi[3])
+{
+  double rho0 = sqrt(-2 * shellbd_noise_log(uniform_open0(w[0])));
+  double rho2 = sqrt(-2 * shellbd_noise_log(uniform_open0(w[2])));
+  double c1, s1, c3, s3;
+  angle(w[1], &c1, &s1);
+  angle(w[3], &c3, &s3);
+  xi[0] = rho0 * c1;
+  xi[1] = rho0 * s1;
+  xi[2] = rho2 * c3;
+}
+
+void shellbd_noise_gaussians(shellbd_noise *noise, uint64_t stage,
+                             uint64_t step, size_t n, double *xi)
+{
+  if (noise->gsl != NULL) {
+    for (size_t k = 0; k < 3 * n; k++)
+      xi[k] = gsl_ran_gaussian_ziggurat(noise->gsl, 1.0);
+    return;
+  }
+  const uint64_t key[2] = { noise->seed, SHELLBD_STREAM_BD_NOISE };
+  for (size_t i = 0; i < n; i++) {
+    const uint64_t counter[4] = { (uint64_t) i, step, stage, 0 };
+    uint64_t w[4];
+    double g[3];
+    shellbd_noise_philox(key, counter, w);
+    shellbd_noise_block_gaussians(w, g);
+    xi[i] = g[0];
+    xi[n + i] = g[1];
+    xi[2 * n + i] = g[2];
+  }
+}
