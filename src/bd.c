@@ -1,7 +1,9 @@
 /* bd.c: Euler-Maruyama integration of Eq. 2 (shellbd/bd.h),
  *   r(t + dt) = r(t) + (f(r) / zeta) dt + sqrt(2 kT dt / zeta) xi,
- * xi drawn coordinate by coordinate (x of every bead, then y, then z) with
- * gsl_ran_gaussian_ziggurat from the workspace's generator.  r(t) is kept
+ * xi the step's standard Gaussians (x of every bead, then y, then z) from
+ * the workspace's generator (noise.h): under Philox those of (seed, stage,
+ * step, bead, axis) for the workspace's counter (shellbd_bd_seek), under a
+ * GSL generator its next draws of gsl_ran_gaussian_ziggurat.  r(t) is kept
  * in the workspace (start) while r is overwritten with r(t + dt); a step
  * with a non-finite coordinate or a bead moved farther than
  * SHELLBD_BD_MAX_DISPLACEMENT copies start back, so a failed step leaves r
@@ -13,17 +15,18 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_randist.h>
-
 #include "shellbd/bd.h"
-#include "shellbd/rng.h"
+#include "shellbd/noise.h"
+#include "shellbd/streams.h"
 
 struct shellbd_bd {
   size_t n;
-  gsl_rng *rng;
+  shellbd_noise *noise;
+  uint64_t stage, step; /* the counter of the next step's noise */
   shellbd_neighbours *nl;
   double *force;   /* 3n, at start */
   double *start;   /* 3n: r at the start of the last step */
+  double *xi;      /* 3n: the last step's standard Gaussians */
   /* of the last step, for its energy: the network, F, and whether energy
    * already holds the energy at start */
   const shellbd_network *net;
@@ -47,15 +50,18 @@ shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
     return NULL;
   }
   bd->n = net->n_beads;
-  bd->rng = shellbd_rng_alloc(rng_name, seed, err);
-  if (bd->rng == NULL) {
+  bd->stage = SHELLBD_STAGE_PLAIN;
+  bd->noise = shellbd_noise_alloc(rng_name, seed, err);
+  if (bd->noise == NULL) {
     free(bd);
     return NULL;
   }
   bd->nl = shellbd_forces_neighbours_alloc(net, skin);
   bd->force = malloc(3 * bd->n * sizeof *bd->force);
   bd->start = malloc(3 * bd->n * sizeof *bd->start);
-  if (bd->nl == NULL || bd->force == NULL || bd->start == NULL) {
+  bd->xi = malloc(3 * bd->n * sizeof *bd->xi);
+  if (bd->nl == NULL || bd->force == NULL || bd->start == NULL
+      || bd->xi == NULL) {
     shellbd_bd_free(bd);
     shellbd_error_set(err, SHELLBD_ENOMEM, "BD workspace: out of memory");
     return NULL;
@@ -74,12 +80,23 @@ void shellbd_bd_free(shellbd_bd *bd)
 {
   if (bd == NULL)
     return;
-  if (bd->rng != NULL)
-    gsl_rng_free(bd->rng);
+  shellbd_noise_free(bd->noise);
   shellbd_neighbours_free(bd->nl);
   free(bd->force);
   free(bd->start);
+  free(bd->xi);
   free(bd);
+}
+
+double shellbd_bd_skin_auto(double dt, double kT, double drag)
+{
+  double sigma = kT > 0 && drag > 0 ? sqrt(2 * kT * dt / drag) : 0.0;
+  double skin = SHELLBD_SKIN_AUTO_SIGMAS * sigma;
+  if (!(skin >= SHELLBD_SKIN_AUTO_MIN))
+    skin = SHELLBD_SKIN_AUTO_MIN;
+  if (skin > SHELLBD_SKIN_AUTO_MAX)
+    skin = SHELLBD_SKIN_AUTO_MAX;
+  return skin;
 }
 
 int shellbd_bd_params_check(const shellbd_bd_params *p, shellbd_error *err)
@@ -118,9 +135,10 @@ int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
   double noise = sqrt(2 * p->kT * p->dt / p->drag);
   const double *force = bd->force;
   if (noise > 0) {
+    const double *xi = bd->xi;
+    shellbd_noise_gaussians(bd->noise, bd->stage, bd->step, n, bd->xi);
     for (size_t k = 0; k < 3 * n; k++)
-      r[k] = start[k] + force[k] * mobility_dt
-             + noise * gsl_ran_gaussian_ziggurat(bd->rng, 1.0);
+      r[k] = start[k] + force[k] * mobility_dt + noise * xi[k];
   } else {
     for (size_t k = 0; k < 3 * n; k++)
       r[k] = start[k] + force[k] * mobility_dt;
@@ -143,7 +161,14 @@ int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
     }
   }
   bd->steps++;
+  bd->step++;
   return SHELLBD_OK;
+}
+
+void shellbd_bd_seek(shellbd_bd *bd, uint64_t stage, uint64_t step)
+{
+  bd->stage = stage;
+  bd->step = step;
 }
 
 unsigned long long shellbd_bd_steps(const shellbd_bd *bd)
@@ -153,7 +178,12 @@ unsigned long long shellbd_bd_steps(const shellbd_bd *bd)
 
 gsl_rng *shellbd_bd_rng(shellbd_bd *bd)
 {
-  return bd->rng;
+  return shellbd_noise_gsl(bd->noise);
+}
+
+const char *shellbd_bd_rng_name(const shellbd_bd *bd)
+{
+  return shellbd_noise_name(bd->noise);
 }
 
 const double *shellbd_bd_forces(const shellbd_bd *bd)

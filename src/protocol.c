@@ -7,10 +7,11 @@
 
 #include "shellbd/bd.h"
 #include "shellbd/meta.h"
+#include "shellbd/noise.h"
 #include "shellbd/parse.h"
 #include "shellbd/preset.h"
 #include "shellbd/protocol.h"
-#include "shellbd/rng.h"
+#include "shellbd/streams.h"
 #include "shellbd/zerot.h"
 
 struct shellbd_protocol {
@@ -47,8 +48,8 @@ void shellbd_protocol_params_init(shellbd_protocol_params *p)
   memset(p, 0, sizeof *p);
   p->dt = 5e-4;
   p->sample_every = 1.0;
-  p->skin = 0.3;
-  strcpy(p->rng, SHELLBD_RNG_DEFAULT);
+  p->skin = SHELLBD_SKIN_AUTO;
+  strcpy(p->rng, SHELLBD_NOISE_DEFAULT);
 }
 
 void shellbd_protocol_spec_default(shellbd_protocol_spec *s)
@@ -127,8 +128,10 @@ int shellbd_protocol_params_check(const shellbd_protocol_params *p,
   if (!(p->sample_every >= p->dt) || !isfinite(p->sample_every))
     return shellbd_error_set(err, SHELLBD_EINVAL,
                              "sample-every: must be >= dt (%g)", p->dt);
-  if (!(p->skin >= 0) || !isfinite(p->skin))
-    return shellbd_error_set(err, SHELLBD_EINVAL, "skin: must be >= 0");
+  if ((!(p->skin >= 0) || !isfinite(p->skin)) && p->skin != SHELLBD_SKIN_AUTO)
+    return shellbd_error_set(err, SHELLBD_EINVAL, "skin: must be >= 0 or auto");
+  if (shellbd_noise_name_check(p->rng, err) != SHELLBD_OK)
+    return err ? err->status : SHELLBD_EINVAL;
   for (size_t k = 0; k < p->n_stages; k++) {
     const shellbd_stage_spec *s = &p->stage[k];
     if (!(s->duration >= 0) || !isfinite(s->duration) || !(s->drag > 0)
@@ -141,6 +144,21 @@ int shellbd_protocol_params_check(const shellbd_protocol_params *p,
                                "stage %s: too many steps", s->name);
   }
   return SHELLBD_OK;
+}
+
+double shellbd_protocol_params_skin(const shellbd_protocol_params *p)
+{
+  if (p->skin != SHELLBD_SKIN_AUTO)
+    return p->skin;
+  /* the stage that moves the beads fastest sets the rebuild rate */
+  double skin = shellbd_bd_skin_auto(p->dt, 0.0, 1.0);
+  for (size_t k = 0; k < p->n_stages; k++) {
+    const shellbd_stage_spec *s = &p->stage[k];
+    double stage_skin = shellbd_bd_skin_auto(p->dt, s->kT, s->drag);
+    if (!s->solver && stage_skin > skin)
+      skin = stage_skin;
+  }
+  return skin;
 }
 
 void shellbd_protocol_free(shellbd_protocol *run)
@@ -173,6 +191,7 @@ shellbd_protocol *shellbd_protocol_alloc(const shellbd_network *net,
   }
   run->net = net;
   run->p = *p;
+  run->p.skin = shellbd_protocol_params_skin(p);
   run->tension = tension;
   run->seed = seed;
   size_t n = net->n_beads;
@@ -183,7 +202,7 @@ shellbd_protocol *shellbd_protocol_alloc(const shellbd_network *net,
     return NULL;
   }
   memcpy(run->r, r0 != NULL ? r0 : net->r, 3 * n * sizeof *run->r);
-  run->bd = shellbd_bd_alloc(net, p->rng, seed, p->skin, err);
+  run->bd = shellbd_bd_alloc(net, p->rng, seed, run->p.skin, err);
   if (run->bd == NULL) {
     shellbd_protocol_free(run);
     return NULL;
@@ -270,6 +289,9 @@ int shellbd_protocol_advance(shellbd_protocol *run,
       shellbd_bd_params bp = { p->dt, s->drag, s->kT, run->tension };
       unsigned long long left = run->stage_steps[run->stage] - run->stage_step;
       unsigned long long chunk = left < max_steps ? left : max_steps;
+      /* the noise of (stage, step): wherever the run was resumed */
+      shellbd_bd_seek(run->bd, SHELLBD_STAGE_PROTOCOL(run->stage),
+                      run->stage_step);
       for (unsigned long long k = 0; k < chunk; k++) {
         int status = shellbd_bd_step(run->bd, run->net, run->r, &bp, err);
         if (status != SHELLBD_OK) {
@@ -372,22 +394,28 @@ int shellbd_protocol_checkpoint_write(const shellbd_protocol *run,
                                       FILE *stream)
 {
   size_t n = run->net->n_beads;
+  /* a GSL generator's state, or nothing: counter-based noise is a function
+   * of (stage, stage_step), which the checkpoint holds anyway */
   gsl_rng *rng = shellbd_bd_rng(run->bd);
-  const unsigned char *state = gsl_rng_state(rng);
-  size_t size = gsl_rng_size(rng);
+  const unsigned char *state = rng != NULL ? gsl_rng_state(rng) : NULL;
+  size_t size = rng != NULL ? gsl_rng_size(rng) : 0;
   int failed = 0;
   failed |= fprintf(stream,
                     "# shellbd checkpoint\nformat = shellbd-checkpoint 1\n"
                     "beads = %zu\ntension = %.17g\nseed = %lu\nrng = %s\n"
                     "stages = %zu\nstage = %zu\nstage_step = %llu\n"
-                    "steps_done = %llu\nsamples = %zu\nrng_state = ",
+                    "steps_done = %llu\nsamples = %zu\n",
                     n, run->tension, run->seed, run->p.rng, run->p.n_stages,
                     run->stage, run->stage_step, run->steps_done,
                     run->samples) < 0;
-  for (size_t k = 0; k < size && !failed; k++)
-    failed |= fprintf(stream, "%02x", state[k]) < 0;
-  failed |= fprintf(stream, "\nrng_state_check = %016llx\n[positions]\n",
-                    state_check(state, size)) < 0;
+  if (rng != NULL) {
+    failed |= fputs("rng_state = ", stream) < 0;
+    for (size_t k = 0; k < size && !failed; k++)
+      failed |= fprintf(stream, "%02x", state[k]) < 0;
+    failed |= fprintf(stream, "\nrng_state_check = %016llx\n",
+                      state_check(state, size)) < 0;
+  }
+  failed |= fputs("[positions]\n", stream) < 0;
   for (size_t i = 0; i < n && !failed; i++)
     failed |= fprintf(stream, "%.17g %.17g %.17g\n", run->r[i], run->r[n + i],
                       run->r[2 * n + i]) < 0;
@@ -459,6 +487,43 @@ static int read_numbers(line_reader *lr, double *out, size_t count)
   while (isspace((unsigned char) *p))
     p++;
   return *p == '\0' ? SHELLBD_OK : SHELLBD_EFORMAT;
+}
+
+/* The GSL state of a checkpoint: size bytes in 2 size hex digits, checked
+ * against check.  *out: malloc'd bytes on success. */
+static int read_state(const char *state_hex, const char *check, size_t size,
+                      const char *name, unsigned char **out,
+                      shellbd_error *err)
+{
+  if (state_hex == NULL || strlen(state_hex) != 2 * size)
+    return shellbd_error_set(err, SHELLBD_EFORMAT,
+                             "%s: checkpoint: rng_state: expected %zu hex digits",
+                             name, 2 * size);
+  unsigned char *state_bytes = malloc(size);
+  if (state_bytes == NULL)
+    return shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory", name);
+  for (size_t k = 0; k < size; k++) {
+    unsigned int byte;
+    char pair[3] = { state_hex[2 * k], state_hex[2 * k + 1], '\0' };
+    if (!isxdigit((unsigned char) pair[0]) || !isxdigit((unsigned char) pair[1])
+        || sscanf(pair, "%2x", &byte) != 1) {
+      free(state_bytes);
+      return shellbd_error_set(err, SHELLBD_EFORMAT,
+                               "%s: checkpoint: rng_state: not hexadecimal", name);
+    }
+    state_bytes[k] = (unsigned char) byte;
+  }
+  char *check_end = NULL;
+  if (check == NULL || strlen(check) != 16
+      || strtoull(check, &check_end, 16) != state_check(state_bytes, size)
+      || *check_end != '\0') {
+    free(state_bytes);
+    return shellbd_error_set(err, SHELLBD_EFORMAT,
+                             "%s: checkpoint: rng_state_check: missing, or "
+                             "rng_state is corrupted", name);
+  }
+  *out = state_bytes;
+  return SHELLBD_OK;
 }
 
 int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
@@ -545,41 +610,19 @@ int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
     goto done;
   }
   gsl_rng *rng = shellbd_bd_rng(run->bd);
-  size_t size = gsl_rng_size(rng);
-  if (state_hex == NULL || strlen(state_hex) != 2 * size) {
-    status = shellbd_error_set(err, SHELLBD_EFORMAT,
-                               "%s: checkpoint: rng_state: expected %zu hex digits",
-                               name, 2 * size);
-    goto done;
-  }
-  unsigned char *state_bytes = malloc(size);
-  if (state_bytes == NULL) {
-    status = shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory", name);
-    goto done;
-  }
-  for (size_t k = 0; k < size; k++) {
-    unsigned int byte;
-    char pair[3] = { state_hex[2 * k], state_hex[2 * k + 1], '\0' };
-    if (!isxdigit((unsigned char) pair[0]) || !isxdigit((unsigned char) pair[1])
-        || sscanf(pair, "%2x", &byte) != 1) {
-      free(state_bytes);
+  size_t size = rng != NULL ? gsl_rng_size(rng) : 0;
+  unsigned char *state_bytes = NULL;
+  if (rng == NULL) {
+    if (state_hex != NULL || shellbd_meta_get(h, "rng_state_check") != NULL) {
       status = shellbd_error_set(err, SHELLBD_EFORMAT,
-                                 "%s: checkpoint: rng_state: not hexadecimal", name);
+                                 "%s: checkpoint: rng_state: unexpected for "
+                                 "the counter-based generator %s", name,
+                                 run->p.rng);
       goto done;
     }
-    state_bytes[k] = (unsigned char) byte;
-  }
-  const char *check = shellbd_meta_get(h, "rng_state_check");
-  char *check_end = NULL;
-  if (check == NULL || strlen(check) != 16
-      || strtoull(check, &check_end, 16) != state_check(state_bytes, size)
-      || *check_end != '\0') {
-    free(state_bytes);
-    status = shellbd_error_set(err, SHELLBD_EFORMAT,
-                               "%s: checkpoint: rng_state_check: missing, or "
-                               "rng_state is corrupted", name);
+  } else if ((status = read_state(state_hex, shellbd_meta_get(h, "rng_state_check"),
+                                  size, name, &state_bytes, err)) != SHELLBD_OK)
     goto done;
-  }
   for (size_t i = 0; i < n; i++) {
     double xyz[3];
     if (!read_line(&lr) || read_numbers(&lr, xyz, 3) != SHELLBD_OK) {
@@ -612,7 +655,8 @@ int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
     goto done;
   }
   /* everything read: commit to the run */
-  memcpy(gsl_rng_state(rng), state_bytes, size);
+  if (rng != NULL)
+    memcpy(gsl_rng_state(rng), state_bytes, size);
   free(state_bytes);
   memcpy(run->r, r, 3 * n * sizeof *r);
   if (samples > 0)

@@ -9,6 +9,7 @@
 #ifndef SHELLBD_BD_H
 #define SHELLBD_BD_H
 
+#include <stdint.h>
 #include <gsl/gsl_rng.h>
 #include "shellbd/forces.h"
 #include "shellbd/network.h"
@@ -17,6 +18,12 @@
 #define SHELLBD_DT_DEFAULT 5e-4
 /* A step that moves a bead farther than this (a) stops the run. */
 #define SHELLBD_BD_MAX_DISPLACEMENT 0.5
+
+/* A skin of SHELLBD_SKIN_AUTO means shellbd_bd_skin_auto's choice. */
+#define SHELLBD_SKIN_AUTO (-1.0)
+#define SHELLBD_SKIN_AUTO_MIN 0.3
+#define SHELLBD_SKIN_AUTO_MAX 1.0
+#define SHELLBD_SKIN_AUTO_SIGMAS 30.0
 
 typedef struct {
   double dt;        /* time step, tau */
@@ -27,14 +34,25 @@ typedef struct {
 
 typedef struct shellbd_bd shellbd_bd;
 
-/* A workspace for net: generator rng_name seeded with seed, neighbour list of
- * the given skin (a).  Returns NULL and fills err on failure. */
+/* A workspace for net: generator rng_name (noise.h: SHELLBD_NOISE_PHILOX or
+ * a GSL name; NULL: SHELLBD_NOISE_DEFAULT) for seed, neighbour list of the
+ * given skin (a).  Its noise counter starts at stage SHELLBD_STAGE_PLAIN,
+ * step 0.  Returns NULL and fills err on failure. */
 shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
                              unsigned long seed, double skin,
                              shellbd_error *err);
 /* Frees the workspace (its generator, forces and neighbour list, never the
  * network); NULL is a no-op. */
 void shellbd_bd_free(shellbd_bd *bd);
+
+/* The neighbour-list skin (a) for steps of dt at kT with drag zeta:
+ *   skin = min(1, max(0.3, 30 sigma)),  sigma = sqrt(2 kT dt / zeta),
+ * sigma the rms displacement per step and axis.  0.3 is the best skin of
+ * the kT = 1e-3 runs, 1.0 that of the kT = 1 runs (docs/performance.md,
+ * "Results at kT = 1"); 30 sigma puts kT = 1, dt = 5e-4 at 0.95.  The skin
+ * changes the cost only, never the bits of a trajectory (the list is
+ * sorted; forces.h). */
+double shellbd_bd_skin_auto(double dt, double kT, double drag);
 
 /* SHELLBD_EINVAL for dt <= 0, drag <= 0, kT < 0 or non-finite values. */
 int shellbd_bd_params_check(const shellbd_bd_params *p, shellbd_error *err);
@@ -46,9 +64,17 @@ int shellbd_bd_params_check(const shellbd_bd_params *p, shellbd_error *err);
 int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
                     const shellbd_bd_params *p, shellbd_error *err);
 
-/* Steps taken by this workspace; the generator (for checkpoints). */
+/* The counter of the next step's noise (streams.h): stage and the step
+ * within it; each step then adds one to step.  A counter-based generator
+ * draws the Gaussians of (seed, stage, step, bead, axis), so seeking to a
+ * step reproduces it wherever a run resumes; a GSL generator ignores the
+ * counter (its state is the checkpoint). */
+void shellbd_bd_seek(shellbd_bd *bd, uint64_t stage, uint64_t step);
+/* Steps taken by this workspace; the GSL generator (for checkpoints; NULL
+ * under a counter-based generator) and the generator's name. */
 unsigned long long shellbd_bd_steps(const shellbd_bd *bd);
 gsl_rng *shellbd_bd_rng(shellbd_bd *bd);
+const char *shellbd_bd_rng_name(const shellbd_bd *bd);
 /* Forces and energy of the last step's starting point.  The step computes
  * forces only: the energy is computed on the first call after a step (one
  * more evaluation at that point), from the network the step was given,

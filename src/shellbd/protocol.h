@@ -11,7 +11,8 @@
  * them), integrated by shellbd_bd_step.  The run object is advanced in
  * chunks of steps (GSL style: alloc / advance / done), so that a driver can
  * report progress, checkpoint and stop between chunks.  A checkpoint holds
- * the positions, the generator state and the samples: a run restored from it
+ * the positions, the stage and step counters, the samples and, for a GSL
+ * generator, its state (counter-based noise needs none): a run restored from it
  * continues bit for bit as if it had never stopped. */
 #ifndef SHELLBD_PROTOCOL_H
 #define SHELLBD_PROTOCOL_H
@@ -40,8 +41,8 @@ typedef struct {
   shellbd_stage_spec stage[SHELLBD_MAX_STAGES];
   double dt;            /* tau (5e-4) */
   double sample_every;  /* tau between samples in measured stages (1.0) */
-  double skin;          /* neighbour-list skin, a (0.3) */
-  char rng[32];         /* GSL generator name (mt19937) */
+  double skin;          /* neighbour-list skin, a (SHELLBD_SKIN_AUTO) */
+  char rng[32];         /* generator (noise.h; SHELLBD_NOISE_DEFAULT) */
 } shellbd_protocol_params;
 
 /* The observables sampled, in this order. */
@@ -83,11 +84,16 @@ int shellbd_protocol_params_from_spec(const shellbd_protocol_spec *s,
 void shellbd_protocol_params_init(shellbd_protocol_params *p);
 int shellbd_protocol_params_check(const shellbd_protocol_params *p,
                                   shellbd_error *err);
+/* The skin a run of p uses: p->skin, or for SHELLBD_SKIN_AUTO the largest
+ * shellbd_bd_skin_auto over its Euler stages. */
+double shellbd_protocol_params_skin(const shellbd_protocol_params *p);
 
 typedef struct shellbd_protocol shellbd_protocol;
 
 /* A run of p for net from positions r0 (3N; NULL: the network's own) at
- * pole tension F, the generator seeded with seed.  net must outlive it. */
+ * pole tension F, the generator seeded with seed.  Stage k's step s draws
+ * the noise of counter (stage SHELLBD_STAGE_PROTOCOL(k), step s) under a
+ * counter-based generator (streams.h).  net must outlive it. */
 shellbd_protocol *shellbd_protocol_alloc(const shellbd_network *net,
                                          const double *r0,
                                          const shellbd_protocol_params *p,
@@ -117,8 +123,8 @@ int shellbd_protocol_summary(const shellbd_protocol *run,
                              shellbd_series_stats out[SHELLBD_OBS_COUNT],
                              shellbd_error *err);
 
-/* The full state as text (positions and samples with %.17g, the generator
- * state in hex): see docs/formats.md, "Checkpoints". */
+/* The full state as text (positions and samples with %.17g, a GSL
+ * generator's state in hex): see docs/formats.md, "Checkpoints". */
 int shellbd_protocol_checkpoint_write(const shellbd_protocol *run,
                                       FILE *stream);
 /* Restores a checkpoint into run, which must have been allocated with the

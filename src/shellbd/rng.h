@@ -12,7 +12,9 @@
 #include <gsl/gsl_rng.h>
 #include "shellbd/status.h"
 
-/* The default generator: GSL's mt19937. */
+/* The default GSL generator: GSL's mt19937, for the construction of
+ * networks and the analyses' resampling.  The noise of BD runs defaults to
+ * the counter-based SHELLBD_NOISE_DEFAULT (noise.h). */
 #define SHELLBD_RNG_DEFAULT "mt19937"
 
 /* Allocates the GSL generator called name ("mt19937", "taus2", "ranlxd1",
