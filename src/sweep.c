@@ -14,7 +14,9 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "shellbd/bd.h"
 #include "shellbd/meta.h"
+#include "shellbd/noise.h"
 #include "shellbd/output.h"
 #include "shellbd/parse.h"
 #include "shellbd/preset.h"
@@ -41,8 +43,8 @@ void shellbd_sweep_plan_default(shellbd_sweep_plan *plan)
   shellbd_protocol_spec_default(&plan->spec);
   plan->dt = 5e-4;
   plan->sample_every = 1.0;
-  plan->skin = 0.3;
-  strcpy(plan->rng, SHELLBD_RNG_DEFAULT);
+  plan->skin = SHELLBD_SKIN_AUTO;
+  strcpy(plan->rng, SHELLBD_NOISE_DEFAULT);
   plan->nucleus = 0;
   shellbd_nucleus_params_default(&plan->polymer, SHELLBD_PRESET_PAPER);
 }
@@ -702,6 +704,13 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
   }
   FILE *fc = shellbd_output_stream(curve), *fs = shellbd_output_stream(shells);
   FILE *streams[2] = { fc, fs };
+  /* the skin changes the cost, not the bits (bd.h); recorded anyway */
+  char skin_text[96];
+  if (plan->skin == SHELLBD_SKIN_AUTO)
+    snprintf(skin_text, sizeof skin_text,
+             "auto (per task: min(1, max(0.3, 30 sqrt(2 kT dt / drag))))");
+  else
+    snprintf(skin_text, sizeof skin_text, "%.17g", plan->skin);
   for (int q = 0; q < 2; q++) {
     FILE *f = streams[q];
     fprintf(f, "# program = shellbd %s\n", shellbd_version());
@@ -715,13 +724,13 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
     fprintf(f, "# tau_build = %.17g\n# tau_zero = %.17g\n# zero_t_stage = %s\n"
             "# tau_transient = %.17g\n# kT_transient = %.17g\n# tau_sim = %.17g\n"
             "# window = %.17g\n# drag = %.17g\n# drag_zero = %.17g\n# kT_zero = %.17g\n"
-            "# dt = %.17g\n# sample_every = %.17g\n# rng = %s\n# z = %d\n# zmax = %d\n"
+            "# dt = %.17g\n# sample_every = %.17g\n# rng = %s\n# skin = %s\n# z = %d\n# zmax = %d\n"
             "# kexc = %.17g\n# density = %.17g\n",
             plan->build.tau_build, plan->spec.tau_zero,
             plan->spec.zero_solver ? "solver" : "euler", plan->spec.tau_transient,
             plan->spec.kT_transient, plan->spec.tau_sim, plan->spec.window,
             plan->spec.drag, plan->spec.drag_zero, plan->spec.kT_zero, plan->dt,
-            plan->sample_every, plan->rng, plan->build.z, plan->build.z_max,
+            plan->sample_every, plan->rng, skin_text, plan->build.z, plan->build.z_max,
             plan->build.k_exc, plan->density);
     if (plan->nucleus) {
       fprintf(f, "# interior = %s\n", interior);

@@ -19,7 +19,7 @@ static const char cmd[] = "run";
 
 /* Defaults of the options that have one. */
 static const double default_sample_every = 1.0;  /* tau */
-static const double default_skin = 0.3;          /* a */
+static const double default_skin = SHELLBD_SKIN_AUTO; /* a */
 static const unsigned long default_seed = 1;
 
 typedef struct {
@@ -91,8 +91,10 @@ static void print_help(void)
          "  --preset P          paper (drag 1, kT) | authors-code (drag 1/kT,"
          "\n"
          "                      kT_eff 1) (default paper)\n"
-         "  --rng NAME          GSL generator (default %s)\n"
-         "  --skin S            neighbour-list skin, a (default %g)\n"
+         "  --rng NAME          noise generator: %s (default, counter-based)\n"
+         "                      or a GSL generator (mt19937, taus2, ...)\n"
+         "  --skin S|auto       neighbour-list skin, a (default auto: 30 rms\n"
+         "                      displacements per step, within [0.3, 1])\n"
          "  -o, --output FILE   CSV time series to write (required)\n"
          "  --final FILE        also write the final state as a network "
          "(default: none)\n"
@@ -110,7 +112,7 @@ static void print_help(void)
          "\n"
          "columns: %s\n",
          SHELLBD_DT_DEFAULT, default_seed, default_sample_every,
-         SHELLBD_RNG_DEFAULT, default_skin, columns);
+         SHELLBD_NOISE_PHILOX, columns);
 }
 
 static int parse_option(int c, run_options *o)
@@ -127,7 +129,7 @@ static int parse_option(int c, run_options *o)
                                &o->sample_every);
   case OPT_PRESET: return cli_preset(cmd, "--preset", optarg, &o->preset);
   case OPT_RNG: o->rng = optarg; return CLI_EXIT_OK;
-  case OPT_SKIN: return cli_nonnegative_double(cmd, "--skin", optarg, &o->skin);
+  case OPT_SKIN: return cli_skin(cmd, "--skin", optarg, &o->skin);
   case 'o': o->output = optarg; return CLI_EXIT_OK;
   case OPT_FINAL: o->final = optarg; return CLI_EXIT_OK;
   case OPT_XYZ: o->xyz = optarg; return CLI_EXIT_OK;
@@ -157,7 +159,7 @@ static int parse_options(int argc, char **argv, run_options *o)
     .network = NULL, .tension = NAN, .kT = NAN, .drag = NAN, .time = NAN,
     .dt = SHELLBD_DT_DEFAULT, .sample_every = default_sample_every,
     .skin = default_skin, .seed = default_seed,
-    .preset = SHELLBD_PRESET_PAPER, .rng = SHELLBD_RNG_DEFAULT,
+    .preset = SHELLBD_PRESET_PAPER, .rng = SHELLBD_NOISE_DEFAULT,
     .output = NULL, .final = NULL, .xyz = NULL,
     .tau_zero = 0, .drag_zero = 0, .kT_zero = -1, .zero_solver = 0
   };
@@ -224,7 +226,7 @@ static int plan_run(const run_options *o, run_plan *plan)
   if (o->preset == SHELLBD_PRESET_AUTHORS_CODE && !(o->kT > 0.0))
     return cli_usage_error(cmd, "--kT: the authors-code preset needs kT > 0 "
                            "(its drag is 1/kT), got %g", o->kT);
-  if ((rc = cli_rng_name(cmd, "--rng", o->rng)) != CLI_EXIT_OK)
+  if ((rc = cli_noise_name(cmd, "--rng", o->rng)) != CLI_EXIT_OK)
     return rc;
   plan->stage = shellbd_preset_sim_stage(o->preset, o->kT);
   cli_trajectory_params *t = &plan->traj;
@@ -234,7 +236,9 @@ static int plan_run(const run_options *o, run_plan *plan)
   t->bd.tension = o->tension;
   t->rng = o->rng;
   t->seed = o->seed;
-  t->skin = o->skin;
+  t->skin = o->skin == SHELLBD_SKIN_AUTO
+                ? shellbd_bd_skin_auto(t->bd.dt, t->bd.kT, t->bd.drag)
+                : o->skin;
   shellbd_error err = { 0 };
   int status = shellbd_bd_params_check(&t->bd, &err);
   if (status != SHELLBD_OK)
@@ -299,6 +303,10 @@ static int describe_run(const run_options *o, const run_plan *plan,
   if (!s) s = shellbd_meta_set(m, "rng", t->rng);
   if (!s) s = shellbd_meta_setf(m, "seed", "%lu", t->seed);
   if (!s) s = shellbd_meta_set_double(m, "skin", t->skin);
+  if (!s) s = shellbd_meta_set(m, "skin_from",
+                               o->skin == SHELLBD_SKIN_AUTO
+                                   ? "auto: min(1, max(0.3, 30 sqrt(2 kT_eff dt / drag)))"
+                                   : "--skin");
   if (!s) s = shellbd_meta_set(m, "units", "length a, force f0, time tau, "
                                "energy f0 a");
   if (!s) s = shellbd_meta_set(m, "energy", "total U incl. the load "

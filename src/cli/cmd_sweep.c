@@ -118,7 +118,9 @@ static void print_help(void)
       "  --path P            independent | up | up-down (default independent: every\n"
       "                      tension from the built shell; up/up-down continue from\n"
       "                      the previous tension's state: hysteresis)\n"
-      "  --dt DT (5e-4)  --sample-every t (1)  --rng NAME (mt19937)  --skin S (0.3)\n"
+      "  --dt DT (5e-4)  --sample-every t (1)  --rng NAME (philox4x64-10, or a GSL\n"
+      "  generator: mt19937, taus2, ...; a GSL one also builds the shells)\n"
+      "  --skin S|auto (auto: 30 rms displacements per step, within [0.3, 1] a)\n"
       "  --z Z (6)  --zmax Z (8)  --kexc K (100)  --seed S (master seed, 1)\n"
       "running:\n"
       "  --jobs J            J processes on this machine (default 1)\n"
@@ -282,14 +284,17 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
     case OPT_DT: st = cli_positive_double(cmd, "--dt", optarg, &plan->dt); plan->build.dt = plan->dt; break;
     case OPT_SAMPLE_EVERY: st = cli_positive_double(cmd, "--sample-every", optarg, &plan->sample_every); break;
     case OPT_RNG:
-      st = cli_rng_name(cmd, "--rng", optarg);
+      st = cli_noise_name(cmd, "--rng", optarg);
       if (st == CLI_EXIT_OK && strlen(optarg) >= sizeof plan->rng)
         return cli_usage_error(cmd, "--rng: name too long");
       if (st == CLI_EXIT_OK)
         strcpy(plan->rng, optarg);
-      plan->build.rng = optarg;
+      /* a GSL generator also builds the shells; under counter-based noise
+       * they are built with GSL's default (SHELLBD_RNG_DEFAULT) */
+      if (!shellbd_noise_name_counter_based(optarg))
+        plan->build.rng = optarg;
       break;
-    case OPT_SKIN: st = cli_nonnegative_double(cmd, "--skin", optarg, &plan->skin); break;
+    case OPT_SKIN: st = cli_skin(cmd, "--skin", optarg, &plan->skin); break;
     case OPT_Z: st = cli_positive_int(cmd, "--z", optarg, &plan->build.z); z_given = 1; break;
     case OPT_ZMAX: st = cli_positive_int(cmd, "--zmax", optarg, &plan->build.z_max); break;
     case OPT_KEXC: st = cli_positive_double(cmd, "--kexc", optarg, &plan->build.k_exc); break;

@@ -173,6 +173,32 @@ int cli_rng_name(const char *cmd, const char *opt, const char *name)
   return CLI_EXIT_OK;
 }
 
+int cli_noise_name(const char *cmd, const char *opt, const char *name)
+{
+  if (shellbd_noise_name_counter_based(name))
+    return CLI_EXIT_OK;
+  shellbd_error err = { 0 };
+  gsl_rng *rng = shellbd_rng_alloc(name, 1, &err);
+  if (rng == NULL) {
+    if (err.status == SHELLBD_ENOMEM)
+      return cli_runtime_error(cmd, "%s: %s", opt, err.message);
+    return cli_usage_error(cmd, "%s: unknown generator '%s' (expected %s or "
+                           "a GSL generator such as mt19937)", opt, name,
+                           SHELLBD_NOISE_PHILOX);
+  }
+  gsl_rng_free(rng);
+  return CLI_EXIT_OK;
+}
+
+int cli_skin(const char *cmd, const char *opt, const char *text, double *out)
+{
+  if (strcmp(text, "auto") == 0) {
+    *out = SHELLBD_SKIN_AUTO;
+    return CLI_EXIT_OK;
+  }
+  return cli_nonnegative_double(cmd, opt, text, out);
+}
+
 int cli_missing(const char *cmd, const char *opt)
 {
   return cli_usage_error(cmd, "%s: required option missing", opt);

@@ -84,6 +84,10 @@ int cli_preset(const char *cmd, const char *opt, const char *text,
                int *preset);
 /* The generator name must be one GSL knows (checked by allocating it). */
 int cli_rng_name(const char *cmd, const char *opt, const char *name);
+/* The noise generator of a BD run: SHELLBD_NOISE_PHILOX or a GSL name. */
+int cli_noise_name(const char *cmd, const char *opt, const char *name);
+/* --skin: "auto" (SHELLBD_SKIN_AUTO) or a number >= 0. */
+int cli_skin(const char *cmd, const char *opt, const char *text, double *out);
 /* The message for a required option that was not given. */
 int cli_missing(const char *cmd, const char *opt);
 
@@ -174,7 +178,7 @@ typedef struct {
   shellbd_bd_params bd;           /* dt, textbook drag and kT, tension */
   unsigned long long steps;       /* Euler-Maruyama steps */
   unsigned long long sample_steps;/* steps between samples (>= 1) */
-  const char *rng;                /* GSL generator name */
+  const char *rng;                /* noise generator (noise.h) */
   unsigned long seed;
   double skin;                    /* neighbour-list skin, a */
 } cli_trajectory_params;
