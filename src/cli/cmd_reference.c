@@ -21,7 +21,14 @@
  *        stated path: the steady state of the gradient flow at F = 0 from
  *        the network's positions (zerot.h relax + Newton), then
  *        natural-parameter continuation in F (sub-steps <= 0.1 f0) through
- *        the listed tensions in increasing order. */
+ *        the listed tensions in increasing order.
+ *  bd NET --kT T -o traj.csv     a short Euler-Maruyama trajectory (Eq. 2)
+ *        from the network's positions under the documented counter-based
+ *        noise (docs/model.md; stage 0, steps 0, 1, ...), positions at
+ *        step 0, every --every steps and the last; --noise-output also
+ *        writes the Philox words and Gaussians of the first --noise-steps
+ *        steps.  Another implementation with the same noise follows the
+ *        same trajectory up to round-off (docs/validating.md). */
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -73,7 +80,16 @@ static void print_help(void)
       "  lambda_shape,unstable,residual,method.\n"
       "  --save-states PREFIX  each equilibrium as PREFIX-<k>.net\n"
       "  --step S              largest continuation sub-step, f0 (0.1)\n"
-      "  --force-tol T         steady state: max |f_i| <= T, f0 (1e-9)\n");
+      "  --force-tol T         steady state: max |f_i| <= T, f0 (1e-9)\n"
+      "       shellbd reference bd NET --kT T -o traj.csv [--steps M] [--every K]\n"
+      "                         [--dt DT] [--drag Z] [--force F] [--seed S]\n"
+      "                         [--skin S] [--noise-output noise.csv]\n"
+      "                         [--noise-steps S]\n"
+      "bd: M (1000) Euler-Maruyama steps of Eq. 2 from r0 under the counter-\n"
+      "  based noise philox4x64-10 (docs/model.md; stage 0), dt (5e-4), drag\n"
+      "  (1), F (0), seed (1), skin (0.3).  Columns step,bead,x,y,z at step 0,\n"
+      "  every K (500) steps and the last.  --noise-output: step,bead,w0..w3\n"
+      "  (the Philox words),xi_x,xi_y,xi_z of the first S (2) steps.\n");
 }
 
 /* ---- states ------------------------------------------------------------- */
@@ -530,11 +546,250 @@ static int run_tzero(int argc, char **argv, const char *command)
   return rc;
 }
 
+/* ---- bd: the same noise, the same trajectory ----------------------------- */
+
+typedef struct {
+  const char *network, *output, *noise_output;
+  double kT, dt, drag, tension, skin;
+  unsigned long seed, steps, every, noise_steps;
+} bd_options;
+
+enum { OPT_KT = 300, OPT_DT, OPT_DRAG, OPT_FORCE, OPT_SEED, OPT_STEPS,
+       OPT_EVERY, OPT_NOISE_OUTPUT, OPT_NOISE_STEPS, OPT_SKIN };
+
+static int write_snapshot(FILE *s, unsigned long step, const double *r,
+                          size_t n)
+{
+  int failed = 0;
+  for (size_t i = 0; i < n && !failed; i++)
+    failed |= fprintf(s, "%lu,%zu,%.17g,%.17g,%.17g\n", step, i, r[i],
+                      r[n + i], r[2 * n + i]) < 0;
+  return failed;
+}
+
+/* The words and Gaussians of steps 0 .. noise_steps - 1 (stage 0). */
+static int write_noise(const bd_options *o, const shellbd_network *net,
+                       const char *command)
+{
+  const size_t n = net->n_beads;
+  shellbd_error err = { 0 };
+  shellbd_noise *noise = shellbd_noise_alloc(SHELLBD_NOISE_PHILOX, o->seed,
+                                             &err);
+  double *xi = malloc(3 * n * sizeof *xi);
+  shellbd_meta *meta = shellbd_meta_alloc();
+  shellbd_output *out = NULL;
+  int rc = CLI_EXIT_OK;
+  if (noise == NULL || xi == NULL || meta == NULL)
+    rc = cli_runtime_error(cmd, "out of memory");
+  int status = SHELLBD_OK;
+  if (rc == CLI_EXIT_OK) {
+    status = cli_meta_provenance(meta, command);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set(meta, "rng", SHELLBD_NOISE_PHILOX);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_setf(meta, "seed", "%lu", o->seed);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_setf(meta, "stream", "%u",
+                                 (unsigned) SHELLBD_STREAM_BD_NOISE);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_setf(meta, "stage", "%u", SHELLBD_STAGE_PLAIN);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set(meta, "layout",
+                                "key = (seed, stream), counter = (bead, step, "
+                                "stage, 0); w0..w3 = Philox4x64-10(counter, "
+                                "key); xi as docs/model.md");
+    if (status != SHELLBD_OK)
+      rc = cli_runtime_error(cmd, "out of memory");
+  }
+  if (rc == CLI_EXIT_OK)
+    rc = cli_open_output(cmd, "--noise-output", o->noise_output, &out);
+  int failed = 0;
+  if (rc == CLI_EXIT_OK) {
+    FILE *s = shellbd_output_stream(out);
+    failed |= cli_write_header(s, meta, NULL) != SHELLBD_OK;
+    failed |= fputs("step,bead,w0,w1,w2,w3,xi_x,xi_y,xi_z\n", s) < 0;
+    const uint64_t key[2] = { o->seed, SHELLBD_STREAM_BD_NOISE };
+    for (unsigned long step = 0; step < o->noise_steps && !failed; step++) {
+      shellbd_noise_gaussians(noise, SHELLBD_STAGE_PLAIN, step, n, xi);
+      for (size_t i = 0; i < n && !failed; i++) {
+        const uint64_t counter[4] = { i, step, SHELLBD_STAGE_PLAIN, 0 };
+        uint64_t w[4];
+        shellbd_noise_philox(key, counter, w);
+        failed |= fprintf(s, "%lu,%zu,%llu,%llu,%llu,%llu,%.17g,%.17g,%.17g\n",
+                          step, i, (unsigned long long) w[0],
+                          (unsigned long long) w[1], (unsigned long long) w[2],
+                          (unsigned long long) w[3], xi[i], xi[n + i],
+                          xi[2 * n + i]) < 0;
+      }
+    }
+    if (failed)
+      rc = cli_runtime_error(cmd, "%s: write failed", o->noise_output);
+  }
+  if (rc == CLI_EXIT_OK) {
+    status = shellbd_output_commit(out, &err);
+    out = NULL;
+    if (status != SHELLBD_OK)
+      rc = cli_runtime_error(cmd, "%s", err.message);
+  }
+  shellbd_output_abort(out);
+  shellbd_meta_free(meta);
+  free(xi);
+  shellbd_noise_free(noise);
+  return rc;
+}
+
+static int run_bd(int argc, char **argv, const char *command)
+{
+  static const struct option options[] = {
+    { "kT", required_argument, NULL, OPT_KT },
+    { "dt", required_argument, NULL, OPT_DT },
+    { "drag", required_argument, NULL, OPT_DRAG },
+    { "force", required_argument, NULL, OPT_FORCE },
+    { "seed", required_argument, NULL, OPT_SEED },
+    { "steps", required_argument, NULL, OPT_STEPS },
+    { "every", required_argument, NULL, OPT_EVERY },
+    { "skin", required_argument, NULL, OPT_SKIN },
+    { "noise-output", required_argument, NULL, OPT_NOISE_OUTPUT },
+    { "noise-steps", required_argument, NULL, OPT_NOISE_STEPS },
+    { "output", required_argument, NULL, 'o' },
+    { "help", no_argument, NULL, 'h' },
+    { NULL, 0, NULL, 0 }
+  };
+  bd_options o = { .kT = NAN, .dt = SHELLBD_DT_DEFAULT, .drag = 1.0,
+                   .tension = 0.0, .skin = 0.3, .seed = 1, .steps = 1000,
+                   .every = 500, .noise_steps = 2 };
+  optind = 1;
+  opterr = 0;
+  int c, rc = CLI_EXIT_OK;
+  while ((c = getopt_long(argc, argv, ":o:h", options, NULL)) != -1) {
+    switch (c) {
+    case 'h': print_help(); return -1;
+    case 'o': o.output = optarg; break;
+    case OPT_KT: rc = cli_nonnegative_double(cmd, "--kT", optarg, &o.kT); break;
+    case OPT_DT: rc = cli_positive_double(cmd, "--dt", optarg, &o.dt); break;
+    case OPT_DRAG: rc = cli_positive_double(cmd, "--drag", optarg, &o.drag); break;
+    case OPT_FORCE: rc = cli_finite_double(cmd, "--force", optarg, &o.tension); break;
+    case OPT_SEED: rc = cli_positive_ulong(cmd, "--seed", optarg, &o.seed); break;
+    case OPT_STEPS: rc = cli_positive_ulong(cmd, "--steps", optarg, &o.steps); break;
+    case OPT_EVERY: rc = cli_positive_ulong(cmd, "--every", optarg, &o.every); break;
+    case OPT_SKIN: rc = cli_nonnegative_double(cmd, "--skin", optarg, &o.skin); break;
+    case OPT_NOISE_OUTPUT: o.noise_output = optarg; break;
+    case OPT_NOISE_STEPS: rc = cli_positive_ulong(cmd, "--noise-steps", optarg, &o.noise_steps); break;
+    default: return cli_getopt_error(cmd, c, argv);
+    }
+    if (rc != CLI_EXIT_OK)
+      return rc;
+  }
+  if (optind >= argc)
+    return cli_usage_error(cmd, "bd: missing the network file");
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
+  if (rc != CLI_EXIT_OK)
+    return rc;
+  o.network = argv[optind];
+  if (isnan(o.kT))
+    return cli_missing(cmd, "--kT");
+  if (o.output == NULL)
+    return cli_missing(cmd, "-o");
+  if (o.noise_output != NULL && strcmp(o.noise_output, o.output) == 0)
+    return cli_usage_error(cmd, "--noise-output: '%s' is also the -o file",
+                           o.output);
+  shellbd_bd_params bp = { o.dt, o.drag, o.kT, o.tension };
+  shellbd_error err = { 0 };
+  if (shellbd_bd_params_check(&bp, &err) != SHELLBD_OK)
+    return cli_usage_error(cmd, "%s", err.message);
+  shellbd_network *net = NULL;
+  int status = shellbd_network_read(o.network, &net, &err);
+  if (status != SHELLBD_OK)
+    return cli_input_error(cmd, status, &err);
+  const size_t n = net->n_beads;
+  double *r = malloc(3 * n * sizeof *r);
+  shellbd_meta *meta = shellbd_meta_alloc();
+  shellbd_bd *bd = NULL;
+  shellbd_output *out = NULL;
+  if (r == NULL || meta == NULL)
+    rc = cli_runtime_error(cmd, "out of memory");
+  if (rc == CLI_EXIT_OK) {
+    memcpy(r, net->r, 3 * n * sizeof *r);
+    bd = shellbd_bd_alloc(net, SHELLBD_NOISE_PHILOX, o.seed, o.skin, &err);
+    if (bd == NULL)
+      rc = cli_library_error(cmd, err.status ? err.status : SHELLBD_ENOMEM,
+                             &err);
+  }
+  /* No compare.* tolerance: the bound on another implementation's
+   * difference depends on the trajectory (round-off amplified by the
+   * Hessian's negative part; docs/validating.md, tests/trajectory_numpy.py). */
+  if (rc == CLI_EXIT_OK) {
+    status = cli_meta_provenance(meta, command);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set(meta, "scheme",
+                                "r <- r + (f(r) / drag) dt + sqrt(2 kT dt / "
+                                "drag) xi, f of Eq. 1 and the load");
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set(meta, "rng", SHELLBD_NOISE_PHILOX);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_setf(meta, "seed", "%lu", o.seed);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_setf(meta, "stage", "%u", SHELLBD_STAGE_PLAIN);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set_double(meta, "kT", o.kT);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set_double(meta, "drag", o.drag);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set_double(meta, "dt", o.dt);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set_double(meta, "tension", o.tension);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_setf(meta, "steps", "%lu", o.steps);
+    if (status == SHELLBD_OK)
+      status = shellbd_meta_set_double(meta, "skin", o.skin);
+    if (status != SHELLBD_OK)
+      rc = cli_runtime_error(cmd, "out of memory");
+  }
+  if (rc == CLI_EXIT_OK && o.noise_output != NULL)
+    rc = write_noise(&o, net, command);
+  if (rc == CLI_EXIT_OK)
+    rc = cli_open_output(cmd, "-o", o.output, &out);
+  FILE *s = out != NULL ? shellbd_output_stream(out) : NULL;
+  int failed = 0;
+  if (rc == CLI_EXIT_OK) {
+    failed |= cli_write_header(s, meta, net) != SHELLBD_OK;
+    failed |= fputs("step,bead,x,y,z\n", s) < 0;
+    failed |= write_snapshot(s, 0, r, n);
+  }
+  for (unsigned long step = 1; step <= o.steps && rc == CLI_EXIT_OK && !failed;
+       step++) {
+    status = shellbd_bd_step(bd, net, r, &bp, &err);
+    if (status != SHELLBD_OK) {
+      rc = cli_library_error(cmd, status, &err);
+      break;
+    }
+    if (step % o.every == 0 || step == o.steps)
+      failed |= write_snapshot(s, step, r, n);
+  }
+  if (rc == CLI_EXIT_OK && failed)
+    rc = cli_runtime_error(cmd, "%s: write failed", o.output);
+  if (rc == CLI_EXIT_OK) {
+    status = shellbd_output_commit(out, &err);
+    out = NULL;
+    if (status != SHELLBD_OK)
+      rc = cli_runtime_error(cmd, "%s", err.message);
+  }
+  shellbd_output_abort(out);
+  if (rc == CLI_EXIT_OK)
+    printf("%s bd: %lu steps at kT = %g -> %s\n", cmd, o.steps, o.kT,
+           o.output);
+  shellbd_bd_free(bd);
+  shellbd_meta_free(meta);
+  free(r);
+  shellbd_network_free(net);
+  return rc;
+}
+
 int shellbd_cli_reference(int argc, char **argv)
 {
   if (argc < 2) {
-    return cli_usage_error(cmd, "expected 'forces' or 'tzero' (see 'shellbd "
-                           "reference --help')");
+    return cli_usage_error(cmd, "expected 'forces', 'tzero' or 'bd' (see "
+                           "'shellbd reference --help')");
   }
   if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
     print_help();
@@ -548,8 +803,11 @@ int shellbd_cli_reference(int argc, char **argv)
     rc = run_forces(argc - 1, argv + 1, command);
   else if (strcmp(argv[1], "tzero") == 0)
     rc = run_tzero(argc - 1, argv + 1, command);
+  else if (strcmp(argv[1], "bd") == 0)
+    rc = run_bd(argc - 1, argv + 1, command);
   else
-    rc = cli_usage_error(cmd, "'%s': expected 'forces' or 'tzero'", argv[1]);
+    rc = cli_usage_error(cmd, "'%s': expected 'forces', 'tzero' or 'bd'",
+                         argv[1]);
   free(command);
   return rc < 0 ? CLI_EXIT_OK : rc;
 }
