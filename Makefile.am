@@ -309,6 +309,10 @@ CLI_SOURCES += src/cli/validate.c src/cli/validate.h src/cli/cmd_export.c \
 	src/cli/cmd_import.c src/cli/cmd_compare.c src/cli/cmd_reference.c
 CHECK_TESTS += tests/check_export
 SHELL_TESTS += tests/reference_check.sh tests/lammps_crosscheck.sh
+# The counter-based noise and the BD step re-implemented in numpy (issue 27;
+# SKIP, exit 77, without a Python that has numpy).
+SHELL_TESTS += tests/numpy_noise.sh
+EXTRA_DIST += tests/numpy_noise.py
 
 # ---------------------------------------------------------------- zero temperature
 # The SUNDIALS force balance (issue 3, docs/zerot.md): `solve`, `relax`, the
