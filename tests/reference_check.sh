@@ -2,7 +2,8 @@
 # tests/reference_check.sh: regenerates the reference data of
 # verify/reference/ (its generate.sh) and compares each item with the
 # stored one (issue 8; verify/reference/README.md):
-#   networks, bd     bit-identical for our own generator (cmp), after
+#   networks, bd,    bit-identical for our own generator (cmp), after
+#   trajectory
 #                    dropping the provenance lines program, library and
 #                    command (a new version number is not a new physics);
 #   forces, tzero    `shellbd compare` within the tolerances recorded in
@@ -77,6 +78,17 @@ if SHELLBD="$SHELLBD" sh "$ref/generate.sh" "$tmp/data" bd > /dev/null; then
   done
 else
   bad "generate.sh bd failed"
+fi
+
+# The same-noise trajectories and their noise (counter-based): bit for bit.
+if SHELLBD="$SHELLBD" NETWORKS="$ref/networks" sh "$ref/generate.sh" \
+     "$tmp/data" trajectory > /dev/null; then
+  for f in "$ref"/trajectory/*.csv; do
+    same_bits "$f" "$tmp/data/trajectory/$(basename "$f")" \
+      "trajectory/$(basename "$f")"
+  done
+else
+  bad "generate.sh trajectory failed"
 fi
 
 # The comparison must notice a change: the N = 80 forces with one force

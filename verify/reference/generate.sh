@@ -6,7 +6,7 @@
 #
 #   SHELLBD=./shellbd sh verify/reference/generate.sh OUTDIR [ITEM...]
 #
-# ITEM: networks forces tzero bd (default: all).  forces and tzero read the
+# ITEM: networks forces tzero bd trajectory (default: all).  forces and tzero read the
 # networks of $NETWORKS (default: OUTDIR/networks when the networks item is
 # made in the same call, else the stored ones beside this script), so that
 # they test the energy and the solver, not the construction; they are
@@ -21,9 +21,9 @@ case $SHELLBD in
 */*) SHELLBD=$(cd "$(dirname "$SHELLBD")" && pwd)/$(basename "$SHELLBD") ;;
 esac
 here=$(cd "$(dirname "$0")" && pwd)
-out=${1:?usage: generate.sh OUTDIR [networks forces tzero bd]}
+out=${1:?usage: generate.sh OUTDIR [networks forces tzero bd trajectory]}
 shift
-items=${*:-networks forces tzero bd}
+items=${*:-networks forces tzero bd trajectory}
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 case " $items " in
@@ -79,13 +79,32 @@ for item in $items; do
     ;;
   bd)
     # The paper's protocol in miniature (every stage present, < 10 s per
-    # preset): N = 80, R = 2, tensions 0 and 5, 3 shells, kT = 0.1.
+    # preset): N = 80, R = 2, tensions 0 and 5, 3 shells, kT = 0.1; under
+    # the GSL generator mt19937 (sweep-PRESET.csv, the references from
+    # before issue 27) and under the default counter-based noise
+    # (sweep-PRESET-philox.csv, docs/model.md).
     for preset in paper authors-code; do
       "$SHELLBD" sweep --preset "$preset" --kT 0.1 --beads 80 --radius 2 \
         --force 0,5 --shells 3 --tau-build 10 --tau-zero 10 --tau-sim 30 \
-        --window 20 --quiet -o "sweep-$preset.csv" > /dev/null
+        --window 20 --rng mt19937 --quiet -o "sweep-$preset.csv" > /dev/null
       rm -rf "sweep-$preset.csv.work"
+      "$SHELLBD" sweep --preset "$preset" --kT 0.1 --beads 80 --radius 2 \
+        --force 0,5 --shells 3 --tau-build 10 --tau-zero 10 --tau-sim 30 \
+        --window 20 --quiet -o "sweep-$preset-philox.csv" > /dev/null
+      rm -rf "sweep-$preset-philox.csv.work"
     done
+    ;;
+  trajectory)
+    # Same noise, same trajectory (docs/validating.md): 1000 Euler-Maruyama
+    # steps of the N = 250 shell at F = 2 under the counter-based noise,
+    # kT = 1 and 1e-3, positions every 500 steps; the noise of the first
+    # two steps of the first, word for word.
+    inputs
+    "$SHELLBD" reference bd ../networks/shell-N250.net --kT 1 --force 2 \
+      --seed 2385 --noise-output noise-shell-N250.csv \
+      -o trajectory-shell-N250-kT1.csv > /dev/null
+    "$SHELLBD" reference bd ../networks/shell-N250.net --kT 1e-3 --force 2 \
+      --seed 2385 -o trajectory-shell-N250-kT0.001.csv > /dev/null
     ;;
   *)
     echo "generate.sh: unknown item '$item'" >&2
