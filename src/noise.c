@@ -118,10 +118,23 @@ static const double ln2_hi = 0x1.62e42fee00000p-1,
                     ln2_lo = 0x1.a39ef35793c76p-33,
                     sqrt_half = 0x1.6a09e667f3bcdp-1;
 
-double shellbd_noise_log(double u)
+/* frexp for a normal u > 0, by its bits (the same m and e; it compiles to
+ * integer operations that vectorise, where frexp is a call). */
+static inline double split_exponent(double u, int64_t *e)
 {
-  int e;
-  double m = frexp(u, &e);
+  uint64_t bits;
+  memcpy(&bits, &u, sizeof bits);
+  *e = (int64_t) ((bits >> 52) & 0x7ff) - 1022;
+  bits = (bits & ((UINT64_C(1) << 52) - 1)) | (UINT64_C(0x3fe) << 52);
+  double m;
+  memcpy(&m, &bits, sizeof m);
+  return m;
+}
+
+static inline double log_inline(double u)
+{
+  int64_t e;
+  double m = split_exponent(u, &e);
   if (m < sqrt_half) {
     m = 2 * m;
     e = e - 1;
@@ -129,11 +142,17 @@ double shellbd_noise_log(double u)
   double f = m - 1;
   double s = f / (m + 1);
   double z = s * s;
-  double p = log_coefficient[9];
-  for (int k = 8; k >= 0; k--)
-    p = p * z + log_coefficient[k];
+  const double *a = log_coefficient; /* Horner, written out */
+  double p = ((((((((a[9] * z + a[8]) * z + a[7]) * z + a[6]) * z + a[5])
+                 * z + a[4]) * z + a[3]) * z + a[2]) * z + a[1]) * z + a[0];
   double ln_m = 2 * s + s * (z * p);
-  return e * ln2_hi + (e * ln2_lo + ln_m);
+  double de = (double) e;
+  return de * ln2_hi + (de * ln2_lo + ln_m);
+}
+
+double shellbd_noise_log(double u)
+{
+  return log_inline(u);
 }
 
 /* Taylor polynomials on |y| <= pi/4: sin to y^17, cos to y^18 (the first
@@ -150,53 +169,69 @@ static const double cos_coefficient[9] = { /* k = 1..9 */
   -0x1.93974a8c07c9dp-37, 0x1.ae7f3e733b81fp-45, -0x1.6827863b97d97p-53
 };
 
-void shellbd_noise_sincos(double y, double *s, double *c)
+static inline void sincos_inline(double y, double *s, double *c)
 {
   double z = y * y;
-  double ps = sin_coefficient[7];
-  for (int k = 6; k >= 0; k--)
-    ps = ps * z + sin_coefficient[k];
-  double pc = cos_coefficient[8];
-  for (int k = 7; k >= 0; k--)
-    pc = pc * z + cos_coefficient[k];
+  const double *a = sin_coefficient, *b = cos_coefficient; /* Horner */
+  double ps = ((((((a[7] * z + a[6]) * z + a[5]) * z + a[4]) * z + a[3])
+                * z + a[2]) * z + a[1]) * z + a[0];
+  double pc = (((((((b[8] * z + b[7]) * z + b[6]) * z + b[5]) * z + b[4])
+                 * z + b[3]) * z + b[2]) * z + b[1]) * z + b[0];
   *s = y + y * (z * ps);
   *c = 1 + z * pc;
 }
 
+void shellbd_noise_sincos(double y, double *s, double *c)
+{
+  sincos_inline(y, s, c);
+}
+
 /* u in (0, 1] from the top 53 bits of w: exact. */
-static double uniform_open0(uint64_t w)
+static inline double uniform_open0(uint64_t w)
 {
   return (double) ((w >> 11) + 1) * 0x1p-53;
 }
 
-/* cos and sin of the angle of w: q pi/2 + y, exact reduction. */
-static void angle(uint64_t w, double *cos_theta, double *sin_theta)
+/* The angle of w: quadrant q and y in [-pi/4, pi/4), exact reduction. */
+static inline double angle_offset(uint64_t w, unsigned *q)
 {
   uint64_t j = w >> 11;
-  unsigned q = (unsigned) (j >> 51);
+  *q = (unsigned) (j >> 51);
   int64_t t = (int64_t) (j & ((UINT64_C(1) << 51) - 1)) - (INT64_C(1) << 50);
-  double y = (double) t * 0x1.921fb54442d18p-51; /* pi 2^-52 */
-  double s, c;
-  shellbd_noise_sincos(y, &s, &c);
-  switch (q) {
-  case 0: *cos_theta = c; *sin_theta = s; break;
-  case 1: *cos_theta = -s; *sin_theta = c; break;
-  case 2: *cos_theta = -c; *sin_theta = -s; break;
-  default: *cos_theta = s; *sin_theta = -c; break;
-  }
+  return (double) t * 0x1.921fb54442d18p-51; /* pi 2^-52 */
+}
+
+/* cos and sin of q pi/2 + y from c = cos y, s = sin y: a table lookup, not
+ * a branch (q is random). */
+static inline void rotate(unsigned q, double c, double s, double *cos_theta,
+                          double *sin_theta)
+{
+  const double table[4] = { c, -s, -c, s };
+  *cos_theta = table[q & 3];
+  *sin_theta = table[(q + 3) & 3];
 }
 
 void shellbd_noise_block_gaussians(const uint64_t w[4], double xi[3])
 {
-  double rho0 = sqrt(-2 * shellbd_noise_log(uniform_open0(w[0])));
-  double rho2 = sqrt(-2 * shellbd_noise_log(uniform_open0(w[2])));
-  double c1, s1, c3, s3;
-  angle(w[1], &c1, &s1);
-  angle(w[3], &c3, &s3);
-  xi[0] = rho0 * c1;
-  xi[1] = rho0 * s1;
-  xi[2] = rho2 * c3;
+  double rho0 = sqrt(-2 * log_inline(uniform_open0(w[0])));
+  double rho2 = sqrt(-2 * log_inline(uniform_open0(w[2])));
+  unsigned q1, q3;
+  double y1 = angle_offset(w[1], &q1), y3 = angle_offset(w[3], &q3);
+  double s1, c1, s3, c3, cos1, sin1, cos3, sin3;
+  sincos_inline(y1, &s1, &c1);
+  sincos_inline(y3, &s3, &c3);
+  rotate(q1, c1, s1, &cos1, &sin1);
+  rotate(q3, c3, s3, &cos3, &sin3);
+  xi[0] = rho0 * cos1;
+  xi[1] = rho0 * sin1;
+  xi[2] = rho2 * cos3;
 }
+
+/* Beads per batch of shellbd_noise_gaussians: each pass over a batch is a
+ * loop of independent iterations (Philox rounds, then the logarithms, then
+ * the polynomials), which the processor overlaps; one bead at a time would
+ * wait on each dependency chain in turn. */
+#define BATCH 64
 
 void shellbd_noise_gaussians(shellbd_noise *noise, uint64_t stage,
                              uint64_t step, size_t n, double *xi)
@@ -206,15 +241,34 @@ void shellbd_noise_gaussians(shellbd_noise *noise, uint64_t stage,
       xi[k] = gsl_ran_gaussian_ziggurat(noise->gsl, 1.0);
     return;
   }
-  const uint64_t key[2] = { noise->seed, SHELLBD_STREAM_BD_NOISE };
-  for (size_t i = 0; i < n; i++) {
-    const uint64_t counter[4] = { (uint64_t) i, step, stage, 0 };
-    uint64_t w[4];
-    double g[3];
-    shellbd_noise_philox(key, counter, w);
-    shellbd_noise_block_gaussians(w, g);
-    xi[i] = g[0];
-    xi[n + i] = g[1];
-    xi[2 * n + i] = g[2];
+  const philox4x64_key_t key = { { noise->seed, SHELLBD_STREAM_BD_NOISE } };
+  for (size_t first = 0; first < n; first += BATCH) {
+    size_t count = n - first < BATCH ? n - first : BATCH;
+    uint64_t w[4][BATCH];
+    double rho0[BATCH], rho2[BATCH], y1[BATCH], y3[BATCH];
+    unsigned q1[BATCH], q3[BATCH];
+    for (size_t b = 0; b < count; b++) {
+      philox4x64_ctr_t c = { { (uint64_t) (first + b), step, stage, 0 } };
+      philox4x64_ctr_t r = philox4x64_R(10, c, key);
+      for (int a = 0; a < 4; a++)
+        w[a][b] = r.v[a];
+    }
+    for (size_t b = 0; b < count; b++) {
+      rho0[b] = sqrt(-2 * log_inline(uniform_open0(w[0][b])));
+      rho2[b] = sqrt(-2 * log_inline(uniform_open0(w[2][b])));
+      y1[b] = angle_offset(w[1][b], &q1[b]);
+      y3[b] = angle_offset(w[3][b], &q3[b]);
+    }
+    double *x = xi + first, *y = xi + n + first, *z = xi + 2 * n + first;
+    for (size_t b = 0; b < count; b++) {
+      double s1, c1, s3, c3, cos1, sin1, cos3, sin3;
+      sincos_inline(y1[b], &s1, &c1);
+      sincos_inline(y3[b], &s3, &c3);
+      rotate(q1[b], c1, s1, &cos1, &sin1);
+      rotate(q3[b], c3, s3, &cos3, &sin3);
+      x[b] = rho0[b] * cos1;
+      y[b] = rho0[b] * sin1;
+      z[b] = rho2[b] * cos3;
+    }
   }
 }
