@@ -81,7 +81,7 @@ else
 fi
 
 # The same-noise trajectories and their noise (counter-based): bit for bit.
-if SHELLBD="$SHELLBD" NETWORKS="$ref/networks" sh "$ref/generate.sh" \
+if SHELLBD="$SHELLBD" NETWORKS=$(cd "$ref/networks" && pwd) sh "$ref/generate.sh" \
      "$tmp/data" trajectory > /dev/null; then
   for f in "$ref"/trajectory/*.csv; do
     same_bits "$f" "$tmp/data/trajectory/$(basename "$f")" \
