@@ -3,12 +3,18 @@
  * `make check`.
  *
  * For shells of N beads at sigma = N / R^2 = 20 (R = sqrt(N / 20)) and for
- * each generator it measures, in one fresh process per N:
+ * each configuration NAME[:SKIN] (a generator, noise.h, and a skin, a
+ * number or auto; default mt19937:0.3, the step before issue 27, and
+ * philox4x64-10:auto, the default of new runs) it measures, in one fresh
+ * process per N:
  *   step     shellbd_bd_step (Eq. 2: forces, noise, the displacement check)
  *            at kT = 1e-3, dt = 5e-4, zeta = 1, F = 0, after a warm-up;
  *   floor    drawing the 3N Gaussians of one step alone
- *            (gsl_ran_gaussian_ziggurat, a generator of the same type): the
+ *            (shellbd_noise_gaussians, a generator of the same type): the
  *            cost no Euler-Maruyama step can avoid;
+ *   speedup  the first configuration's step time over this one's, the
+ *            median of per-block ratios of step blocks interleaved across
+ *            the configurations (the same run, the same load);
  *   forces   shellbd_forces_compute alone on a valid neighbour list, as
  *            the step calls it (bonds, pairs and the O(N) rebuild check;
  *            no energy; bonded pairs merged into the bond pass,
@@ -59,6 +65,7 @@
 #include "shellbd/forces.h"
 #include "shellbd/network.h"
 #include "shellbd/neighbours.h"
+#include "shellbd/noise.h"
 #include "shellbd/rng.h"
 
 #define MAX_SIZES 16
@@ -77,6 +84,9 @@ typedef struct {
   double block;   /* bead-steps per timed block */
   double warmup;  /* bead-steps of warm-up */
   const char *csv;
+  double warm_kT;                 /* the second pass (rebuild-heavy) */
+  size_t warm_sizes[MAX_SIZES];
+  int n_warm_sizes;
 } options;
 
 /* One row of results: one N, one generator. */
@@ -85,6 +95,7 @@ typedef struct {
   char rng[32];
   double bonds, pairs, contacts;  /* per bead */
   double step, floor, ratio, forces, forces_all, check, rebuild; /* ns/bead */
+  double speedup;  /* the first configuration's step / this one's */
   double rebuilds_per_1000;
   long maxrss_kb;  /* of the run process (memory_mode) */
 } row;
@@ -219,17 +230,47 @@ static int time_forces(const shellbd_network *net, const double *r,
   return 0;
 }
 
-/* The measurements for one generator; fills *out. */
-static int measure_rng(const shellbd_network *net, const char *rng_name,
+/* A configuration NAME[:SKIN]: the generator into name, the skin (a
+ * number, auto, or absent: the --skin default) into *skin. */
+static int parse_config(const char *config, double default_skin,
+                        char name[32], double *skin)
+{
+  const char *colon = strchr(config, ':');
+  size_t len = colon != NULL ? (size_t) (colon - config) : strlen(config);
+  if (len == 0 || len >= 32)
+    return -1;
+  memcpy(name, config, len);
+  name[len] = '\0';
+  *skin = default_skin;
+  if (colon == NULL)
+    return 0;
+  if (strcmp(colon + 1, "auto") == 0) {
+    *skin = shellbd_bd_skin_auto(step_params.dt, step_params.kT,
+                                 step_params.drag);
+    return 0;
+  }
+  char *end;
+  *skin = strtod(colon + 1, &end);
+  return *end == '\0' && *skin >= 0 && isfinite(*skin) ? 0 : -1;
+}
+
+/* The measurements for one configuration; fills *out. */
+static int measure_rng(const shellbd_network *net, const char *config,
                        const options *o, row *out)
 {
   size_t n = net->n_beads;
   shellbd_error err = {0};
-  shellbd_bd *bd = shellbd_bd_alloc(net, rng_name, 1, o->skin, &err);
-  gsl_rng *floor_rng = shellbd_rng_alloc(rng_name, 2, &err);
-  shellbd_neighbours *twin = shellbd_forces_neighbours_alloc(net, o->skin);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, o->skin);
-  shellbd_neighbours *all = shellbd_forces_neighbours_alloc(net, o->skin);
+  char rng_name[32];
+  double skin;
+  if (parse_config(config, o->skin, rng_name, &skin) != 0) {
+    fprintf(stderr, "bench_bd: --rng: bad configuration '%s'\n", config);
+    return 1;
+  }
+  shellbd_bd *bd = shellbd_bd_alloc(net, rng_name, 1, skin, &err);
+  shellbd_noise *floor_rng = shellbd_noise_alloc(rng_name, 2, &err);
+  shellbd_neighbours *twin = shellbd_forces_neighbours_alloc(net, skin);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, skin);
+  shellbd_neighbours *all = shellbd_forces_neighbours_alloc(net, skin);
   double *r = malloc(3 * n * sizeof *r), *buf = malloc(3 * n * sizeof *buf);
   int status = 1;
   if (bd == NULL || floor_rng == NULL || twin == NULL || nl == NULL
@@ -263,7 +304,7 @@ static int measure_rng(const shellbd_network *net, const char *rng_name,
       || shellbd_neighbours_update(all, r) != SHELLBD_OK)
     goto done;
   out->n = n;
-  snprintf(out->rng, sizeof out->rng, "%s", rng_name);
+  snprintf(out->rng, sizeof out->rng, "%s", config);
   out->bonds = (double) net->n_bonds / (double) n;
   out->pairs = (double) shellbd_neighbours_count(all) / (double) n;
   out->contacts = (double) contacts(net, r, all) / (double) n;
@@ -285,8 +326,7 @@ static int measure_rng(const shellbd_network *net, const char *rng_name,
 
     t = cpu_seconds();
     for (long s = 0; s < block; s++)
-      for (size_t k = 0; k < 3 * n; k++)
-        buf[k] = gsl_ran_gaussian_ziggurat(floor_rng, 1.0);
+      shellbd_noise_gaussians(floor_rng, 0, (uint64_t) s, n, buf);
     fl[rep] = (cpu_seconds() - t) * per;
     sink += buf[3 * n - 1];
     ratio[rep] = step[rep] / fl[rep];
@@ -328,19 +368,69 @@ done:
   shellbd_neighbours_free(nl);
   shellbd_neighbours_free(all);
   shellbd_neighbours_free(twin);
-  if (floor_rng != NULL)
-    gsl_rng_free(floor_rng);
+  shellbd_noise_free(floor_rng);
   shellbd_bd_free(bd);
+  return status;
+}
+
+/* Step blocks of every configuration interleaved, rep after rep: each
+ * row's speedup is the median over blocks of the first configuration's
+ * time over its own. */
+static int measure_speedups(const shellbd_network *net, const options *o,
+                            row *rows)
+{
+  size_t n = net->n_beads;
+  shellbd_bd *bd[MAX_RNGS] = { NULL };
+  double *r[MAX_RNGS] = { NULL };
+  double t_step[MAX_RNGS][MAX_REPEATS];
+  int status = 1;
+  for (int g = 0; g < o->n_rngs; g++) {
+    char name[32];
+    double skin;
+    shellbd_error err = {0};
+    if (parse_config(o->rngs[g], o->skin, name, &skin) != 0
+        || (bd[g] = shellbd_bd_alloc(net, name, 1, skin, &err)) == NULL
+        || (r[g] = malloc(3 * n * sizeof *r[g])) == NULL) {
+      fprintf(stderr, "bench_bd: %s: setup failed\n", o->rngs[g]);
+      goto done;
+    }
+    memcpy(r[g], net->r, 3 * n * sizeof *r[g]);
+    for (long s = 0; s < 200; s++) /* the list built, caches warm */
+      if (step_or_report(bd[g], net, r[g]))
+        goto done;
+  }
+  long block = lround(fmax(20.0, o->block / (double) n));
+  for (int rep = 0; rep < o->repeats; rep++)
+    for (int g = 0; g < o->n_rngs; g++) {
+      double t = cpu_seconds();
+      for (long s = 0; s < block; s++)
+        if (step_or_report(bd[g], net, r[g]))
+          goto done;
+      t_step[g][rep] = cpu_seconds() - t;
+    }
+  for (int g = 0; g < o->n_rngs; g++) {
+    double ratio[MAX_REPEATS];
+    for (int rep = 0; rep < o->repeats; rep++)
+      ratio[rep] = t_step[0][rep] / t_step[g][rep];
+    rows[g].speedup = median(ratio, o->repeats);
+  }
+  status = 0;
+done:
+  for (int g = 0; g < o->n_rngs; g++) {
+    shellbd_bd_free(bd[g]);
+    free(r[g]);
+  }
   return status;
 }
 
 static void print_row_csv(FILE *s, const row *w)
 {
   fprintf(s,
-          "row,%zu,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n",
+          "row,%zu,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,"
+          "%.4f\n",
           w->n, w->rng, w->bonds, w->pairs, w->contacts, w->step, w->floor,
           w->ratio, w->forces, w->forces_all, w->check, w->rebuild,
-          w->rebuilds_per_1000);
+          w->rebuilds_per_1000, w->speedup);
 }
 
 static int measure_mode(const char *path, const options *o)
@@ -354,6 +444,10 @@ static int measure_mode(const char *path, const options *o)
       shellbd_network_free(net);
       return 1;
     }
+  if (measure_speedups(net, o, rows)) {
+    shellbd_network_free(net);
+    return 1;
+  }
   for (int g = 0; g < o->n_rngs; g++)
     print_row_csv(stdout, &rows[g]);
   shellbd_network_free(net);
@@ -447,13 +541,13 @@ static int parse_row(const char *line, row *w)
 {
   char rng[32];
   int got = sscanf(line,
-                   "row,%zu,%31[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf",
+                   "row,%zu,%31[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf",
                    &w->n, rng, &w->bonds, &w->pairs, &w->contacts, &w->step,
                    &w->floor, &w->ratio, &w->forces, &w->forces_all,
-                   &w->check, &w->rebuild, &w->rebuilds_per_1000);
+                   &w->check, &w->rebuild, &w->rebuilds_per_1000, &w->speedup);
   snprintf(w->rng, sizeof w->rng, "%s", rng);
   w->maxrss_kb = 0;
-  return got == 13 ? 0 : -1;
+  return got == 14 ? 0 : -1;
 }
 
 /* Runs one child process that must print exactly one line starting with
@@ -468,54 +562,75 @@ static int run_one(char *const args[], const char *prefix, char line[512])
 }
 
 static void print_table(const options *o, const row *rows, int n_rows,
-                        long empty_kb)
+                        long empty_kb, double kT)
 {
-  printf("\n%6s %-8s %7s %7s %6s %7s %7s %6s %8s %7s %6s %6s %7s %7s\n",
-         "N", "rng", "step", "floor", "step/", "forces", "all", "check",
-         "rebuild", "reb per", "pairs", "cont-", "rss", "above");
-  printf("%6s %-8s %7s %7s %6s %7s %7s %6s %8s %7s %6s %6s %7s %7s\n", "",
-         "", "ns/bs", "ns/bs", "floor", "ns/bs", "ns/bs", "ns/bs", "ns/bead",
-         "1000 st", "/bead", "acts", "B/bead", "B/bead");
+  printf("\nkT = %g:\n%6s %-20s %7s %7s %6s %7s %7s %7s %6s %8s %7s %6s %6s "
+         "%7s %7s\n", kT,
+         "N", "rng:skin", "step", "floor", "step/", "speed-", "forces", "all",
+         "check", "rebuild", "reb per", "pairs", "cont-", "rss", "above");
+  printf("%6s %-20s %7s %7s %6s %7s %7s %7s %6s %8s %7s %6s %6s %7s %7s\n", "",
+         "", "ns/bs", "ns/bs", "floor", "up", "ns/bs", "ns/bs", "ns/bs",
+         "ns/bead", "1000 st", "/bead", "acts", "B/bead", "B/bead");
   for (int k = 0; k < n_rows; k++) {
     const row *w = &rows[k];
-    printf("%6zu %-8s %7.1f %7.1f %6.2f %7.1f %7.1f %6.2f %8.1f %7.2f %6.2f "
-           "%6.2f %7.0f %7.0f\n",
-           w->n, w->rng, w->step, w->floor, w->ratio, w->forces,
+    printf("%6zu %-20s %7.1f %7.1f %6.2f %7.2f %7.1f %7.1f %6.2f %8.1f %7.2f "
+           "%6.2f %6.2f %7.0f %7.0f\n",
+           w->n, w->rng, w->step, w->floor, w->ratio, w->speedup, w->forces,
            w->forces_all, w->check,
            w->rebuild, w->rebuilds_per_1000, w->pairs, w->contacts,
            1024.0 * (double) w->maxrss_kb / (double) w->n,
            1024.0 * (double) (w->maxrss_kb - empty_kb) / (double) w->n);
   }
   printf("ns/bs: ns per bead-step (median of %d blocks); step/floor: median "
-         "of the per-block ratios;\nrss: peak resident set of a process that "
-         "reads the network and steps (as shellbd run);\nabove: less an empty "
-         "process (%ld kB); forces: as the step (bonded pairs in the bond "
-         "pass);\nall: on a list of every pair; pairs, contacts: of that "
-         "list (contacts: closer than contact)\n",
-         o->repeats, empty_kb);
+         "of the per-block ratios;\nspeedup: %s's step over this one's, "
+         "median of interleaved blocks (same run);\nrss: peak resident set "
+         "of a process that reads the network and steps (as shellbd run);\n"
+         "above: less an empty process (%ld kB); forces: as the step (bonded "
+         "pairs in the bond pass);\nall: on a list of every pair; pairs, "
+         "contacts: of that list (contacts: closer than contact)\n",
+         o->repeats, o->rngs[0], empty_kb);
 }
 
-/* The goals of issue 9, from the rows. */
-static void print_goals(const options *o, const row *rows, int n_rows,
-                        long empty_kb)
+static const row *find_row(const row *rows, int n_rows, size_t n,
+                           const char *config)
 {
-  printf("\ngoals (issue 9):\n");
+  for (int k = 0; k < n_rows; k++)
+    if (rows[k].n == n && strcmp(rows[k].rng, config) == 0)
+      return &rows[k];
+  return NULL;
+}
+
+/* The goals of issues 9 and 27, from the rows. */
+static void print_goals(const options *o, const row *rows, int n_rows,
+                        long empty_kb, const row *warm, int n_warm)
+{
+  printf("\ngoals (issues 9 and 27; the first configuration, %s, is the "
+         "step before issue 27):\n", o->rngs[0]);
   for (int g = 0; g < o->n_rngs; g++) {
-    double lo = INFINITY, hi = 0, at1000 = NAN;
+    double lo = INFINITY, hi = 0;
     for (int k = 0; k < n_rows; k++) {
       if (strcmp(rows[k].rng, o->rngs[g]) != 0)
         continue;
       lo = fmin(lo, rows[k].step);
       hi = fmax(hi, rows[k].step);
-      if (rows[k].n == 1000)
-        at1000 = rows[k].ratio;
     }
-    if (!isnan(at1000))
-      printf("  %-8s step/floor at N = 1000: %.2f (goal <= 2)\n", o->rngs[g],
-             at1000);
-    printf("  %-8s step max/min over N = %zu..%zu: %.2f (goal <= 1.2)\n",
+    const row *w = find_row(rows, n_rows, 1000, o->rngs[g]);
+    if (w != NULL) {
+      printf("  %-20s kT = %g, N = 1000: step %.1f ns/bs (goal <= 30), "
+             "step/floor %.2f, floor %.1f ns/bs\n", o->rngs[g], step_params.kT,
+             w->step, w->ratio, w->floor);
+      if (g > 0)
+        printf("  %-20s kT = %g, N = 1000: %.2f x faster than %s (goal >= "
+               "2.4)\n", o->rngs[g], step_params.kT, w->speedup, o->rngs[0]);
+    }
+    printf("  %-20s step max/min over N = %zu..%zu: %.2f (goal <= 1.2)\n",
            o->rngs[g], o->sizes[0], o->sizes[o->n_sizes - 1], hi / lo);
   }
+  for (int k = 0; k < n_warm; k++)
+    if (strcmp(warm[k].rng, o->rngs[0]) != 0)
+      printf("  %-20s kT = %g, N = %zu: %.2f x faster than %s (goal >= 1.5)"
+             "\n", warm[k].rng, o->warm_kT, warm[k].n, warm[k].speedup,
+             o->rngs[0]);
   const row *last = &rows[n_rows - 1];
   printf("  memory at N = %zu: %.0f B/bead above an empty process (goal <= "
          "1024)\n", last->n,
@@ -529,38 +644,49 @@ static void print_goals(const options *o, const row *rows, int n_rows,
   }
 }
 
+static void csv_rows(FILE *csv, const options *o, const row *rows,
+                     int n_rows, long empty_kb, const double *build_s,
+                     const long *build_kb, double kT)
+{
+  for (int k = 0; k < n_rows; k++) {
+    const row *w = &rows[k];
+    int size_index = k / o->n_rngs;
+    fprintf(csv, "%g,%zu,%s,%.3f,%.3f,%.3f,%.2f,%.2f,%.3f,%.4f,%.2f,%.2f,%.3f,"
+            "%.2f,%.3f,%ld,%ld,%.0f,%.0f,%.2f,%ld\n",
+            kT, w->n, w->rng, w->bonds, w->pairs, w->contacts, w->step,
+            w->floor, w->ratio, w->speedup, w->forces, w->forces_all, w->check,
+            w->rebuild, w->rebuilds_per_1000, w->maxrss_kb, empty_kb,
+            1024.0 * (double) w->maxrss_kb / (double) w->n,
+            1024.0 * (double) (w->maxrss_kb - empty_kb) / (double) w->n,
+            build_s[size_index], build_kb[size_index]);
+  }
+}
+
 static int write_csv(const options *o, const row *rows, int n_rows,
                      long empty_kb, const double *build_s,
-                     const long *build_kb)
+                     const long *build_kb, const row *warm, int n_warm,
+                     const double *warm_build_s, const long *warm_build_kb)
 {
   FILE *csv = fopen(o->csv, "w");
   if (csv == NULL) {
     fprintf(stderr, "bench_bd: %s: %s\n", o->csv, strerror(errno));
     return 1;
   }
-  fprintf(csv, "# bench_bd: shellbd BD step, sigma = 20, kT = %g, dt = %g, "
-          "zeta = %g, F = %g, skin = %g, tau_build = %g, settle = %g, %d "
-          "repeats of %g bead-steps, process CPU time\n", step_params.kT,
+  fprintf(csv, "# bench_bd: shellbd BD step, sigma = 20, kT = %g (and %g), "
+          "dt = %g, zeta = %g, F = %g, default skin = %g, tau_build = %g, "
+          "settle = %g, %d repeats of %g bead-steps, process CPU time; "
+          "speedup relative to %s\n", step_params.kT, o->warm_kT,
           step_params.dt, step_params.drag, step_params.tension, o->skin,
-          o->tau_build, o->settle, o->repeats, o->block);
-  fprintf(csv, "N,rng,bonds_per_bead,pairs_per_bead,contacts_per_bead,"
-          "step_ns,floor_ns,step_over_floor,forces_ns,forces_all_pairs_ns,"
-          "check_ns,"
+          o->tau_build, o->settle, o->repeats, o->block, o->rngs[0]);
+  fprintf(csv, "kT,N,rng,bonds_per_bead,pairs_per_bead,contacts_per_bead,"
+          "step_ns,floor_ns,step_over_floor,speedup,forces_ns,"
+          "forces_all_pairs_ns,check_ns,"
           "rebuild_ns_per_bead,rebuilds_per_1000_steps,run_maxrss_kB,"
           "empty_maxrss_kB,rss_B_per_bead,rss_above_empty_B_per_bead,"
           "build_s,build_maxrss_kB\n");
-  for (int k = 0; k < n_rows; k++) {
-    const row *w = &rows[k];
-    int size_index = k / o->n_rngs;
-    fprintf(csv, "%zu,%s,%.3f,%.3f,%.3f,%.2f,%.2f,%.3f,%.2f,%.2f,%.3f,%.2f,"
-            "%.3f,%ld,%ld,%.0f,%.0f,%.2f,%ld\n",
-            w->n, w->rng, w->bonds, w->pairs, w->contacts, w->step, w->floor,
-            w->ratio, w->forces, w->forces_all, w->check, w->rebuild, w->rebuilds_per_1000,
-            w->maxrss_kb, empty_kb,
-            1024.0 * (double) w->maxrss_kb / (double) w->n,
-            1024.0 * (double) (w->maxrss_kb - empty_kb) / (double) w->n,
-            build_s[size_index], build_kb[size_index]);
-  }
+  csv_rows(csv, o, rows, n_rows, empty_kb, build_s, build_kb, step_params.kT);
+  csv_rows(csv, o, warm, n_warm, empty_kb, warm_build_s, warm_build_kb,
+           o->warm_kT);
   if (fclose(csv) != 0) {
     fprintf(stderr, "bench_bd: %s: write failed\n", o->csv);
     return 1;
@@ -569,46 +695,23 @@ static int write_csv(const options *o, const row *rows, int n_rows,
   return 0;
 }
 
-static int driver(const char *self, const options *o)
+/* Builds, measures the memory of and measures every size at kT (one
+ * process each); appends the rows.  Returns 0 or 1. */
+static int run_sizes(const char *self, const options *o, const size_t *sizes,
+                     int n_sizes, double kT, const char *rng_list, row *rows,
+                     int *n_rows, double *build_s, long *build_kb)
 {
-  char rng_list[256] = "", num[5][64];
-  for (int g = 0; g < o->n_rngs; g++) {
-    if (g > 0)
-      strncat(rng_list, ",", sizeof rng_list - strlen(rng_list) - 1);
-    strncat(rng_list, o->rngs[g], sizeof rng_list - strlen(rng_list) - 1);
-  }
-  printf("bench_bd: BD step of shellbd (Eq. 2), sigma = N/R^2 = 20\n"
-         "  kT = %g, dt = %g, zeta = %g, F = %g, skin = %g\n"
-         "  networks: tau_build = %g (paper: 100), then %g tau of BD at this "
-         "kT\n"
-         "  generators %s; %d blocks of %g bead-steps after %g bead-steps of "
-         "warm-up; process CPU time\n",
-         step_params.kT, step_params.dt, step_params.drag,
-         step_params.tension, o->skin, o->tau_build, o->settle, rng_list,
-         o->repeats, o->block, o->warmup);
-  fflush(stdout);
+  char num[5][64];
   snprintf(num[0], sizeof num[0], "%d", o->repeats);
   snprintf(num[1], sizeof num[1], "%.17g", o->skin);
   snprintf(num[2], sizeof num[2], "%.17g", o->block);
   snprintf(num[3], sizeof num[3], "%.17g", o->warmup);
-  snprintf(num[4], sizeof num[4], "%.17g", step_params.kT);
-
+  snprintf(num[4], sizeof num[4], "%.17g", kT);
   char line[512];
-  char *empty_args[] = { (char *) self, "--empty", NULL };
-  if (run_one(empty_args, "empty,", line) != 0) {
-    fprintf(stderr, "bench_bd: the empty process failed\n");
-    return 1;
-  }
-  long empty_kb = strtol(line + 6, NULL, 10);
-
-  row rows[MAX_SIZES * MAX_RNGS];
-  double build_s[MAX_SIZES];
-  long build_kb[MAX_SIZES];
-  int n_rows = 0;
   const char *tmpdir = getenv("TMPDIR");
   if (tmpdir == NULL || tmpdir[0] == '\0')
     tmpdir = "/tmp";
-  for (int k = 0; k < o->n_sizes; k++) {
+  for (int k = 0; k < n_sizes; k++) {
     char path[1024], n_text[32], tau_text[64], settle_text[64];
     snprintf(path, sizeof path, "%s/shellbd-bench-XXXXXX", tmpdir);
     int fd = mkstemp(path);
@@ -617,7 +720,7 @@ static int driver(const char *self, const options *o)
       return 1;
     }
     close(fd);
-    snprintf(n_text, sizeof n_text, "%zu", o->sizes[k]);
+    snprintf(n_text, sizeof n_text, "%zu", sizes[k]);
     snprintf(tau_text, sizeof tau_text, "%.17g", o->tau_build);
     snprintf(settle_text, sizeof settle_text, "%.17g", o->settle);
     char *build_args[] = { (char *) self, "--build", n_text, tau_text,
@@ -625,7 +728,7 @@ static int driver(const char *self, const options *o)
     char *memory_args[] = { (char *) self, "--memory", path, "--skin", num[1],
                             NULL };
     char *measure_args[] = { (char *) self, "--measure", path,
-                             "--rng", rng_list, "--repeats", num[0],
+                             "--rng", (char *) rng_list, "--repeats", num[0],
                              "--skin", num[1], "--block", num[2],
                              "--warmup", num[3], "--kT", num[4], NULL };
     char lines[MAX_RNGS][512];
@@ -640,22 +743,64 @@ static int driver(const char *self, const options *o)
     }
     unlink(path);
     if (got != o->n_rngs) {
-      fprintf(stderr, "bench_bd: N = %zu failed\n", o->sizes[k]);
+      fprintf(stderr, "bench_bd: N = %zu, kT = %g failed\n", sizes[k], kT);
       return 1;
     }
     for (int g = 0; g < got; g++) {
-      if (parse_row(lines[g], &rows[n_rows]) != 0) {
+      if (parse_row(lines[g], &rows[*n_rows]) != 0) {
         fprintf(stderr, "bench_bd: bad row: %s", lines[g]);
         return 1;
       }
-      rows[n_rows++].maxrss_kb = run_kb;
+      rows[(*n_rows)++].maxrss_kb = run_kb;
     }
-    fprintf(stderr, "bench_bd: N = %zu done (build %.1f s)\n", o->sizes[k],
-            build_s[k]);
+    fprintf(stderr, "bench_bd: N = %zu, kT = %g done (build %.1f s)\n",
+            sizes[k], kT, build_s[k]);
   }
-  print_table(o, rows, n_rows, empty_kb);
-  print_goals(o, rows, n_rows, empty_kb);
-  return write_csv(o, rows, n_rows, empty_kb, build_s, build_kb);
+  return 0;
+}
+
+static int driver(const char *self, const options *o)
+{
+  char rng_list[256] = "";
+  for (int g = 0; g < o->n_rngs; g++) {
+    if (g > 0)
+      strncat(rng_list, ",", sizeof rng_list - strlen(rng_list) - 1);
+    strncat(rng_list, o->rngs[g], sizeof rng_list - strlen(rng_list) - 1);
+  }
+  printf("bench_bd: BD step of shellbd (Eq. 2), sigma = N/R^2 = 20\n"
+         "  kT = %g (sizes %zu..%zu) and %g (warm sizes), dt = %g, zeta = %g,"
+         " F = %g, default skin = %g\n"
+         "  networks: tau_build = %g (paper: 100), then %g tau of BD at the "
+         "kT\n"
+         "  configurations %s; %d blocks of %g bead-steps after %g bead-steps "
+         "of warm-up; process CPU time\n",
+         step_params.kT, o->sizes[0], o->sizes[o->n_sizes - 1], o->warm_kT,
+         step_params.dt, step_params.drag, step_params.tension, o->skin,
+         o->tau_build, o->settle, rng_list, o->repeats, o->block, o->warmup);
+  fflush(stdout);
+  char line[512];
+  char *empty_args[] = { (char *) self, "--empty", NULL };
+  if (run_one(empty_args, "empty,", line) != 0) {
+    fprintf(stderr, "bench_bd: the empty process failed\n");
+    return 1;
+  }
+  long empty_kb = strtol(line + 6, NULL, 10);
+
+  static row rows[MAX_SIZES * MAX_RNGS], warm[MAX_SIZES * MAX_RNGS];
+  double build_s[MAX_SIZES], warm_build_s[MAX_SIZES];
+  long build_kb[MAX_SIZES], warm_build_kb[MAX_SIZES];
+  int n_rows = 0, n_warm = 0;
+  if (run_sizes(self, o, o->sizes, o->n_sizes, step_params.kT, rng_list, rows,
+                &n_rows, build_s, build_kb)
+      || run_sizes(self, o, o->warm_sizes, o->n_warm_sizes, o->warm_kT,
+                   rng_list, warm, &n_warm, warm_build_s, warm_build_kb))
+    return 1;
+  print_table(o, rows, n_rows, empty_kb, step_params.kT);
+  if (n_warm > 0)
+    print_table(o, warm, n_warm, empty_kb, o->warm_kT);
+  print_goals(o, rows, n_rows, empty_kb, warm, n_warm);
+  return write_csv(o, rows, n_rows, empty_kb, build_s, build_kb, warm, n_warm,
+                   warm_build_s, warm_build_kb);
 }
 
 /* ------------------------------------------------------------ options */
@@ -693,7 +838,11 @@ static void usage(FILE *s)
           "usage: bench_bd [options]\n"
           "  -o FILE            CSV output (default bench_bd.csv)\n"
           "  --sizes LIST       bead counts (default 250,1000,4000,15000)\n"
-          "  --rng LIST         generators (default mt19937,taus2)\n"
+          "  --rng LIST         configurations NAME[:SKIN], SKIN a number or auto\n"
+          "                     (default mt19937:0.3,philox4x64-10:auto; the\n"
+          "                     first is the baseline of the speedups)\n"
+          "  --warm-kT T        kT of the second pass (default 1)\n"
+          "  --warm-sizes LIST  its bead counts (default 1000)\n"
           "  --repeats R        timed blocks per measurement, odd (default 7)\n"
           "  --block B          bead-steps per block (default 1e6)\n"
           "  --warmup W         bead-steps of warm-up (default 2e6)\n"
@@ -707,10 +856,12 @@ int main(int argc, char **argv)
 {
   options o = { .n_sizes = 0, .n_rngs = 0, .repeats = 7, .tau_build = 10,
                 .settle = 2, .skin = 0.3, .block = 1e6, .warmup = 2e6,
-                .csv = "bench_bd.csv" };
+                .csv = "bench_bd.csv", .warm_kT = 1.0 };
   static char sizes_default[] = "250,1000,4000,15000",
-              rngs_default[] = "mt19937,taus2";
-  char *sizes_text = sizes_default, *rngs_text = rngs_default;
+              rngs_default[] = "mt19937:0.3,philox4x64-10:auto",
+              warm_default[] = "1000";
+  char *sizes_text = sizes_default, *rngs_text = rngs_default,
+       *warm_text = warm_default;
 
   /* the mode and its positional arguments, then the options */
   const char *mode = argc >= 2 && strncmp(argv[1], "--", 2) == 0
@@ -748,6 +899,11 @@ int main(int argc, char **argv)
       sizes_text = val;
     } else if (strcmp(opt, "--rng") == 0) {
       rngs_text = val;
+    } else if (strcmp(opt, "--warm-sizes") == 0) {
+      warm_text = val;
+    } else if (strcmp(opt, "--warm-kT") == 0) {
+      if (parse_positive(val, opt, &o.warm_kT))
+        return 2;
     } else if (strcmp(opt, "--repeats") == 0) {
       if (parse_positive(val, opt, &v) || v > MAX_REPEATS)
         return 2;
@@ -816,6 +972,15 @@ int main(int argc, char **argv)
     if (parse_positive(size_items[k], "--sizes", &v) || v < 8)
       return 2;
     o.sizes[k] = (size_t) v;
+  }
+  if (split_list(warm_text, "--warm-sizes", MAX_SIZES, size_items,
+                 &o.n_warm_sizes))
+    return 2;
+  for (int k = 0; k < o.n_warm_sizes; k++) {
+    double v;
+    if (parse_positive(size_items[k], "--warm-sizes", &v) || v < 8)
+      return 2;
+    o.warm_sizes[k] = (size_t) v;
   }
   return driver(argv[0], &o);
 }
