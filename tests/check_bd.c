@@ -8,15 +8,27 @@
  *              not depend on the seed;
  *  errors      blow-up (oversized step, non-finite coordinate) leaves r as it
  *              was and names the step and the bead; bad parameters;
- *  preset      the paper / authors-code mappings of preset.h. */
+ *  preset      the paper / authors-code mappings of preset.h;
+ *  noise       noise.h: Random123's known answers for Philox4x64-10, the
+ *              Gaussians a pure function of (seed, stage, step, bead, axis),
+ *              the polynomials against libm, a run resumed by seeking the
+ *              counter equals the uninterrupted one, the automatic skin.
+ * The statistics and the determinism run under mt19937 and Philox. */
 #include <ctype.h>
 #include <float.h>
+#include <gsl/gsl_randist.h>
 #include "shellbd.h"
 #include "testutil.h"
 
+/* The statistics and determinism tests run under both kinds of generator:
+ * GSL's mt19937 (sequential) and Philox (counter-based, the default). */
+static const char *const generators[] = { SHELLBD_RNG_DEFAULT,
+                                          SHELLBD_NOISE_PHILOX };
+static const char *generator = SHELLBD_RNG_DEFAULT;
+
 static shellbd_bd *bd_for(const shellbd_network *net, unsigned long seed) {
   shellbd_error err = {0};
-  shellbd_bd *bd = shellbd_bd_alloc(net, SHELLBD_RNG_DEFAULT, seed, 0.3, &err);
+  shellbd_bd *bd = shellbd_bd_alloc(net, generator, seed, 0.3, &err);
   ck_assert_msg(bd != NULL, "%s", err.message);
   return bd;
 }
@@ -71,6 +83,7 @@ static shellbd_network *dimer(double k) {
  * ~40 SE: the test asserts both |V - V_euler| < 4 SE and
  * |V_euler - V_continuum| > 10 SE. */
 START_TEST(test_dimer_variance) {
+  generator = generators[_i];
   const double zeta = 1.7, k = 2.385, dt = 0.0713, kT = 0.0241;
   const double c = k * dt / zeta, a = 1 - 2 * c;
   const double v_euler = (kT / k) / (1 - c), v_cont = kT / k;
@@ -135,6 +148,7 @@ END_TEST
  * window displacements are i.i.d. (sigma^2 chi^2_1), so the mean has a
  * relative SE of exactly sqrt(2 / (3 W)).  Assert within 4 SE. */
 START_TEST(test_dimer_midpoint) {
+  generator = generators[_i];
   const double zeta = 1.7, k = 2.385, dt = 0.0713, kT = 0.0241;
   shellbd_network *net = dimer(k);
   shellbd_bd *bd = bd_for(net, 57);
@@ -184,6 +198,7 @@ END_TEST
  * 1 / sqrt(n) (bead 0 x with bead 1 x, bead 0 x with bead 0 y, and x with
  * the next step's x).  All within 4 SE. */
 START_TEST(test_free_noise) {
+  generator = generators[_i];
   shellbd_network *net = shellbd_network_alloc(2);
   ck_assert_ptr_nonnull(net);
   net->r[1] = 10.0;
@@ -312,6 +327,7 @@ static void run(const shellbd_network *net, unsigned long seed,
 }
 
 START_TEST(test_determinism) {
+  generator = generators[_i];
   shellbd_network *net = small_shell();
   const size_t n3 = 3 * net->n_beads;
   double *a = malloc(n3 * sizeof *a), *b = malloc(n3 * sizeof *b);
@@ -524,20 +540,177 @@ START_TEST(test_preset) {
 }
 END_TEST
 
+
+/* ----------------------------------------------------------------- noise */
+
+/* Random123's kat_vectors for philox4x64 10: zero counter and key, and the
+ * digits of pi. */
+START_TEST(test_philox_kat) {
+  const uint64_t zero_key[2] = {0, 0}, zero_ctr[4] = {0, 0, 0, 0};
+  const uint64_t zero_out[4] = {0x16554d9eca36314cULL, 0xdb20fe9d672d0fdcULL,
+                                0xd7e772cee186176bULL, 0x7e68b68aec7ba23bULL};
+  const uint64_t pi_key[2] = {0x452821e638d01377ULL, 0xbe5466cf34e90c6cULL};
+  const uint64_t pi_ctr[4] = {0x243f6a8885a308d3ULL, 0x13198a2e03707344ULL,
+                              0xa4093822299f31d0ULL, 0x082efa98ec4e6c89ULL};
+  const uint64_t pi_out[4] = {0xa528f45403e61d95ULL, 0x38c72dbd566e9788ULL,
+                              0xa5a1610e72fd18b5ULL, 0x57bd43b5e52b7fe6ULL};
+  uint64_t w[4];
+  shellbd_noise_philox(zero_key, zero_ctr, w);
+  for (int a = 0; a < 4; a++) ck_assert(w[a] == zero_out[a]);
+  shellbd_noise_philox(pi_key, pi_ctr, w);
+  for (int a = 0; a < 4; a++) ck_assert(w[a] == pi_out[a]);
+}
+END_TEST
+
+/* The Gaussians of (seed, stage, step) for n beads are those of the block
+ * of counter (bead, step, stage, 0) and key (seed, SHELLBD_STREAM_BD_NOISE),
+ * whatever was drawn before; another seed, stage or step gives others. */
+START_TEST(test_noise_pure) {
+  enum { n = 203 }; /* not a multiple of the batch */
+  shellbd_error err = {0};
+  shellbd_noise *a = shellbd_noise_alloc(SHELLBD_NOISE_PHILOX, 2385, &err);
+  shellbd_noise *b = shellbd_noise_alloc(NULL, 2385, &err);
+  ck_assert_ptr_nonnull(a);
+  ck_assert_ptr_nonnull(b);
+  ck_assert_str_eq(shellbd_noise_name(b), SHELLBD_NOISE_PHILOX);
+  ck_assert_ptr_null(shellbd_noise_gsl(a));
+  static double x[3 * n], y[3 * n];
+  shellbd_noise_gaussians(b, 4, 17, n, y);  /* an unrelated draw first */
+  shellbd_noise_gaussians(a, 3, 11, n, x);
+  shellbd_noise_gaussians(b, 3, 11, n, y);
+  ck_assert(memcmp(x, y, sizeof x) == 0);
+  const uint64_t key[2] = {2385, SHELLBD_STREAM_BD_NOISE};
+  for (size_t i = 0; i < n; i++) {
+    const uint64_t counter[4] = {i, 11, 3, 0};
+    uint64_t w[4];
+    double g[3];
+    shellbd_noise_philox(key, counter, w);
+    shellbd_noise_block_gaussians(w, g);
+    ck_assert(g[0] == x[i] && g[1] == x[n + i] && g[2] == x[2 * n + i]);
+  }
+  shellbd_noise_gaussians(b, 3, 12, n, y);
+  ck_assert(memcmp(x, y, sizeof x) != 0);
+  shellbd_noise_gaussians(b, 2, 11, n, y);
+  ck_assert(memcmp(x, y, sizeof x) != 0);
+  shellbd_noise_free(b);
+  b = shellbd_noise_alloc(SHELLBD_NOISE_PHILOX, 2386, &err);
+  shellbd_noise_gaussians(b, 3, 11, n, y);
+  ck_assert(memcmp(x, y, sizeof x) != 0);
+  shellbd_noise_free(b);
+  /* a GSL generator: its ziggurat draws in order, the counter ignored */
+  b = shellbd_noise_alloc("mt19937", 2385, &err);
+  ck_assert_ptr_nonnull(b);
+  gsl_rng *g = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(g, 2385);
+  shellbd_noise_gaussians(b, 3, 11, n, x);
+  for (size_t k = 0; k < 3 * n; k++)
+    ck_assert(x[k] == gsl_ran_gaussian_ziggurat(g, 1.0));
+  gsl_rng_free(g);
+  shellbd_noise_free(b);
+  shellbd_noise_free(a);
+  ck_assert_ptr_null(shellbd_noise_alloc("no-such-generator", 1, &err));
+  ck_assert_int_eq(err.status, SHELLBD_EINVAL);
+  ck_assert_ptr_nonnull(strstr(err.message, "no-such-generator"));
+}
+END_TEST
+
+/* The polynomials of noise.c against libm (itself within 1 ulp): ln on
+ * 2^-53 .. 1 and on a grid of (0, 1], sin and cos on a grid of [-pi/4,
+ * pi/4); each within 3 ulp of libm's value (2 of its own, 1 of libm's). */
+static double ulps(double a, double b) {
+  double scale = fmax(fabs(a), fabs(b));
+  return scale == 0 ? 0 : fabs(a - b) / (nextafter(scale, INFINITY) - scale);
+}
+
+START_TEST(test_noise_functions) {
+  double worst_ln = 0, worst_s = 0, worst_c = 0;
+  for (int e = 0; e <= 53; e++) {
+    double u = ldexp(1.0, -e);
+    ck_assert(e > 0 || shellbd_noise_log(u) == 0.0);
+    if (e > 0) worst_ln = fmax(worst_ln, ulps(shellbd_noise_log(u), log(u)));
+  }
+  for (int k = 1; k < 200000; k++) {
+    double u = (k - 0.5) / 200000.0 * 0.9999;
+    worst_ln = fmax(worst_ln, ulps(shellbd_noise_log(u), log(u)));
+    double y = (k / 200000.0 - 0.5) * (M_PI / 2);
+    double s, c;
+    shellbd_noise_sincos(y, &s, &c);
+    worst_s = fmax(worst_s, ulps(s, sin(y)));
+    worst_c = fmax(worst_c, ulps(c, cos(y)));
+  }
+  ck_assert_msg(worst_ln <= 3 && worst_s <= 3 && worst_c <= 3,
+                "ln %g, sin %g, cos %g ulp", worst_ln, worst_s, worst_c);
+}
+END_TEST
+
+/* A run stopped after 137 steps and continued by a new workspace that
+ * seeks the counter to step 137 equals the uninterrupted run bit for bit
+ * (what a checkpoint under Philox relies on); a workspace that does not
+ * seek draws the noise of step 0 again and differs. */
+START_TEST(test_seek_resume) {
+  shellbd_network *net = small_shell();
+  const size_t n3 = 3 * net->n_beads;
+  double *a = malloc(n3 * sizeof *a), *b = malloc(n3 * sizeof *b);
+  double *c = malloc(n3 * sizeof *c);
+  shellbd_bd_params p = {5e-4, 1.0, 0.3, 2.385};
+  generator = SHELLBD_NOISE_PHILOX;
+  run(net, 7, &p, 300, a);
+  shellbd_bd *bd = bd_for(net, 7);
+  memcpy(b, net->r, n3 * sizeof *b);
+  for (int s = 0; s < 137; s++) step_ok(bd, net, b, &p);
+  shellbd_bd_free(bd);
+  memcpy(c, b, n3 * sizeof *c);
+  bd = bd_for(net, 7);
+  shellbd_bd_seek(bd, SHELLBD_STAGE_PLAIN, 137);
+  for (int s = 137; s < 300; s++) step_ok(bd, net, b, &p);
+  shellbd_bd_free(bd);
+  ck_assert(memcmp(a, b, n3 * sizeof *a) == 0);
+  bd = bd_for(net, 7);
+  for (int s = 137; s < 300; s++) step_ok(bd, net, c, &p);
+  shellbd_bd_free(bd);
+  ck_assert(memcmp(a, c, n3 * sizeof *a) != 0);
+  /* another stage, the same steps: other noise */
+  bd = bd_for(net, 7);
+  shellbd_bd_seek(bd, SHELLBD_STAGE_PROTOCOL(0), 0);
+  memcpy(c, net->r, n3 * sizeof *c);
+  for (int s = 0; s < 300; s++) step_ok(bd, net, c, &p);
+  shellbd_bd_free(bd);
+  ck_assert(memcmp(a, c, n3 * sizeof *a) != 0);
+  ck_assert_str_eq(generator, SHELLBD_NOISE_PHILOX);
+  generator = SHELLBD_RNG_DEFAULT;
+  free(a);
+  free(b);
+  free(c);
+  shellbd_network_free(net);
+}
+END_TEST
+
+/* skin = min(1, max(0.3, 30 sqrt(2 kT dt / zeta))). */
+START_TEST(test_skin_auto) {
+  ck_assert_double_eq_tol(shellbd_bd_skin_auto(5e-4, 1.0, 1.0),
+                          30 * sqrt(1e-3), 1e-15);
+  ck_assert(shellbd_bd_skin_auto(5e-4, 1e-3, 1.0) == 0.3);
+  ck_assert(shellbd_bd_skin_auto(5e-4, 0.0, 1.0) == 0.3);
+  ck_assert(shellbd_bd_skin_auto(5e-4, 10.0, 1.0) == 1.0);
+  /* authors-code: zeta = 1/kT, so kT = 1e-3 moves by sqrt(2e-6 * 5e-4) */
+  ck_assert(shellbd_bd_skin_auto(5e-4, 1.0, 1000.0) == 0.3);
+}
+END_TEST
+
 static Suite *bd_suite(void) {
   Suite *s = suite_create("bd");
   TCase *tc = tcase_create("statistics");
   tcase_set_timeout(tc, 60);  /* 4e5 + 3e5 steps of two beads, a few s */
-  tcase_add_test(tc, test_dimer_variance);
-  tcase_add_test(tc, test_dimer_midpoint);
-  tcase_add_test(tc, test_free_noise);
+  tcase_add_loop_test(tc, test_dimer_variance, 0, 2);
+  tcase_add_loop_test(tc, test_dimer_midpoint, 0, 2);
+  tcase_add_loop_test(tc, test_free_noise, 0, 2);
   suite_add_tcase(s, tc);
 
   tc = tcase_create("exact");
   tcase_set_timeout(tc, 30);  /* small shell builds */
   tcase_add_test(tc, test_drift);
   tcase_add_test(tc, test_dimer_contraction);
-  tcase_add_test(tc, test_determinism);
+  tcase_add_loop_test(tc, test_determinism, 0, 2);
   tcase_add_test(tc, test_step_forces);
   suite_add_tcase(s, tc);
 
@@ -549,6 +722,15 @@ static Suite *bd_suite(void) {
 
   tc = tcase_create("preset");
   tcase_add_test(tc, test_preset);
+  suite_add_tcase(s, tc);
+
+  tc = tcase_create("noise");
+  tcase_set_timeout(tc, 30);  /* a small shell build */
+  tcase_add_test(tc, test_philox_kat);
+  tcase_add_test(tc, test_noise_pure);
+  tcase_add_test(tc, test_noise_functions);
+  tcase_add_test(tc, test_seek_resume);
+  tcase_add_test(tc, test_skin_auto);
   suite_add_tcase(s, tc);
   return s;
 }
