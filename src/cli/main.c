@@ -35,7 +35,7 @@ static const command_entry commands[] = {
   { "export", shellbd_cli_export, "the network for LAMMPS, OVITO/ASE (XYZ), ParaView" },
   { "import", shellbd_cli_import, "a network from an XYZ frame and a bond list" },
   { "compare", shellbd_cli_compare, "a result against reference data (tolerance, z)" },
-  { "reference", shellbd_cli_reference, "reference energies, forces, T = 0 curves" },
+  { "reference", shellbd_cli_reference, "reference energies, forces, T = 0 curves, same-noise BD" },
 };
 
 static const size_t n_commands = sizeof commands / sizeof commands[0];
