@@ -233,6 +233,70 @@ void shellbd_noise_block_gaussians(const uint64_t w[4], double xi[3])
  * wait on each dependency chain in turn. */
 #define BATCH 64
 
+#if defined(__GNUC__) && (__GNUC__ >= 9 || defined(__clang__))
+/* The logarithms and polynomials two lanes at a time (GCC's vector
+ * extension: SSE2 on x86-64).  Each lane performs the operations of
+ * log_inline and sincos_inline in the same order, so the bits are the
+ * same (tests/check_bd compares the two paths). */
+#define VECTOR_PASSES 1
+typedef double v2d __attribute__((vector_size(16)));
+typedef int64_t v2i __attribute__((vector_size(16)));
+typedef uint64_t v2u __attribute__((vector_size(16)));
+
+static inline v2d as_v2d(v2u bits)
+{
+  v2d d;
+  memcpy(&d, &bits, sizeof d);
+  return d;
+}
+
+static inline v2u as_v2u(v2d d)
+{
+  v2u bits;
+  memcpy(&bits, &d, sizeof bits);
+  return bits;
+}
+
+/* -2 ln u(w) for two words */
+static inline v2d minus_two_log_v(v2u w)
+{
+  v2i k = (v2i) ((w >> 11) + 1);
+  v2d u = __builtin_convertvector(k, v2d) * 0x1p-53;
+  v2u bits = as_v2u(u);
+  v2i e = (v2i) ((bits >> 52) & 0x7ff) - 1022;
+  v2d m = as_v2d((bits & ((UINT64_C(1) << 52) - 1)) | (UINT64_C(0x3fe) << 52));
+  v2i small = m < sqrt_half;           /* -1 where m < sqrt(1/2) */
+  v2u doubled = as_v2u(2 * m);
+  m = as_v2d((doubled & (v2u) small) | (as_v2u(m) & ~(v2u) small));
+  e = e + small;
+  v2d f = m - 1;
+  v2d s = f / (m + 1);
+  v2d z = s * s;
+  const double *c = log_coefficient;
+  v2d p = ((((((((c[9] * z + c[8]) * z + c[7]) * z + c[6]) * z + c[5])
+              * z + c[4]) * z + c[3]) * z + c[2]) * z + c[1]) * z + c[0];
+  v2d ln_m = 2 * s + s * (z * p);
+  v2d de = __builtin_convertvector(e, v2d);
+  return -2 * (de * ln2_hi + (de * ln2_lo + ln_m));
+}
+
+/* y of two angle words, their sines and cosines */
+static inline void sincos_v(v2u w, v2d *sin_y, v2d *cos_y)
+{
+  v2u j = w >> 11;
+  v2i t = (v2i) (j & ((UINT64_C(1) << 51) - 1)) - (INT64_C(1) << 50);
+  v2d y = __builtin_convertvector(t, v2d) * 0x1.921fb54442d18p-51;
+  v2d z = y * y;
+  const double *a = sin_coefficient, *b = cos_coefficient;
+  v2d ps = ((((((a[7] * z + a[6]) * z + a[5]) * z + a[4]) * z + a[3])
+             * z + a[2]) * z + a[1]) * z + a[0];
+  v2d pc = (((((((b[8] * z + b[7]) * z + b[6]) * z + b[5]) * z + b[4])
+              * z + b[3]) * z + b[2]) * z + b[1]) * z + b[0];
+  *sin_y = y + y * (z * ps);
+  *cos_y = 1 + z * pc;
+}
+#endif
+
 void shellbd_noise_gaussians(shellbd_noise *noise, uint64_t stage,
                              uint64_t step, size_t n, double *xi)
 {
@@ -244,28 +308,53 @@ void shellbd_noise_gaussians(shellbd_noise *noise, uint64_t stage,
   const philox4x64_key_t key = { { noise->seed, SHELLBD_STREAM_BD_NOISE } };
   for (size_t first = 0; first < n; first += BATCH) {
     size_t count = n - first < BATCH ? n - first : BATCH;
-    uint64_t w[4][BATCH];
-    double rho0[BATCH], rho2[BATCH], y1[BATCH], y3[BATCH];
-    unsigned q1[BATCH], q3[BATCH];
+    uint64_t w[4][BATCH] __attribute__((aligned(16)));
+    double rho0[BATCH], rho2[BATCH], s1[BATCH], c1[BATCH], s3[BATCH],
+        c3[BATCH];
     for (size_t b = 0; b < count; b++) {
       philox4x64_ctr_t c = { { (uint64_t) (first + b), step, stage, 0 } };
       philox4x64_ctr_t r = philox4x64_R(10, c, key);
       for (int a = 0; a < 4; a++)
         w[a][b] = r.v[a];
     }
+#ifdef VECTOR_PASSES
+    if (count % 2) /* a spare lane, computed and not used */
+      for (int a = 0; a < 4; a++)
+        w[a][count] = 0;
+    for (size_t b = 0; b < count; b += 2) {
+      v2u w0, w1, w2, w3;
+      memcpy(&w0, &w[0][b], sizeof w0);
+      memcpy(&w1, &w[1][b], sizeof w1);
+      memcpy(&w2, &w[2][b], sizeof w2);
+      memcpy(&w3, &w[3][b], sizeof w3);
+      v2d r0 = minus_two_log_v(w0), r2 = minus_two_log_v(w2);
+      rho0[b] = sqrt(r0[0]);
+      rho0[b + 1] = sqrt(r0[1]);
+      rho2[b] = sqrt(r2[0]);
+      rho2[b + 1] = sqrt(r2[1]);
+      v2d vs1, vc1, vs3, vc3;
+      sincos_v(w1, &vs1, &vc1);
+      sincos_v(w3, &vs3, &vc3);
+      memcpy(&s1[b], &vs1, sizeof vs1);
+      memcpy(&c1[b], &vc1, sizeof vc1);
+      memcpy(&s3[b], &vs3, sizeof vs3);
+      memcpy(&c3[b], &vc3, sizeof vc3);
+    }
+#else
     for (size_t b = 0; b < count; b++) {
+      unsigned q;
       rho0[b] = sqrt(-2 * log_inline(uniform_open0(w[0][b])));
       rho2[b] = sqrt(-2 * log_inline(uniform_open0(w[2][b])));
-      y1[b] = angle_offset(w[1][b], &q1[b]);
-      y3[b] = angle_offset(w[3][b], &q3[b]);
+      sincos_inline(angle_offset(w[1][b], &q), &s1[b], &c1[b]);
+      sincos_inline(angle_offset(w[3][b], &q), &s3[b], &c3[b]);
     }
+#endif
     double *x = xi + first, *y = xi + n + first, *z = xi + 2 * n + first;
     for (size_t b = 0; b < count; b++) {
-      double s1, c1, s3, c3, cos1, sin1, cos3, sin3;
-      sincos_inline(y1[b], &s1, &c1);
-      sincos_inline(y3[b], &s3, &c3);
-      rotate(q1[b], c1, s1, &cos1, &sin1);
-      rotate(q3[b], c3, s3, &cos3, &sin3);
+      unsigned q1 = (unsigned) (w[1][b] >> 62), q3 = (unsigned) (w[3][b] >> 62);
+      double cos1, sin1, cos3, sin3;
+      rotate(q1, c1[b], s1[b], &cos1, &sin1);
+      rotate(q3, c3[b], s3[b], &cos3, &sin3);
       x[b] = rho0[b] * cos1;
       y[b] = rho0[b] * sin1;
       z[b] = rho2[b] * cos3;
