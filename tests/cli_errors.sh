@@ -158,6 +158,24 @@ expect_usage "run --preset authors-code --kT 0" "--kT" \
   "$SHELLBD" run "$net" --force 1 --kT 0 --time 1 --preset authors-code \
   -o "$dir/s.csv"
 new_case_dir
+expect_usage "run --rng unknown" "--rng" \
+  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 1 --rng bogus -o "$dir/s.csv"
+new_case_dir
+expect_usage "run --skin -1" "--skin" \
+  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 1 --skin -1 -o "$dir/s.csv"
+new_case_dir
+expect_usage "run --skin autox" "--skin" \
+  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 1 --skin autox -o "$dir/s.csv"
+new_case_dir
+expect_usage "reference bd missing --kT" "--kT" \
+  "$SHELLBD" reference bd "$net" -o "$dir/t.csv"
+new_case_dir
+expect_usage "reference bd --steps 0" "--steps" \
+  "$SHELLBD" reference bd "$net" --kT 1 --steps 0 -o "$dir/t.csv"
+new_case_dir
+expect_usage "reference bd --noise-output = -o" "--noise-output" \
+  "$SHELLBD" reference bd "$net" --kT 1 --noise-output "$dir/t.csv" -o "$dir/t.csv"
+new_case_dir
 expect_usage "run -o into a missing directory" "nodir" \
   "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 0.01 \
   -o "$dir/nodir/s.csv"
