@@ -39,7 +39,7 @@ AC_CHECK_HEADER([Random123/philox.h], [],
 
 # No contraction of a * b + c into fused multiply-adds: the counter-based
 # noise is specified in IEEE-754 operations that another implementation
-# (numpy in tests/noise_numpy.sh) repeats bit for bit.
+# (numpy in tests/numpy_noise.sh) repeats bit for bit.
 SHELLBD_FP_CFLAGS=
 AC_MSG_CHECKING([whether $CC accepts -ffp-contract=off])
 shellbd_save_CFLAGS=$CFLAGS

@@ -58,9 +58,10 @@ void shellbd_noise_philox(const uint64_t key[2], const uint64_t counter[4],
                           uint64_t out[4]);
 /* The three Gaussians (x, y, z) of one block of four words. */
 void shellbd_noise_block_gaussians(const uint64_t w[4], double xi[3]);
-/* ln u for 0 < u <= 1, within 2 ulp (polynomial of docs/model.md). */
+/* ln u for 0 < u <= 1 (the polynomial of docs/model.md; within 3 ulp of
+ * libm's, tests/check_bd). */
 double shellbd_noise_log(double u);
-/* sin y and cos y for |y| <= pi/4, within 2 ulp. */
+/* sin y and cos y for |y| <= pi/4 (likewise). */
 void shellbd_noise_sincos(double y, double *s, double *c);
 
 #endif
