@@ -7,7 +7,9 @@ ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) \
 	-D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE \
 	$(GSL_CFLAGS) $(SUNDIALS_CPPFLAGS) $(CHECK_CFLAGS)
-AM_CFLAGS = -std=c11 -Wall -Wextra
+# SHELLBD_FP_CFLAGS (configure): no fused multiply-adds, so the noise and
+# the forces round the same on every machine (docs/model.md).
+AM_CFLAGS = -std=c11 -Wall -Wextra $(SHELLBD_FP_CFLAGS)
 
 # ---------------------------------------------------------------- library
 LIB_SOURCES = \
@@ -16,6 +18,7 @@ LIB_SOURCES = \
 	src/parse.c \
 	src/output.c \
 	src/rng.c \
+	src/noise.c \
 	src/network.c \
 	src/network_io.c \
 	src/neighbours.c \
@@ -48,6 +51,8 @@ PUBLIC_HEADER_FILES = \
 	src/shellbd/parse.h \
 	src/shellbd/output.h \
 	src/shellbd/rng.h \
+	src/shellbd/noise.h \
+	src/shellbd/streams.h \
 	src/shellbd/network.h \
 	src/shellbd/neighbours.h \
 	src/shellbd/forces.h \
@@ -305,6 +310,10 @@ CLI_SOURCES += src/cli/validate.c src/cli/validate.h src/cli/cmd_export.c \
 	src/cli/cmd_import.c src/cli/cmd_compare.c src/cli/cmd_reference.c
 CHECK_TESTS += tests/check_export
 SHELL_TESTS += tests/reference_check.sh tests/lammps_crosscheck.sh
+# The counter-based noise and the BD step re-implemented in numpy (issue 27;
+# SKIP, exit 77, without a Python that has numpy).
+SHELL_TESTS += tests/numpy_noise.sh
+EXTRA_DIST += tests/numpy_noise.py
 
 # `shellbd validate` (issue 32): the ladder of verify/reference/manifest.ini
 # run on a candidate's files: shellbd's own and perturbed ones
