@@ -15,6 +15,9 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 #include "common.h"
 
@@ -391,6 +394,9 @@ static void report_progress(void *context, size_t task, unsigned long long done,
           remaining);
 }
 
+/* In a job of --jobs: the sweep's process id (0 in the sweep itself). */
+static pid_t job_parent = 0;
+
 /* Runs the tasks of slice (slice, count) with index % jobs == job. */
 static int run_tasks(const cli_sweep_options *o, const char *workdir, int job,
                      size_t jobs, shellbd_error *err)
@@ -409,6 +415,8 @@ static int run_tasks(const cli_sweep_options *o, const char *workdir, int job,
     if (status != SHELLBD_OK)
       return status;
     ps.tasks_done++;
+    if (job_parent != 0 && getppid() != job_parent)
+      stop_requested = 1; /* the sweep is gone (where PR_SET_PDEATHSIG is not) */
     if (stop_requested)
       return shellbd_error_set(err, SHELLBD_ESTOPPED, "stopped between tasks");
   }
@@ -643,6 +651,7 @@ int shellbd_cli_sweep(int argc, char **argv)
     }
     fflush(NULL);
     size_t started = 0;
+    const pid_t parent = getpid();
     for (size_t j = 0; j < o.jobs; j++) {
       pid_t pid = fork();
       if (pid < 0) {
@@ -650,6 +659,21 @@ int shellbd_cli_sweep(int argc, char **argv)
         break;
       }
       if (pid == 0) {
+        /* A job dies with the sweep: if the parent is killed (even by
+         * SIGKILL, which it cannot pass on) the kernel sends the job
+         * SIGTERM, which checkpoints its task as a stop does (on_signal),
+         * so that --resume continues the study.  A parent already gone
+         * before the request was made is seen by getppid. */
+#ifdef __linux__
+        if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0) {
+          fprintf(stderr, "shellbd sweep: job %zu: prctl(PR_SET_PDEATHSIG): %s\n", j,
+                  strerror(errno));
+          _exit(1);
+        }
+#endif
+        if (getppid() != parent)
+          _exit(3);
+        job_parent = parent;
         shellbd_error child_err;
         int s = run_tasks(&o, workdir, (int) j, o.jobs, &child_err);
         if (s != SHELLBD_OK && s != SHELLBD_ESTOPPED)
