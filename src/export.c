@@ -713,18 +713,25 @@ void shellbd_xyz_close(shellbd_xyz_reader *rd)
   free(rd);
 }
 
-/* 1: a line (newline removed), 0: end of file, -1: read error. */
+/* 1: a line (newline removed), 0: end of file, or a negative
+ * SHELLBD_LINE_* code of shellbd_read_line (a read error, a NUL byte, a
+ * line above SHELLBD_LINE_MAX), which xyz_fail reports. */
 static int xyz_line(shellbd_xyz_reader *rd)
 {
+  size_t length;
   errno = 0;
-  ssize_t length = getline(&rd->line, &rd->capacity, rd->stream);
-  if (length < 0)
-    return ferror(rd->stream) ? -1 : 0;
+  int got = shellbd_read_line(rd->stream, &rd->line, &rd->capacity, &length);
+  if (got != SHELLBD_LINE_OK)
+    return got;
   rd->number++;
-  while (length > 0 && (rd->line[length - 1] == '\n'
-                        || rd->line[length - 1] == '\r'))
+  while (length > 0 && rd->line[length - 1] == '\r')
     rd->line[--length] = '\0';
   return 1;
+}
+
+static int xyz_fail(shellbd_xyz_reader *rd, int code, shellbd_error *err)
+{
+  return shellbd_line_error(err, code, rd->name, rd->number + 1);
 }
 
 static int blank(const char *s)
@@ -838,7 +845,7 @@ int shellbd_xyz_next(shellbd_xyz_reader *rd, const shellbd_xyz_frame **frame,
     r = xyz_line(rd);
   } while (r == 1 && blank(rd->line));
   if (r < 0)
-    return shellbd_error_set(err, SHELLBD_EIO, "%s: read error", rd->name);
+    return xyz_fail(rd, r, err);
   if (r == 0) {
     if (rd->frames == 0)
       return shellbd_error_set(err, SHELLBD_EFORMAT, "%s: no frame",
@@ -874,8 +881,10 @@ int shellbd_xyz_next(shellbd_xyz_reader *rd, const shellbd_xyz_frame **frame,
     rd->capacity_atoms = n;
   }
   r = xyz_line(rd);
-  if (r <= 0)
-    return shellbd_error_set(err, r < 0 ? SHELLBD_EIO : SHELLBD_EFORMAT,
+  if (r < 0)
+    return xyz_fail(rd, r, err);
+  if (r == 0)
+    return shellbd_error_set(err, SHELLBD_EFORMAT,
                              "%s:%zu: comment line missing", rd->name,
                              rd->number + 1);
   xyz_layout layout;
@@ -884,8 +893,10 @@ int shellbd_xyz_next(shellbd_xyz_reader *rd, const shellbd_xyz_frame **frame,
     return status;
   for (size_t i = 0; i < n; i++) {
     r = xyz_line(rd);
-    if (r <= 0)
-      return shellbd_error_set(err, r < 0 ? SHELLBD_EIO : SHELLBD_EFORMAT,
+    if (r < 0)
+      return xyz_fail(rd, r, err);
+    if (r == 0)
+      return shellbd_error_set(err, SHELLBD_EFORMAT,
                                "%s:%zu: atom %zu of %zu missing", rd->name,
                                rd->number + 1, i + 1, n);
     char *save = NULL;

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "shellbd/linescan.h"
+#include "shellbd/parse.h"
 #include "shellbd/table.h"
 
 void shellbd_linescan_params_default(shellbd_linescan_params *p)
@@ -57,7 +58,10 @@ void shellbd_linescan_profile_free(shellbd_linescan_profile *profile)
   free(profile);
 }
 
-/* The whole file in memory (NUL-terminated); *length without the NUL. */
+/* The whole file in memory (NUL-terminated); *length without the NUL.
+ * Read line by line through shellbd_read_line, so that a binary or
+ * NUL-filled file is refused at its first NUL or overlong line rather
+ * than read whole. */
 static int slurp(const char *path, char **text, size_t *length,
                  shellbd_error *err)
 {
@@ -65,29 +69,34 @@ static int slurp(const char *path, char **text, size_t *length,
   if (f == NULL)
     return shellbd_error_set(err, SHELLBD_EIO, "%s: cannot open: %s", path,
                              strerror(errno));
-  size_t capacity = 4096, n = 0;
-  char *buffer = malloc(capacity);
-  int status = SHELLBD_OK;
-  while (buffer != NULL) {
-    if (capacity - n < 2) {
+  size_t capacity = 4096, n = 0, line_capacity = 0, line_length, number = 0;
+  char *buffer = malloc(capacity), *line = NULL;
+  int status = SHELLBD_OK, got = SHELLBD_LINE_EOF;
+  if (buffer == NULL)
+    status = shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory", path);
+  while (status == SHELLBD_OK
+         && (got = shellbd_read_line(f, &line, &line_capacity, &line_length))
+                == SHELLBD_LINE_OK) {
+    number++;
+    while (capacity - n < line_length + 2) {
       char *grown = realloc(buffer, 2 * capacity);
       if (grown == NULL) {
-        free(buffer);
-        buffer = NULL;
+        status = shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory",
+                                   path);
         break;
       }
       buffer = grown;
       capacity *= 2;
     }
-    size_t got = fread(buffer + n, 1, capacity - n - 1, f);
-    n += got;
-    if (got == 0)
+    if (status != SHELLBD_OK)
       break;
+    memcpy(buffer + n, line, line_length);
+    n += line_length;
+    buffer[n++] = '\n';
   }
-  if (buffer == NULL)
-    status = shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory", path);
-  else if (ferror(f))
-    status = shellbd_error_set(err, SHELLBD_EIO, "%s: read error", path);
+  if (status == SHELLBD_OK && got < 0)
+    status = shellbd_line_error(err, got, path, number + 1);
+  free(line);
   fclose(f);
   if (status != SHELLBD_OK) {
     free(buffer);

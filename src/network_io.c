@@ -115,23 +115,24 @@ typedef struct {
   shellbd_error *err;
 } reader;
 
-/* Next line without its newline; 0 at end of file, -1 on a read error. */
+/* Next line without its newline (shellbd_read_line: at most
+ * SHELLBD_LINE_MAX bytes, no NUL): 1, 0 at end of file, or a negative
+ * SHELLBD_LINE_* code, which line_fail reports. */
 static int next_line(reader *rd)
 {
+  size_t length;
   errno = 0;
-  ssize_t length = getline(&rd->line, &rd->capacity, rd->stream);
-  if (length < 0)
-    return ferror(rd->stream) ? -1 : 0;
-  rd->number++;
-  if (length > 0 && rd->line[length - 1] == '\n')
-    rd->line[--length] = '\0';
-  if (length > 0 && rd->line[length - 1] == '\r')
-    rd->line[--length] = '\0';
-  if (strlen(rd->line) != (size_t) length) {
-    rd->line[0] = '\0'; /* report a NUL byte as a malformed line */
-    return -2;
-  }
-  return 1;
+  int got = shellbd_read_line(rd->stream, &rd->line, &rd->capacity, &length);
+  if (got == SHELLBD_LINE_OK)
+    rd->number++;
+  return got;
+}
+
+/* The error of a negative code of next_line, on the line after the last
+ * one read; for a read error errno must still be the read's. */
+static int line_fail(reader *rd, int code)
+{
+  return shellbd_line_error(rd->err, code, rd->name, rd->number + 1);
 }
 
 static int fail(reader *rd, const char *fmt, const char *a, const char *b)
@@ -232,17 +233,16 @@ static int read_header(reader *rd, shellbd_meta *header)
   int first = next_line(rd);
   if (first == 0)
     return fail_eof(rd, "expected '# shellbd network'");
-  if (first == -1) /* not readable at all: a directory, an I/O error */
-    return shellbd_error_set(rd->err, SHELLBD_EIO, "%s: cannot read: %s",
-                             rd->name, strerror(errno));
-  if (first < 0 || strcmp(rd->line, "# shellbd network") != 0)
+  if (first < 0) /* not readable at all (a directory), binary, NUL-filled */
+    return line_fail(rd, first);
+  if (strcmp(rd->line, "# shellbd network") != 0)
     return fail(rd, "expected the first line '# shellbd network'%s%s", "", "");
   for (;;) {
     int got = next_line(rd);
     if (got == 0)
       return fail_eof(rd, "expected '[positions]'");
     if (got < 0)
-      return fail(rd, "unreadable line%s%s", "", "");
+      return line_fail(rd, got);
     char *p = rd->line;
     while (isspace((unsigned char) *p))
       p++;
@@ -406,7 +406,9 @@ static int read_positions(reader *rd, shellbd_network *net)
   int got = next_line(rd);
   if (got == 0)
     return fail_eof(rd, "expected '[bonds]'");
-  if (got < 0 || strcmp(rd->line, "[bonds]") != 0)
+  if (got < 0)
+    return line_fail(rd, got);
+  if (strcmp(rd->line, "[bonds]") != 0)
     return fail(rd, "expected '[bonds]' after %s positions, got '%s'", "all",
                 rd->line);
   return SHELLBD_OK;
@@ -470,7 +472,7 @@ static int read_bonds(reader *rd, shellbd_network *net, size_t bonds)
       return fail(rd, "text after '[end]': '%s'%s", p, "");
   }
   if (got < 0)
-    return fail(rd, "unreadable line%s%s", "", "");
+    return line_fail(rd, got);
   return SHELLBD_OK;
 }
 

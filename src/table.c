@@ -128,17 +128,13 @@ int shellbd_table_read_stream(FILE *stream, const char *name, int header_mode,
     return shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory", name);
   }
   char *line = NULL;
-  size_t capacity = 0, number = 0;
-  int status = SHELLBD_OK, have_columns = 0;
-  ssize_t length;
-  while ((length = getline(&line, &capacity, stream)) >= 0) {
+  size_t capacity = 0, number = 0, length;
+  int status = SHELLBD_OK, have_columns = 0, got;
+  /* line by line, each at most SHELLBD_LINE_MAX bytes (shellbd/parse.h) */
+  while ((got = shellbd_read_line(stream, &line, &capacity, &length))
+         == SHELLBD_LINE_OK) {
     number++;
-    if ((size_t) length != strlen(line)) {
-      status = shellbd_error_set(err, SHELLBD_EFORMAT,
-                                 "%s:%zu: a NUL byte in the line", name, number);
-      break;
-    }
-    while (length > 0 && (line[length - 1] == '\n' || line[length - 1] == '\r'))
+    while (length > 0 && line[length - 1] == '\r')
       line[--length] = '\0';
     const char *p = line;
     while (isspace((unsigned char) *p))
@@ -217,8 +213,8 @@ int shellbd_table_read_stream(FILE *stream, const char *name, int header_mode,
     }
     free(cells);
   }
-  if (status == SHELLBD_OK && ferror(stream))
-    status = shellbd_error_set(err, SHELLBD_EIO, "%s: read error", name);
+  if (status == SHELLBD_OK && got < 0)
+    status = shellbd_line_error(err, got, name, number + 1);
   if (status == SHELLBD_OK && !have_columns)
     status = shellbd_error_set(err, SHELLBD_EFORMAT,
                                "%s:%zu: no column header and no data", name,

@@ -284,6 +284,110 @@ else
   wait $pid 2>/dev/null
 fi
 
+# ---------------------------------------------------------------- issue 31
+# Huge, sparse and binary inputs are refused at their first line without
+# being read whole: every reader goes line by line with a bounded line
+# length (parse.h: SHELLBD_LINE_MAX = 1 MiB).  The files are sparse (truncate
+# -s: 2 GB of holes, no disk used) and each command runs under ulimit -v of
+# 1 GB: reading one whole would fail its allocation, not give the message.
+mkdir "$work/big"
+truncate -s 2G "$work/big/nul.net" 2>/dev/null
+if [ -f "$work/big/nul.net" ] && (ulimit -v 1048576 && "$SHELLBD" --version) >/dev/null 2>&1; then
+  bounded() { (ulimit -v 1048576; exec "$@"); }
+  for c in info fit linescan; do
+    expect 2 "$c a 2 GB NUL-filled file" "nul.net:1: a NUL byte: not a text file" \
+      bounded "$SHELLBD" $c "$work/big/nul.net"
+  done
+  expect 2 "compare a 2 GB NUL-filled file" "nul.net:1: a NUL byte" \
+    bounded "$SHELLBD" compare "$work/big/nul.net" "$work/big/nul.net"
+  expect 2 "import a 2 GB NUL-filled file" "nul.net:1: a NUL byte" \
+    bounded "$SHELLBD" import "$work/big/nul.net" --bonds "$work/big/nul.net" -o "$work/big/x.net"
+  # a valid header, then a 2 GB hole where the positions should be
+  sed '/^\[positions\]$/q' "$net" >"$work/big/hole.net"
+  header_lines=$(lines_of "$work/big/hole.net")
+  truncate -s 2G "$work/big/hole.net"
+  expect 2 "info a header and a 2 GB hole" "hole.net:$((header_lines + 1)): a NUL byte" \
+    bounded "$SHELLBD" info "$work/big/hole.net"
+  # one line of 2 MiB (real bytes): longer than any line shellbd reads
+  awk 'BEGIN { s = "0123456789abcdef"; while (length(s) < 2097152) s = s s; print s }' \
+    >"$work/big/long.csv"
+  expect 2 "fit a 2 MiB line" "long.csv:1: a line longer than 1048576 bytes" \
+    bounded "$SHELLBD" fit "$work/big/long.csv"
+  rm -f "$work/big/nul.net" "$work/big/hole.net" "$work/big/long.csv"
+  if [ -z "$(ls -A "$work/big")" ]; then pass; else fail "big inputs: files left: $(ls -A "$work/big")"; fi
+else
+  skip "sparse files or ulimit -v not available"
+fi
+# A directory is "Is a directory" for every reader (info had it already).
+mkdir "$work/dir"
+expect 2 "fit a directory" "cannot read: Is a directory" "$SHELLBD" fit "$work/dir"
+expect 2 "compare a directory" "cannot read: Is a directory" \
+  "$SHELLBD" compare "$work/dir" "$work/dir"
+expect 2 "linescan a directory" "cannot read: Is a directory" "$SHELLBD" linescan "$work/dir"
+expect 2 "import a directory" "cannot read: Is a directory" \
+  "$SHELLBD" import "$work/dir" --bonds "$work/dir" -o "$work/x.net"
+
+# The jobs of `sweep --jobs 2` die with the sweep, also when it is killed by
+# SIGKILL (PR_SET_PDEATHSIG: they get SIGTERM and checkpoint), and the
+# study resumed from their checkpoints is bit-identical to one run whole.
+# Linux only (the jobs are found through /proc).
+jobs_of() { # the children of process $1
+  for stat in /proc/[0-9]*/stat; do
+    awk -v p="$1" '$4 == p { print $1 }' "$stat" 2>/dev/null
+  done
+}
+alive() { # process $1 exists and is not a zombie
+  [ -r "/proc/$1/stat" ] && [ "$(awk '{ print $3 }' "/proc/$1/stat" 2>/dev/null)" != Z ]
+}
+if [ -r /proc/self/stat ]; then
+  mkdir "$work/orphan" "$work/whole"
+  study="--beads 40 --radius 1.414 --force 0,2 --kT 1e-3 --shells 1 --tau-build 1 \
+    --tau-zero 1 --tau-sim 400 --window 100 --quiet --jobs 2"
+  "$SHELLBD" sweep $study -o "$work/orphan/curve.csv" >/dev/null 2>&1 &
+  pid=$!
+  kids=""
+  for tick in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20; do
+    kids=$(jobs_of $pid)
+    [ "$(echo $kids | wc -w)" -eq 2 ] && break
+    sleep 0.25
+  done
+  sleep 0.5
+  kill -s KILL $pid
+  wait $pid 2>/dev/null
+  orphans=$kids
+  for tick in 1 2 3 4 5 6 7 8 9 10; do
+    orphans=""
+    for k in $kids; do alive "$k" && orphans="$orphans $k"; done
+    [ -z "$orphans" ] && break
+    sleep 0.3
+  done
+  if [ -n "$kids" ] && [ -z "$orphans" ]; then
+    pass
+  else
+    fail "sweep --jobs 2 killed by SIGKILL: jobs '$kids', still running 3 s later: '$orphans'"
+    for k in $orphans; do kill -s KILL "$k" 2>/dev/null; done
+  fi
+  if ls "$work/orphan/curve.csv.work" | grep -q '^checkpoint-'; then
+    pass
+  else
+    fail "sweep --jobs 2 killed by SIGKILL: no checkpoint left by the jobs: $(ls "$work/orphan/curve.csv.work" | tr '\n' ' ')"
+  fi
+  if "$SHELLBD" sweep $study --resume -o "$work/orphan/curve.csv" >/dev/null 2>&1 \
+     && "$SHELLBD" sweep $study -o "$work/whole/curve.csv" >/dev/null 2>&1 \
+     && grep -v '^# command' "$work/orphan/curve.csv" >"$work/orphan/a" \
+     && grep -v '^# command' "$work/whole/curve.csv" >"$work/orphan/b" \
+     && cmp -s "$work/orphan/a" "$work/orphan/b" \
+     && grep -v '^# command' "$work/orphan/curve-shells.csv" >"$work/orphan/a" \
+     && grep -v '^# command' "$work/whole/curve-shells.csv" >"$work/orphan/b" \
+     && cmp -s "$work/orphan/a" "$work/orphan/b"; then
+    pass
+  else
+    fail "sweep --jobs 2 killed, then --resume: not the bits of the whole run"
+  fi
+else
+  skip "orphaned jobs: no /proc"
+fi
+
 if [ "$skipped" -gt 0 ]; then
   echo "$passed passed, $failed failed, $skipped skipped"
 else
