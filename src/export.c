@@ -1157,17 +1157,16 @@ static int read_bond_list(const char *path, size_t n, const double *r,
   /* Species not listed by the header keep the defaults'. */
   h.meta = shellbd_meta_alloc();
   char *line = NULL;
-  size_t capacity = 0, number = 0;
+  size_t capacity = 0, number = 0, *lines = NULL, lines_capacity = 0;
   int status = h.meta == NULL
                    ? shellbd_error_set(err, SHELLBD_ENOMEM, "out of memory")
                    : SHELLBD_OK;
-  int seen_data = 0;
-  ssize_t length;
+  int seen_data = 0, got = SHELLBD_LINE_EOF;
+  size_t length;
   while (status == SHELLBD_OK
-         && (length = getline(&line, &capacity, f)) >= 0) {
+         && (got = shellbd_read_line(f, &line, &capacity, &length))
+                == SHELLBD_LINE_OK) {
     number++;
-    while (length > 0 && (line[length - 1] == '\n' || line[length - 1] == '\r'))
-      line[--length] = '\0';
     char *s = line;
     while (isspace((unsigned char) *s))
       s++;
@@ -1269,6 +1268,17 @@ static int read_bond_list(const char *path, size_t n, const double *r,
                                  path, number, ij[0]);
       break;
     }
+    if (net->n_bonds == lines_capacity) {
+      size_t grown_capacity = lines_capacity ? 2 * lines_capacity : 64;
+      size_t *grown = realloc(lines, grown_capacity * sizeof *grown);
+      if (grown == NULL) {
+        status = shellbd_error_set(err, SHELLBD_ENOMEM, "out of memory");
+        break;
+      }
+      lines = grown;
+      lines_capacity = grown_capacity;
+    }
+    lines[net->n_bonds] = number;
     int s2 = shellbd_network_add_bond(net, ij[0], ij[1], rest, k, kind,
                                       origin);
     if (s2 != SHELLBD_OK)
@@ -1277,10 +1287,32 @@ static int read_bond_list(const char *path, size_t n, const double *r,
                                  "%s:%zu: bond not accepted (%s)", path,
                                  number, shellbd_strerror(s2));
   }
-  if (status == SHELLBD_OK && ferror(f))
-    status = shellbd_error_set(err, SHELLBD_EIO, "%s: read error", path);
+  if (status == SHELLBD_OK && got < 0)
+    status = shellbd_line_error(err, got, path, number + 1);
   free(line);
   fclose(f);
+  /* An empty list would make every bead a component of its own, and a
+   * pair listed twice (i j, or j i) would double its stiffness: neither is
+   * a shell (docs/formats.md). */
+  if (status == SHELLBD_OK && net->n_bonds == 0)
+    status = shellbd_error_set(err, SHELLBD_EFORMAT,
+                               "%s: no bonds: the list is empty (%zu beads "
+                               "without bonds are no shell)", path, n);
+  size_t earlier, later;
+  int duplicate = status == SHELLBD_OK
+                      ? shellbd_network_duplicate_bond(net, &earlier, &later)
+                      : 0;
+  if (duplicate < 0)
+    status = shellbd_error_set(err, SHELLBD_ENOMEM, "out of memory");
+  else if (duplicate > 0)
+    status = shellbd_error_set(err, SHELLBD_EFORMAT,
+                               "%s:%zu: the pair %zu %zu is bonded already "
+                               "(line %zu): a pair is bonded once", path,
+                               lines[later], net->bond_i[later]
+                               + (size_t) defaults->one_based,
+                               net->bond_j[later] + (size_t) defaults->one_based,
+                               lines[earlier]);
+  free(lines);
   if (status == SHELLBD_OK && h.have_beads && h.beads != n)
     status = shellbd_error_set(err, SHELLBD_EFORMAT,
                                "%s: beads: %zu, but the frame has %zu atoms",

@@ -249,6 +249,55 @@ void shellbd_network_find_poles(const shellbd_network *net, const double *r,
   *pole_max = hi == SIZE_MAX ? 0 : hi;
 }
 
+typedef struct {
+  size_t lo, hi, index;
+  int origin;
+} bond_key;
+
+static int compare_bond_keys(const void *a, const void *b)
+{
+  const bond_key *x = a, *y = b;
+  if (x->lo != y->lo)
+    return x->lo < y->lo ? -1 : 1;
+  if (x->hi != y->hi)
+    return x->hi < y->hi ? -1 : 1;
+  if (x->origin != y->origin)
+    return x->origin < y->origin ? -1 : 1;
+  return x->index < y->index ? -1 : x->index > y->index;
+}
+
+int shellbd_network_duplicate_bond(const shellbd_network *net, size_t *earlier,
+                                   size_t *later)
+{
+  const size_t m = net->n_bonds;
+  if (m < 2)
+    return 0;
+  bond_key *key = malloc(m * sizeof *key);
+  if (key == NULL)
+    return -1;
+  for (size_t b = 0; b < m; b++) {
+    size_t i = net->bond_i[b], j = net->bond_j[b];
+    key[b] = (bond_key) { .lo = i < j ? i : j, .hi = i < j ? j : i,
+                          .index = b, .origin = net->bond_origin[b] };
+  }
+  qsort(key, m, sizeof *key, compare_bond_keys);
+  /* sorted by pair, origin and index: the first repeat in file order is
+   * the smallest second index of a run of equal keys */
+  int found = 0;
+  for (size_t k = 1; k < m; k++)
+    if (key[k].lo == key[k - 1].lo && key[k].hi == key[k - 1].hi
+        && key[k].origin == key[k - 1].origin
+        && (!found || key[k].index < *later)
+        && (k < 2 || key[k - 2].lo != key[k].lo || key[k - 2].hi != key[k].hi
+            || key[k - 2].origin != key[k].origin)) {
+      *earlier = key[k - 1].index;
+      *later = key[k].index;
+      found = 1;
+    }
+  free(key);
+  return found;
+}
+
 int shellbd_network_validate(const shellbd_network *net, shellbd_error *err)
 {
   size_t n = net->n_beads;

@@ -303,6 +303,11 @@ static int parse_header(reader *rd, const shellbd_meta *header,
     return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
                              "%s:%zu: pole_min/pole_max: must be < beads (%zu)",
                              rd->name, rd->number, beads);
+  if (pole_min == pole_max)
+    return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
+                             "%s:%zu: pole_min = pole_max = %zu: the tension "
+                             "would pull one bead both ways (poles must be "
+                             "two beads)", rd->name, rd->number, pole_min);
   const char *mixing = shellbd_meta_get(header, "mixing");
   int mixing_rule = mixing ? lookup(mixing_names, 2, mixing) : -1;
   if (mixing_rule < 0)
@@ -416,6 +421,7 @@ static int read_positions(reader *rd, shellbd_network *net)
 
 static int read_bonds(reader *rd, shellbd_network *net, size_t bonds)
 {
+  const size_t first_line = rd->number + 1; /* bond b is on first_line + b */
   for (size_t b = 0; b < bonds; b++) {
     int got = next_line(rd);
     if (got == 0)
@@ -459,10 +465,27 @@ static int read_bonds(reader *rd, shellbd_network *net, size_t bonds)
       return shellbd_error_set(rd->err, status, "%s:%zu: bonds: %s", rd->name,
                                rd->number, shellbd_strerror(status));
   }
+  /* A pair bonded twice with the same origin doubles its stiffness: almost
+   * surely a repeated line (docs/formats.md). */
+  size_t earlier, later;
+  int duplicate = shellbd_network_duplicate_bond(net, &earlier, &later);
+  if (duplicate < 0)
+    return shellbd_error_set(rd->err, SHELLBD_ENOMEM, "%s: out of memory",
+                             rd->name);
+  if (duplicate > 0)
+    return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
+                             "%s:%zu: bonds: %zu %zu repeats the bond of line "
+                             "%zu (%zu %zu, origin %s): a pair is bonded once",
+                             rd->name, first_line + later, net->bond_i[later],
+                             net->bond_j[later], first_line + earlier,
+                             net->bond_i[earlier], net->bond_j[earlier],
+                             origin_names[net->bond_origin[earlier]]);
   int got = next_line(rd);
   if (got == 0)
     return fail_eof(rd, "expected '[end]'");
-  if (got < 0 || strcmp(rd->line, "[end]") != 0)
+  if (got < 0)
+    return line_fail(rd, got);
+  if (strcmp(rd->line, "[end]") != 0)
     return fail(rd, "expected '[end]' after %s bonds, got '%s'", "all", rd->line);
   while ((got = next_line(rd)) == 1) {
     char *p = rd->line;

@@ -143,7 +143,8 @@ START_TEST(test_xyz_round_trip_hand) {
 END_TEST
 
 /* 60 beads at random in a box, 150 random bonds with random rest lengths
- * (every double drawn from the full 53-bit mantissa). */
+ * (every double drawn from the full 53-bit mantissa); a pair drawn again is
+ * skipped, since a bond list bonds a pair once. */
 START_TEST(test_xyz_round_trip_random) {
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 2385);
@@ -154,8 +155,14 @@ START_TEST(test_xyz_round_trip_random) {
     size_t i = gsl_rng_uniform_int(rng, 60), j = gsl_rng_uniform_int(rng, 60);
     if (i == j)
       continue;
-    ck_assert_int_eq(shellbd_network_add_bond(net, i, j,
-                     gsl_rng_uniform(rng), 100 * gsl_rng_uniform(rng),
+    double rest = gsl_rng_uniform(rng), k = 100 * gsl_rng_uniform(rng);
+    int seen = 0;
+    for (size_t e = 0; e < net->n_bonds; e++)
+      seen |= (net->bond_i[e] == i && net->bond_j[e] == j)
+              || (net->bond_i[e] == j && net->bond_j[e] == i);
+    if (seen)
+      continue;
+    ck_assert_int_eq(shellbd_network_add_bond(net, i, j, rest, k,
                      SHELLBD_BOND_HARMONIC, SHELLBD_ORIGIN_SHELL), SHELLBD_OK);
   }
   shellbd_network_find_poles(net, net->r, &net->pole_min, &net->pole_max);

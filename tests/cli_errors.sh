@@ -159,15 +159,15 @@ expect_usage "run --preset authors-code --kT 0" "--kT" \
   -o "$dir/s.csv"
 new_case_dir
 expect_usage "run -o into a missing directory" "nodir" \
-  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 0.01 \
+  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 0.01 --sample-every 0.005 \
   -o "$dir/nodir/s.csv"
 new_case_dir
 expect_usage "run --xyz into a missing directory" "nodir" \
-  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 0.01 \
+  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 0.01 --sample-every 0.005 \
   -o "$dir/s.csv" --xyz "$dir/nodir/t.xyz"
 new_case_dir
 expect_usage "run on a NaN coordinate" "nan.net:[0-9]" \
-  "$SHELLBD" run "$work/nan.net" --force 1 --kT 0.001 --time 0.01 \
+  "$SHELLBD" run "$work/nan.net" --force 1 --kT 0.001 --time 0.01 --sample-every 0.005 \
   -o "$dir/s.csv"
 
 # A blow-up is a runtime failure (status 1) and leaves none of the run's

@@ -54,7 +54,7 @@ vg 0 "run with --final and --xyz" run "$net" --force 1 --kT 0.001 --time 0.02 \
   --sample-every 0.005 -o "$work/series.csv" --final "$work/final.net" \
   --xyz "$work/traj.xyz"
 vg 0 "run with a zero-temperature stage" run "$net" --force 1 --kT 0.001 \
-  --time 0.01 --tau-zero 0.01 -o "$work/series2.csv"
+  --time 0.01 --sample-every 0.005 --tau-zero 0.01 -o "$work/series2.csv"
 vg 0 "sweep" sweep --beads 20 --radius 1 --force 0,1 --shells 2 \
   --tau-build 0.2 --tau-zero 0.05 --tau-sim 0.05 --window 0.1 \
   --sample-every 0.01 --quiet -o "$work/curve.csv"
@@ -71,7 +71,7 @@ vg 2 "build --beads abc" build --beads abc --radius 1 -o "$work/x.net"
 vg 2 "run without --force" run "$net" --kT 0.001 --time 1 -o "$work/x.csv"
 vg 2 "run --dt above the stability bound" run "$net" --force 1 --kT 0.001 \
   --time 1 --dt 0.05 -o "$work/x.csv"
-vg 2 "run -o a directory" run "$net" --force 1 --kT 0.001 --time 0.01 -o "$work"
+vg 2 "run -o a directory" run "$net" --force 1 --kT 0.001 --time 0.01 --sample-every 0.005 -o "$work"
 vg 2 "info a missing file" info "$work/missing.net"
 sed 's/^beads = 20$/beads = 21/' "$net" >"$work/bad.net"
 vg 2 "info a truncated network" info "$work/bad.net"
@@ -82,7 +82,7 @@ vg 1 "info beads = 10^12" info "$work/huge.net"
 # a full device of our own (or a link to /dev/full), never /dev/full itself
 if { [ "$(id -u)" -eq 0 ] && mknod "$work/full" c 1 7 2>/dev/null; } \
    || { [ -c /dev/full ] && ln -s /dev/full "$work/full"; }; then
-  vg 1 "run -o a full device" run "$net" --force 1 --kT 0.001 --time 0.01 \
+  vg 1 "run -o a full device" run "$net" --force 1 --kT 0.001 --time 0.01 --sample-every 0.005 \
     -o "$work/full"
 fi
 cat >"$work/dimer.net" <<'EOF'

@@ -264,8 +264,18 @@ static int plan_run(const run_options *o, run_plan *plan)
     if (status != SHELLBD_OK)
       return cli_library_error(cmd, status, &err);
   }
-  return cli_step_count(cmd, "--sample-every", o->sample_every, o->dt, 1,
-                        &t->sample_steps);
+  if ((rc = cli_step_count(cmd, "--sample-every", o->sample_every, o->dt, 1,
+                           &t->sample_steps)) != CLI_EXIT_OK)
+    return rc;
+  /* A run shorter than one sampling interval has one sample, the initial
+   * state: its averages say nothing about the run. */
+  if (t->steps < t->sample_steps)
+    return cli_usage_error(cmd, "--time: %g is shorter than the sampling "
+                           "interval --sample-every %g: the only sample "
+                           "would be the initial state; give a longer --time "
+                           "or a shorter --sample-every", o->time,
+                           o->sample_every);
+  return CLI_EXIT_OK;
 }
 
 /* Every parameter of the run, in the order a reader wants them. */

@@ -115,6 +115,14 @@ void shellbd_network_find_poles(const shellbd_network *net, const double *r,
 /* Consistency: indices in range, finite values, species and poles valid. */
 int shellbd_network_validate(const shellbd_network *net, shellbd_error *err);
 
+/* A bond that repeats the pair of an earlier one (i j or j i) with the same
+ * origin, which would double that pair's stiffness: returns 1 and the two
+ * bond indices (*later the first repeat in bond order), 0 when there is
+ * none, -1 when out of memory.  Two bonds of one pair with different
+ * origins (a cross-link along a chain bond) are not duplicates. */
+int shellbd_network_duplicate_bond(const shellbd_network *net, size_t *earlier,
+                                   size_t *later);
+
 /* File format: docs/formats.md.  Positions and every real number are written
  * with %.17g, so write followed by read reproduces the network bit for bit.
  * shellbd_network_write writes to an open stream (the caller's; SHELLBD_EIO
