@@ -10,6 +10,7 @@
 #include "shellbd/build.h"
 #include "shellbd/forces.h"
 #include "shellbd/rng.h"
+#include "shellbd/stability.h"
 #include "shellbd/version.h"
 
 void shellbd_build_params_default(shellbd_build_params *p)
@@ -64,6 +65,43 @@ int shellbd_build_params_check(const shellbd_build_params *p,
                              "annulus: start and step must be > 0");
   if (p->mixing != SHELLBD_MIXING_CODE && p->mixing != SHELLBD_MIXING_PAPER)
     return shellbd_error_set(err, SHELLBD_EINVAL, "mixing: unknown rule");
+  /* The relaxation is explicit Euler at drag 1 under Eq. 1 alone (no bonds
+   * yet): the stability bound of stability.h with up to z_max contacts of
+   * k_exc per bead, the estimate `sweep` uses for its stages (docs/
+   * robustness.md), and at least one step. */
+  if (llround(p->tau_build / p->dt) < 1)
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "dt: %g is longer than twice tau-build %g: the "
+                             "relaxation would take no step", p->dt,
+                             p->tau_build);
+  const double relax_drag = 1.0, k_eff = (double) p->z_max * p->k_exc;
+  shellbd_stability bound = { .k_eff = k_eff, .bead = SIZE_MAX, .bonds = 0,
+                              .contacts = (size_t) p->z_max,
+                              .dt_max = 2.0 * relax_drag / k_eff };
+  int status = shellbd_stability_check(&bound, p->dt, relax_drag,
+                                       "dt (relaxation)", err);
+  if (status != SHELLBD_OK)
+    return status;
+  /* The beads are placed and relaxed at their mean spacing
+   * sqrt(4 pi R^2 / N), against the contact distance of the shell species
+   * (1 a): far below it every bead overlaps dozens, far above it none
+   * touches and Eq. 1 does nothing.  Both are refused at a factor of 10,
+   * well outside the paper's densities sigma = N/R^2 = 2..40 (spacing
+   * 2.5..0.56 a). */
+  const double contact = 1.0, factor = 10.0;
+  double spacing = p->radius * sqrt(4 * M_PI / (double) p->beads);
+  if (!(spacing >= contact / factor) || !(spacing <= contact * factor))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "radius: R = %g with %zu beads gives a bead "
+                             "spacing sqrt(4 pi R^2/N) = %.3g a, %s the contact "
+                             "distance %g a (beads %s); choose R near "
+                             "sqrt(N/sigma), sigma = 2..40 in the paper",
+                             p->radius, p->beads, spacing,
+                             spacing < contact ? "below a tenth of"
+                                               : "above ten times",
+                             contact,
+                             spacing < contact ? "would overlap by dozens"
+                                               : "would never touch");
   return SHELLBD_OK;
 }
 
