@@ -2,6 +2,7 @@
  * deterministic quantities by |c - r| <= atol + rtol |r|, stochastic ones by
  * the z-score |c - r| / sqrt(se_r^2 + se_c^2) <= z, text by equality, one
  * summary per quantity (column) with its worst cell. */
+#include <ctype.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -155,6 +156,25 @@ static int index_rows(const shellbd_table *t, const long *cols, size_t n_cols,
   if (rows == NULL)
     return shellbd_error_set(err, SHELLBD_ENOMEM, "out of memory");
   for (size_t k = 0; k < n; k++) {
+    for (size_t c = 0; c < n_cols; c++) {
+      /* "nan" (or "inf") is neither a number that keys a row nor a text a
+       * user would mean as one */
+      const char *cell = shellbd_table_cell(t, k, (size_t) cols[c]);
+      char *end;
+      double v = strtod(cell, &end);
+      while (end != cell && isspace((unsigned char) *end))
+        end++;
+      if (end != cell && *end == '\0' && !isfinite(v)) {
+        free_keyed(rows, n);
+        return shellbd_error_set(err, SHELLBD_EFORMAT,
+                                 "%s:%zu: key column '%s': '%s' is not a "
+                                 "key (expected a finite number or a name)",
+                                 shellbd_table_name(t),
+                                 shellbd_table_line(t, k),
+                                 shellbd_table_column_name(t, (size_t) cols[c]),
+                                 cell);
+      }
+    }
     rows[k].row = k;
     rows[k].key = row_key(t, k, cols, n_cols);
     if (rows[k].key == NULL) {
@@ -432,6 +452,8 @@ int shellbd_compare_tables(const shellbd_table *ref, const shellbd_table *cand,
     for (size_t k = 0; k < r->n_quantities; k++) {
       if (r->quantity[k].failed > 0)
         r->disagree++;
+      else if (r->quantity[k].compared == 0)
+        r->not_compared++;
       else
         r->agree++;
     }
@@ -507,13 +529,18 @@ int shellbd_compare_write(FILE *stream, const shellbd_compare_result *r)
     failed |= fprintf(stream, "%-22s %-7s %8zu %8zu %-9s %-24s %-24s %s%s\n",
                       q->name, kind_name(q->kind), q->compared, q->failed,
                       score, a, b, where,
-                      q->failed > 0 ? "  DISAGREE" : "") < 0;
+                      q->failed > 0 ? "  DISAGREE"
+                      : q->compared == 0 ? "  NOT COMPARED" : "") < 0;
   }
+  char none[64] = "";
+  if (r->not_compared > 0)
+    snprintf(none, sizeof none, ", %zu not compared (no cell)",
+             r->not_compared);
   failed |= fprintf(stream,
-                    "%zu quantities: %zu agree, %zu disagree; %zu rows "
+                    "%zu quantities: %zu agree, %zu disagree%s; %zu rows "
                     "(%zu missing, %zu extra); key %s; tol |c - r| <= %g + "
                     "%g |r| (score <= 1), z <= %g\n",
-                    r->n_quantities, r->agree, r->disagree, r->rows,
+                    r->n_quantities, r->agree, r->disagree, none, r->rows,
                     r->missing_rows, r->extra_rows,
                     r->key[0] != '\0' ? r->key : "(row order)", r->atol,
                     r->rtol, r->z) < 0;

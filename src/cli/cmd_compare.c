@@ -89,13 +89,18 @@ int shellbd_cli_compare(int argc, char **argv)
   if (status != SHELLBD_OK)
     return cli_input_error(cmd, status, &err);
   if (quiet) {
-    printf("%zu quantities: %zu agree, %zu disagree\n", r->n_quantities,
-           r->agree, r->disagree);
+    if (r->not_compared > 0)
+      printf("%zu quantities: %zu agree, %zu disagree, %zu not compared (no cell)\n",
+             r->n_quantities, r->agree, r->disagree, r->not_compared);
+    else
+      printf("%zu quantities: %zu agree, %zu disagree\n", r->n_quantities,
+             r->agree, r->disagree);
   } else if (shellbd_compare_write(stdout, r) != SHELLBD_OK) {
     shellbd_compare_result_free(r);
     return cli_runtime_error(cmd, "write error on standard output");
   }
-  rc = r->disagree > 0 ? CLI_EXIT_RUNTIME : CLI_EXIT_OK;
+  /* agreement is every quantity compared and agreeing */
+  rc = r->disagree > 0 || r->not_compared > 0 ? CLI_EXIT_RUNTIME : CLI_EXIT_OK;
   shellbd_compare_result_free(r);
   return rc;
 }

@@ -12,7 +12,11 @@
  *       0 the deterministic test applies);
  *   text (a column that is not all numbers): equal text.
  * Columns named *_se are standard errors, not quantities.  A quantity the
- * candidate lacks, or a reference row it lacks, is a disagreement.
+ * candidate lacks, or a reference row it lacks, is a disagreement.  A
+ * quantity with no cell compared (no reference row matched) neither
+ * agrees nor disagrees: it is counted as not compared.  A key cell that
+ * reads as NaN or an infinity is bad input (SHELLBD_EFORMAT): no row can
+ * be matched by it.
  *
  * The reference may carry its own settings as metadata, used unless the
  * caller sets them:
@@ -75,6 +79,7 @@ typedef struct {
   size_t n_quantities;
   shellbd_compare_quantity *quantity;
   size_t agree, disagree;   /* quantities */
+  size_t not_compared;      /* quantities with no cell compared */
   size_t rows, missing_rows, extra_rows;
   double rtol, atol, z;     /* the settings used */
   char key[160];            /* the key columns used ("" for by position) */
