@@ -316,12 +316,18 @@ static int parse_header(reader *rd, const shellbd_meta *header,
                              rd->name, rd->number, mixing ? mixing : "(none)");
   /* A header can claim any count: refuse what cannot fit before allocating
    * (shellbd/resources.h), naming the claim and the estimate. */
-  char claim[64], where[300];
+  char claim[96], where[300];
   snprintf(claim, sizeof claim, "beads = %zu", beads);
   snprintf(where, sizeof where, "%s:%zu", rd->name, rd->number);
   status = shellbd_resources_check(
-      shellbd_resources_network_bytes((double) beads, (double) bonds), claim,
-      rd->err);
+      shellbd_resources_network_bytes((double) beads, 0.0), claim, rd->err);
+  if (status == SHELLBD_OK) { /* the beads fit: the bonds are to blame */
+    snprintf(claim, sizeof claim, "bonds = %zu (with beads = %zu)", bonds,
+             beads);
+    status = shellbd_resources_check(
+        shellbd_resources_network_bytes((double) beads, (double) bonds), claim,
+        rd->err);
+  }
   if (status != SHELLBD_OK) {
     shellbd_error_prefix(rd->err, where);
     return status;
@@ -385,7 +391,12 @@ static int read_positions(reader *rd, shellbd_network *net)
                                "%s:%zu: positions: file ends after %zu of %zu beads",
                                rd->name, rd->number, i, n);
     if (got < 0)
-      return fail(rd, "positions: unreadable line%s%s", "", "");
+      return line_fail(rd, got);
+    if (strcmp(rd->line, "[bonds]") == 0 || strcmp(rd->line, "[end]") == 0)
+      return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
+                               "%s:%zu: positions: '%s' after %zu of %zu beads "
+                               "(the header says beads = %zu)", rd->name,
+                               rd->number, rd->line, i, n, n);
     char *words[4];
     size_t count = split(rd->line, words, 4);
     if (count != 4) {
@@ -429,7 +440,12 @@ static int read_bonds(reader *rd, shellbd_network *net, size_t bonds)
                                "%s:%zu: bonds: file ends after %zu of %zu bonds",
                                rd->name, rd->number, b, bonds);
     if (got < 0)
-      return fail(rd, "bonds: unreadable line%s%s", "", "");
+      return line_fail(rd, got);
+    if (strcmp(rd->line, "[end]") == 0)
+      return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
+                               "%s:%zu: bonds: '[end]' after %zu of %zu bonds "
+                               "(the header says bonds = %zu)", rd->name,
+                               rd->number, b, bonds, bonds);
     char *words[6];
     if (split(rd->line, words, 6) != 6)
       return fail(rd, "bonds: expected 6 fields 'i j rest_length stiffness kind origin'%s%s",

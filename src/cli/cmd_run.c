@@ -239,6 +239,9 @@ static int plan_run(const run_options *o, run_plan *plan)
   int status = shellbd_bd_params_check(&t->bd, &err);
   if (status != SHELLBD_OK)
     return cli_library_error(cmd, status, &err);
+  if ((rc = cli_thermal_step_check(cmd, "--kT", t->bd.kT, t->bd.dt,
+                                   t->bd.drag)) != CLI_EXIT_OK)
+    return rc;
   if ((rc = cli_step_count(cmd, "--time", o->time, o->dt, 0, &t->steps)))
     return rc;
   /* The zero-temperature stage shares the protocol of `sweep`
@@ -263,6 +266,11 @@ static int plan_run(const run_options *o, run_plan *plan)
     status = shellbd_protocol_params_check(&plan->zero, &err);
     if (status != SHELLBD_OK)
       return cli_library_error(cmd, status, &err);
+    const shellbd_stage_spec *zero = &plan->zero.stage[0];
+    if (!zero->solver
+        && (rc = cli_thermal_step_check(cmd, "--kT-zero", zero->kT, o->dt,
+                                        zero->drag)) != CLI_EXIT_OK)
+      return rc;
   }
   if ((rc = cli_step_count(cmd, "--sample-every", o->sample_every, o->dt, 1,
                            &t->sample_steps)) != CLI_EXIT_OK)

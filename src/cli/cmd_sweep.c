@@ -233,8 +233,13 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
     case OPT_BEADS:
       st = parse_list("--beads", optarg, list, &n);
       for (size_t k = 0; st == CLI_EXIT_OK && k < n; k++) {
-        if (!(list[k] >= 1) || list[k] != floor(list[k]) || list[k] > 1e8)
+        /* any whole number a size_t and the plan file hold (2^53): the
+         * memory check before any work names what is too large */
+        if (!(list[k] >= 1) || list[k] != floor(list[k]))
           return cli_usage_error(cmd, "--beads: expected positive integers, got '%s'", optarg);
+        if (list[k] > 9007199254740992.0)
+          return cli_runtime_error(cmd, "--beads %.0f: too many beads to count "
+                                   "(more than 2^53)", list[k]);
         plan->beads[k] = (size_t) list[k];
       }
       plan->n_beads = n;
@@ -449,9 +454,10 @@ static char *shells_name(const char *output)
 int cli_sweep_merge_outputs(const cli_sweep_options *o, const char *const *workdirs,
                             size_t n_workdirs, const char *command)
 {
+  const char *name = o->name != NULL ? o->name : cmd;
   char *shells = o->shells_output ? NULL : shells_name(o->output);
   if (!o->shells_output && shells == NULL)
-    return cli_runtime_error(cmd, "out of memory");
+    return cli_runtime_error(name, "out of memory");
   shellbd_error err;
   int status = shellbd_sweep_merge(&o->plan, workdirs, n_workdirs, o->output,
                                    o->shells_output ? o->shells_output : shells,
@@ -461,7 +467,7 @@ int cli_sweep_merge_outputs(const cli_sweep_options *o, const char *const *workd
            o->shells_output ? o->shells_output : shells);
   free(shells);
   if (status != SHELLBD_OK)
-    return cli_library_error(cmd, status, &err);
+    return cli_library_error(name, status, &err);
   return CLI_EXIT_OK;
 }
 
@@ -552,12 +558,21 @@ static int sweep_feasible(const cli_sweep_options *o)
     if (beads > largest)
       largest = beads;
     double measured = 0;
+    /* the samples the protocol will take (protocol.c: every sample_steps
+     * steps of a measured Euler stage), counted before any work so that a
+     * window too short for an average is refused before shell 0 is built */
+    unsigned long long sample_steps = (unsigned long long) llround(plan->sample_every / plan->dt);
+    unsigned long long sample_count = 0;
+    if (sample_steps < 1)
+      sample_steps = 1;
     for (size_t k = 0; k < pp.n_stages; k++) {
       const shellbd_stage_spec *st = &pp.stage[k];
       if (st->solver)
         continue;
-      if (st->measure)
+      if (st->measure) {
         measured += st->duration;
+        sample_count += (unsigned long long) llround(st->duration / plan->dt) / sample_steps;
+      }
       shellbd_stability bound;
       shellbd_stability_estimate(plan->build.z_max, task.kbond,
                                  plan->build.k_exc, st->drag, &bound);
@@ -567,6 +582,10 @@ static int sweep_feasible(const cli_sweep_options *o)
       if (shellbd_stability_check(&bound, plan->dt, st->drag, what, &err)
           != SHELLBD_OK)
         return cli_usage_error(cmd, "%s", err.message);
+      snprintf(what, sizeof what, "--kT (stage %s)", st->name);
+      int rc = cli_thermal_step_check(cmd, what, st->kT, plan->dt, st->drag);
+      if (rc != CLI_EXIT_OK)
+        return rc;
       if (plan->nucleus) {
         /* a polymer bead: two chain bonds, one cross-link and one tether of
          * the stiffest link class, and contacts of k_exc,p with as many */
@@ -582,6 +601,11 @@ static int sweep_feasible(const cli_sweep_options *o)
           return cli_usage_error(cmd, "%s", err.message);
       }
     }
+    if (sample_count < 2)
+      return cli_usage_error(cmd, "--window: %g tau gives %llu sample%s at --sample-every %g; "
+                                  "the averages need at least 2 (a window of at least "
+                                  "2 x --sample-every)", plan->spec.window, sample_count,
+                             sample_count == 1 ? "" : "s", plan->sample_every);
     if (measured / plan->sample_every + 1 > samples)
       samples = measured / plan->sample_every + 1;
   }
@@ -747,6 +771,7 @@ int shellbd_cli_merge(int argc, char **argv)
     return cli_runtime_error(mcmd, "out of memory");
   cli_sweep_options o;
   memset(&o, 0, sizeof o);
+  o.name = mcmd;
   int c;
   optind = 1;
   opterr = 0;

@@ -198,6 +198,56 @@ int cli_step_count(const char *cmd, const char *opt, double duration,
   return CLI_EXIT_OK;
 }
 
+/* The option an argument names ("force" of "--force" or "--force=5", "o"
+ * of "-o" or "-ofile"), its length in *length; NULL for anything else. */
+static const char *option_name(const char *arg, size_t *length)
+{
+  if (arg[0] == '-' && arg[1] == '-' && arg[2] != '\0') {
+    *length = strcspn(arg + 2, "=");
+    return arg + 2;
+  }
+  if (arg[0] == '-' && arg[1] == 'o') {
+    *length = 1;
+    return arg + 1;
+  }
+  return NULL;
+}
+
+int cli_repeated_options(const char *cmd, int argc, char **argv)
+{
+  for (int k = 1; k < argc; k++) {
+    if (strcmp(argv[k], "--") == 0)
+      break;
+    size_t length, other;
+    const char *name = option_name(argv[k], &length);
+    if (name == NULL)
+      continue;
+    for (int j = 1; j < k; j++) {
+      const char *earlier = option_name(argv[j], &other);
+      if (earlier != NULL && other == length
+          && strncmp(earlier, name, length) == 0)
+        return cli_usage_error(cmd, "%s%.*s: given more than once; give each "
+                               "option once (shellbd does not take the last "
+                               "silently)", length == 1 && *name == 'o' ? "-" : "--",
+                               (int) length, name);
+    }
+  }
+  return CLI_EXIT_OK;
+}
+
+int cli_thermal_step_check(const char *cmd, const char *opt, double kT,
+                           double dt, double drag)
+{
+  double rms = sqrt(6.0 * kT * dt / drag);
+  if (!(kT >= 0) || rms < SHELLBD_BD_MAX_DISPLACEMENT)
+    return CLI_EXIT_OK;
+  return cli_usage_error(cmd, "%s: kT = %g gives a thermal step "
+                         "sqrt(6 kT dt/zeta) = %.3g a (dt = %g, zeta = %g), "
+                         "not below the %g a a step may move a bead: every "
+                         "step would blow up; lower the temperature or dt",
+                         opt, kT, rms, dt, drag, SHELLBD_BD_MAX_DISPLACEMENT);
+}
+
 /* A command stopped by SIGINT, SIGTERM or SIGHUP removes the temporaries
  * of its outputs before it dies, so that it leaves no PATH.tmp.XXXXXX
  * beside its destinations (SIGKILL still can).  The names are copied here

@@ -93,6 +93,20 @@ int cli_step_count(const char *cmd, const char *opt, double duration,
                    double dt, unsigned long long minimum,
                    unsigned long long *steps);
 
+/* A thermal step too large for the BD step's blow-up test (bd.h): the rms
+ * displacement of a bead in one step, sqrt(6 kT dt / zeta), at or above
+ * SHELLBD_BD_MAX_DISPLACEMENT means that a typical step already moves a
+ * bead farther than the test allows.  Refused (exit 2), blaming opt
+ * ("--kT" or the stage it names). */
+/* An option given twice (argv[1..]: "--name", "--name=value" or "-o",
+ * as spelled, up to "--") is refused, exit 2, naming it: no option of
+ * shellbd accumulates, and taking the last silently hides a mistake in a
+ * long command line (docs/formats.md, "Command lines"). */
+int cli_repeated_options(const char *cmd, int argc, char **argv);
+
+int cli_thermal_step_check(const char *cmd, const char *opt, double kT,
+                           double dt, double drag);
+
 /* Probes that path can be written (a temporary is created and removed),
  * before any work is done. */
 int cli_check_output(const char *cmd, const char *opt, const char *path);
@@ -241,6 +255,7 @@ typedef struct {
   const char *output, *shells_output, *workdir;
   size_t jobs, slice, slice_count;
   int slice_given, resume, progress, help, quiet_merge;
+  const char *name;  /* the command in messages: "sweep" when NULL, "merge" */
   double checkpoint_seconds;
 } cli_sweep_options;
 
