@@ -26,9 +26,21 @@ static int empty(const char *s)
   return s == NULL || only_blanks(s);
 }
 
+/* strtod also reads hexadecimal ("0x10" = 16, "0x1p3" = 8): no file or
+ * option of shellbd means that, so it is refused like any other text that
+ * is not a decimal number. */
+static int hexadecimal(const char *s)
+{
+  while (isspace((unsigned char) *s))
+    s++;
+  if (*s == '+' || *s == '-')
+    s++;
+  return s[0] == '0' && (s[1] == 'x' || s[1] == 'X');
+}
+
 int shellbd_parse_double(const char *text, double *out)
 {
-  if (empty(text))
+  if (empty(text) || hexadecimal(text))
     return SHELLBD_EINVAL;
   char *end;
   errno = 0;

@@ -101,6 +101,9 @@ static int dispatch(int argc, char **argv)
             name);
     return CLI_EXIT_USAGE;
   }
+  int rc = cli_repeated_options(command->name, argc - 1, argv + 1);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   return command->run(argc - 1, argv + 1);
 }
 
