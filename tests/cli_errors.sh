@@ -303,4 +303,86 @@ else
   fail "--version: expected 'shellbd X.Y.Z'"
 fi
 
+# ---------------------------------------------------------------- issue 31
+# Silent acceptance (item 4): a pair bonded twice, in either order; poles
+# that are one bead; an import of an empty bond list.
+awk '/^bonds = /{ $3 = $3 + 1 } { print } /^\[bonds\]$/ { getline; print; print }' \
+  "$net" >"$work/dup.net"
+new_case_dir
+expect_usage "a bond repeated" "dup.net:[0-9]*: bonds: .* repeats the bond of line" \
+  "$SHELLBD" info "$work/dup.net"
+awk '/^bonds = /{ $3 = $3 + 1 } { print }
+     /^\[bonds\]$/ { getline; print; t = $1; $1 = $2; $2 = t; print }' \
+  "$net" >"$work/reversed.net"
+new_case_dir
+expect_usage "a bond repeated reversed (j i)" "reversed.net:[0-9]*: bonds: .* repeats the bond of line" \
+  "$SHELLBD" run "$work/reversed.net" --force 1 --kT 0.001 --time 0.01 \
+  --sample-every 0.005 -o "$dir/s.csv"
+pole=$(sed -n 's/^pole_min = //p' "$net")
+sed "s/^pole_max = .*/pole_max = $pole/" "$net" >"$work/pole.net"
+new_case_dir
+expect_usage "pole_min = pole_max" "pole_min = pole_max = $pole" \
+  "$SHELLBD" run "$work/pole.net" --force 1 --kT 0.001 --time 0.01 \
+  --sample-every 0.005 -o "$dir/s.csv"
+"$SHELLBD" export "$net" --format xyz -o "$work/x.xyz" >/dev/null 2>&1 \
+  || fail "export of the test network to XYZ"
+grep '^#' "$work/x.bonds" | grep -v '^# bonds = ' >"$work/empty.bonds"
+new_case_dir
+expect_usage "import an empty bond list" "empty.bonds: no bonds: the list is empty" \
+  "$SHELLBD" import "$work/x.xyz" --bonds "$work/empty.bonds" -o "$dir/s.net"
+{ grep -v '^# bonds = ' "$work/x.bonds"; grep -v '^#' "$work/x.bonds" | sed -n 2p; } \
+  >"$work/dup.bonds"
+new_case_dir
+expect_usage "import a bond listed twice" "dup.bonds:[0-9]*: the pair .* is bonded already (line" \
+  "$SHELLBD" import "$work/x.xyz" --bonds "$work/dup.bonds" -o "$dir/s.net"
+
+# Messages (item 5): a bead list 3 short is reported where it ends.
+awk '/^\[positions\]$/ { print; p = 1; next } /^\[bonds\]$/ { p = 0 }
+     p { n++; if (n > 37) next } { print }' "$net" >"$work/short.net"
+new_case_dir
+expect_usage "a bead list 3 short" "short.net:[0-9]*: positions: '\\[bonds\\]' after 37 of 40 beads" \
+  "$SHELLBD" info "$work/short.net"
+
+# compare (item 6): a NaN key is bad input; a quantity without any compared
+# cell is "not compared", and that is not agreement (exit 1).
+printf 'force,extension\n0,1\n1,2\n' >"$work/ref.csv"
+printf 'force,extension\nnan,1\n1,2\n' >"$work/nankey.csv"
+printf 'force,extension\n5,1\n6,2\n' >"$work/other.csv"
+new_case_dir
+expect_usage "compare: a NaN key" "nankey.csv:2: key column 'force': 'nan' is not a key" \
+  "$SHELLBD" compare "$work/ref.csv" "$work/nankey.csv"
+"$SHELLBD" compare "$work/ref.csv" "$work/other.csv" >"$work/stdout" 2>"$work/stderr"
+status=$?
+if [ "$status" -eq 1 ] && grep -q '^extension .* NOT COMPARED$' "$work/stdout" \
+   && grep -q '^2 quantities: 0 agree, 1 disagree, 1 not compared (no cell);' "$work/stdout"; then
+  pass
+else
+  fail "compare with no row matched: exit $status: $(cat "$work/stdout")"
+fi
+
+# Small (item 7): hexadecimal is not a number; an option given twice is
+# refused (docs/formats.md).
+new_case_dir
+expect_usage "run --force 0x10" "--force: expected a finite number, got '0x10'" \
+  "$SHELLBD" run "$net" --force 0x10 --kT 0.001 --time 1 -o "$dir/s.csv"
+new_case_dir
+expect_usage "build --radius 0x1.8p0" "--radius" \
+  "$SHELLBD" build --beads 40 --radius 0x1.8p0 -o "$dir/s.net"
+sed 's/^0\.\([0-9]\)/0x0\1/' "$net" | awk '/^\[positions\]$/ { print; getline; $1 = "0x1"; print; next } { print }' \
+  >"$work/hex.net"
+new_case_dir
+expect_usage "a network coordinate 0x1" "hex.net:[0-9]*: positions: x: expected a finite number, got '0x1'" \
+  "$SHELLBD" info "$work/hex.net"
+new_case_dir
+expect_usage "run --force given twice" "--force: given more than once" \
+  "$SHELLBD" run "$net" --force 1 --kT 0.001 --force 2 --time 1 -o "$dir/s.csv"
+new_case_dir
+expect_usage "build -o given twice" "-o: given more than once" \
+  "$SHELLBD" build --beads 40 --radius 1.414 -o "$dir/a.net" -o "$dir/b.net"
+new_case_dir
+expect_usage "sweep --quiet given twice" "--quiet: given more than once" \
+  "$SHELLBD" sweep --beads 20 --radius 1 --force 0,1 --shells 1 --tau-build 0.2 \
+  --tau-zero 0.05 --tau-sim 0.05 --window 0.1 --sample-every 0.01 --quiet --quiet \
+  -o "$dir/c.csv"
+
 test_end

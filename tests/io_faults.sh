@@ -166,6 +166,14 @@ if [ -n "$full" ]; then
   expect 1 "solve -o a full device beside a good --final" "No space left on device" \
     "$SHELLBD" solve "$net" --force 0 -o "$full" --final "$work/full/final.net"
   unchanged "solve: --final beside a full -o" "$work/full/final.net" "$work/previous"
+  # merge's errors are merge's, not sweep's
+  "$SHELLBD" sweep --beads 20 --radius 1 --force 0,1 --shells 1 --tau-build 0.2 \
+    --tau-zero 0.05 --tau-sim 0.05 --window 0.1 --sample-every 0.01 --quiet \
+    -o "$work/full/tiny.csv" >/dev/null 2>&1 || fail "the tiny sweep for merge"
+  expect 1 "merge -o a full device" "shellbd merge: " \
+    "$SHELLBD" merge "$work/full/tiny.csv.work" -o "$full" \
+    --shells-output "$work/full/tiny-shells.csv"
+  rm -rf "$work/full/tiny.csv.work" "$work/full/tiny.csv" "$work/full/tiny-shells.csv"
   no_temporaries "full device cases" "$work/full"
 else
   skip "a full device: /dev/full is not a character device here"

@@ -13,7 +13,15 @@
 #   non-finite  nan or inf in a network is refused with file:line (exit 2);
 #   memory      a network header of 10^12 beads, `build --beads 10^10`, a
 #               sweep of 10^8-bead shells and SHELLBD_MEMORY_LIMIT are
-#               refused before allocation with the estimate (exit 1).
+#               refused before allocation with the estimate (exit 1);
+#               `bonds = 10^12` is blamed on the bonds, `sweep --beads 10^9`
+#               gets the memory estimate, not "expected positive integers";
+#   issue 31    build refuses a dt above the relaxation's stability bound, a
+#               dt that gives no step, and a radius whose bead spacing is
+#               ten times off the contact distance (exit 2); `--kT 1e300`
+#               is blamed on kT (run, sweep); `run` shorter than its
+#               sampling interval and `sweep --window` giving one sample are
+#               refused before any work (no o.csv.work left).
 #
 # Run by `make check` with SHELLBD set; last line "N passed, M failed".
 
@@ -131,8 +139,40 @@ expect 1 "sweep of 10^8-bead shells" "needs about" \
   --radius 2236 --force 0,1 --shells 1 --quiet -o "$work/mem/curve.csv"
 expect 1 "SHELLBD_MEMORY_LIMIT=1000000 run" "SHELLBD_MEMORY_LIMIT" \
   env SHELLBD_MEMORY_LIMIT=1000000 "$SHELLBD" run "$net" --force 1 --kT 0.001 \
-  --time 0.01 -o "$work/mem/s.csv"
+  --time 0.01 --sample-every 0.005 -o "$work/mem/s.csv"
+sed 's/^bonds = 1$/bonds = 1000000000000/' "$work/dimer.net" >"$work/bonds.net"
+expect 1 "network header bonds = 10^12" "bonds.net:10: bonds = 1000000000000 (with beads = 2): needs about" \
+  "$SHELLBD" info "$work/bonds.net"
+expect 1 "sweep --beads 10^9" "--beads 1000000000, 1 job" \
+  env SHELLBD_MEMORY_LIMIT=1000000000 "$SHELLBD" sweep --beads 1000000000 \
+  --force 0,1 --shells 1 --quiet -o "$work/mem/curve.csv"
 empty_dir "memory refusals" "$work/mem"
+
+# ---------------------------------------------------------------- issue 31
+mkdir "$work/i31"
+b40="--beads 40 --tau-build 1"
+expect 2 "build --dt 1e300" "dt: 1e+300 is longer than twice tau-build 1: the relaxation would take no step" \
+  "$SHELLBD" build $b40 --radius 1.414 --dt 1e300 -o "$work/i31/s.net"
+# up to z_max = 8 contacts of k_exc = 100: 2 zeta/k_eff = 2/800
+expect 2 "build --dt 0.003" "dt (relaxation): dt = 0.003 is above the Euler stability bound 2 zeta/k_eff = 0.0025" \
+  "$SHELLBD" build $b40 --radius 1.414 --dt 0.003 -o "$work/i31/s.net"
+expect 2 "build --radius 1e300" "radius: R = 1e+300 with 40 beads gives a bead spacing" \
+  "$SHELLBD" build $b40 --radius 1e300 -o "$work/i31/s.net"
+expect 2 "build --radius 1e-300" "below a tenth of the contact distance" \
+  "$SHELLBD" build $b40 --radius 1e-300 -o "$work/i31/s.net"
+expect 2 "build --radius 20 (spacing 11 a)" "above ten times the contact distance" \
+  "$SHELLBD" build $b40 --radius 20 -o "$work/i31/s.net"
+expect 2 "run --kT 1e300" "--kT: kT = 1e+300 gives a thermal step" \
+  "$SHELLBD" run "$net" --force 1 --kT 1e300 --time 1 -o "$work/i31/s.csv"
+expect 2 "sweep --kT 1e300" "--kT (stage sim): kT = 1e+300 gives a thermal step" \
+  "$SHELLBD" sweep --beads 40 --radius 1.414 --force 0,1 --kT 1e300 --shells 1 \
+  --quiet -o "$work/i31/o.csv"
+expect 2 "run --time 0.2 (--sample-every 1)" "--time: 0.2 is shorter than the sampling interval --sample-every 1" \
+  "$SHELLBD" run "$net" --force 1 --kT 0.001 --time 0.2 -o "$work/i31/s.csv"
+expect 2 "sweep --window 1 (one sample)" "--window: 1 tau gives 1 sample at --sample-every 1" \
+  "$SHELLBD" sweep --beads 40 --radius 1.414 --force 0,1 --shells 1 \
+  --tau-build 1 --tau-zero 1 --tau-sim 1 --window 1 --quiet -o "$work/i31/o.csv"
+empty_dir "issue 31 refusals (no o.csv.work, no output)" "$work/i31"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
