@@ -2,7 +2,8 @@
  * and everything a command does with a network it has read.
  *
  * Promises checked on every input the reader accepts:
- *   - shellbd_network_validate accepts it;
+ *   - shellbd_network_validate accepts it, its poles are two beads and no
+ *     pair is bonded twice with one origin (issue 31);
  *   - write then read gives the same network bit for bit (docs/formats.md);
  *   - the computations `info` and `run` start with do not crash: the
  *     observables, the energy and forces through the cell list (and the
@@ -150,6 +151,11 @@ static int fuzz_network(const uint8_t *data, size_t size)
     fprintf(stderr, "%s\n", err.message);
     fuzz_fail("network", "the reader accepted an invalid network");
   }
+  size_t earlier, later;
+  if (net->pole_min == net->pole_max)
+    fuzz_fail("network", "the reader accepted pole_min = pole_max");
+  if (shellbd_network_duplicate_bond(net, &earlier, &later) > 0)
+    fuzz_fail("network", "the reader accepted a duplicate bond");
   round_trip(net);
   if (net->n_beads <= deep_beads)
     compute(net);

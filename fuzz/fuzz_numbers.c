@@ -4,7 +4,8 @@
  * cli_step_count) and shellbd_units_parse.  Each input line is one text.
  *
  * Promises checked against the C library as reference: an accepted double
- * is finite and is strtod's value; an accepted integer is strtol's or
+ * is finite, decimal (no 'x': hexadecimal is refused) and is strtod's
+ * value; an accepted integer is strtol's or
  * strtoull's and its text (blanks aside) is digits only, with a sign only
  * for _long; a refused text leaves the output untouched; the cli_* range
  * checks hold for what they accept. */
@@ -43,6 +44,8 @@ static void library_parsers(const char *text)
   if (shellbd_parse_double(text, &d) == SHELLBD_OK) {
     if (!isfinite(d) || d != strtod(text, NULL))
       fuzz_fail("numbers", "parse_double accepted a value strtod disagrees with");
+    if (strchr(text, 'x') != NULL || strchr(text, 'X') != NULL)
+      fuzz_fail("numbers", "parse_double accepted a hexadecimal number");
   } else if (memcmp(&d, &sentinel, sizeof d) != 0) {
     fuzz_fail("numbers", "parse_double changed *out on failure");
   }
