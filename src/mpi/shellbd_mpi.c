@@ -24,7 +24,10 @@ static int run(int argc, char **argv, int rank, int size)
   if (command == NULL)
     return cli_runtime_error("sweep", "out of memory");
   cli_sweep_options o;
-  int st = cli_sweep_parse(argc - 1, argv + 1, &o);
+  /* an option given twice is refused, as by the shellbd program (main.c) */
+  int st = cli_repeated_options("sweep", argc - 1, argv + 1);
+  if (st == CLI_EXIT_OK)
+    st = cli_sweep_parse(argc - 1, argv + 1, &o);
   if (st != CLI_EXIT_OK || o.help) {
     free(command);
     return st;
