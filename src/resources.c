@@ -23,6 +23,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "shellbd/parse.h"
 #include "shellbd/resources.h"
 
 /* Bytes per bead and per bond of a network. */
@@ -66,10 +67,8 @@ double shellbd_resources_limit(const char **source)
   }
   const char *env = getenv("SHELLBD_MEMORY_LIMIT");
   if (env != NULL && *env != '\0') {
-    char *end;
-    errno = 0;
-    double value = strtod(env, &end);
-    if (errno == 0 && *end == '\0' && value > 0 && isfinite(value)
+    double value; /* decimal only, as every number shellbd reads (parse.h) */
+    if (shellbd_parse_double(env, &value) == SHELLBD_OK && value > 0
         && value < limit) {
       limit = value;
       from = "SHELLBD_MEMORY_LIMIT";
