@@ -379,6 +379,17 @@ expect_usage "run --force given twice" "--force: given more than once" \
 new_case_dir
 expect_usage "build -o given twice" "-o: given more than once" \
   "$SHELLBD" build --beads 40 --radius 1.414 -o "$dir/a.net" -o "$dir/b.net"
+# the two options made to be repeated are not refused as such
+for repeated in "import $work/x.xyz --bonds $work/x.bonds --species a:1:100 --species b:1:100 -o $work/sp.net" \
+                "reference forces $net --state stretch:0.05@3.7 --state wave:0.02@1.5 -o $work/st.csv"; do
+  # shellcheck disable=SC2086
+  "$SHELLBD" $repeated >/dev/null 2>"$work/stderr"
+  if grep -q "given more than once" "$work/stderr"; then
+    fail "${repeated%% *}: a repeatable option refused as repeated: $(cat "$work/stderr")"
+  else
+    pass
+  fi
+done
 new_case_dir
 expect_usage "sweep --quiet given twice" "--quiet: given more than once" \
   "$SHELLBD" sweep --beads 20 --radius 1 --force 0,1 --shells 1 --tau-build 0.2 \

@@ -213,6 +213,18 @@ static const char *option_name(const char *arg, size_t *length)
   return NULL;
 }
 
+/* The options made to be repeated: one value each time, in order. */
+static int repeatable(const char *cmd, const char *name, size_t length)
+{
+  static const char *const options[][2] = { { "import", "species" },
+                                            { "reference", "state" } };
+  for (size_t k = 0; k < sizeof options / sizeof options[0]; k++)
+    if (strcmp(cmd, options[k][0]) == 0 && strlen(options[k][1]) == length
+        && strncmp(options[k][1], name, length) == 0)
+      return 1;
+  return 0;
+}
+
 int cli_repeated_options(const char *cmd, int argc, char **argv)
 {
   for (int k = 1; k < argc; k++) {
@@ -220,7 +232,7 @@ int cli_repeated_options(const char *cmd, int argc, char **argv)
       break;
     size_t length, other;
     const char *name = option_name(argv[k], &length);
-    if (name == NULL)
+    if (name == NULL || repeatable(cmd, name, length))
       continue;
     for (int j = 1; j < k; j++) {
       const char *earlier = option_name(argv[j], &other);

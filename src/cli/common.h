@@ -99,9 +99,10 @@ int cli_step_count(const char *cmd, const char *opt, double duration,
  * bead farther than the test allows.  Refused (exit 2), blaming opt
  * ("--kT" or the stage it names). */
 /* An option given twice (argv[1..]: "--name", "--name=value" or "-o",
- * as spelled, up to "--") is refused, exit 2, naming it: no option of
- * shellbd accumulates, and taking the last silently hides a mistake in a
- * long command line (docs/formats.md, "Command lines"). */
+ * as spelled, up to "--") is refused, exit 2, naming it: taking the last
+ * silently hides a mistake in a long command line (docs/formats.md,
+ * "Command lines").  The two options made to be repeated, one value each
+ * time (import --species, reference --state), are not. */
 int cli_repeated_options(const char *cmd, int argc, char **argv);
 
 int cli_thermal_step_check(const char *cmd, const char *opt, double kT,
