@@ -239,9 +239,6 @@ static int plan_run(const run_options *o, run_plan *plan)
   int status = shellbd_bd_params_check(&t->bd, &err);
   if (status != SHELLBD_OK)
     return cli_library_error(cmd, status, &err);
-  if ((rc = cli_thermal_step_check(cmd, "--kT", t->bd.kT, t->bd.dt,
-                                   t->bd.drag)) != CLI_EXIT_OK)
-    return rc;
   if ((rc = cli_step_count(cmd, "--time", o->time, o->dt, 0, &t->steps)))
     return rc;
   /* The zero-temperature stage shares the protocol of `sweep`
@@ -266,24 +263,9 @@ static int plan_run(const run_options *o, run_plan *plan)
     status = shellbd_protocol_params_check(&plan->zero, &err);
     if (status != SHELLBD_OK)
       return cli_library_error(cmd, status, &err);
-    const shellbd_stage_spec *zero = &plan->zero.stage[0];
-    if (!zero->solver
-        && (rc = cli_thermal_step_check(cmd, "--kT-zero", zero->kT, o->dt,
-                                        zero->drag)) != CLI_EXIT_OK)
-      return rc;
   }
-  if ((rc = cli_step_count(cmd, "--sample-every", o->sample_every, o->dt, 1,
-                           &t->sample_steps)) != CLI_EXIT_OK)
-    return rc;
-  /* A run shorter than one sampling interval has one sample, the initial
-   * state: its averages say nothing about the run. */
-  if (t->steps < t->sample_steps)
-    return cli_usage_error(cmd, "--time: %g is shorter than the sampling "
-                           "interval --sample-every %g: the only sample "
-                           "would be the initial state; give a longer --time "
-                           "or a shorter --sample-every", o->time,
-                           o->sample_every);
-  return CLI_EXIT_OK;
+  return cli_step_count(cmd, "--sample-every", o->sample_every, o->dt, 1,
+                        &t->sample_steps);
 }
 
 /* Every parameter of the run, in the order a reader wants them. */
@@ -660,6 +642,30 @@ static int execute(const run_options *o, const run_plan *plan,
   return rc;
 }
 
+/* What the planned run can mean (issue 31), from the steps plan_run chose:
+ * a thermal step so large that every step would blow up (run and zero
+ * stage), and a run shorter than one sampling interval, whose one sample
+ * is the initial state and whose averages say nothing about the run. */
+static int check_run_sense(const run_options *o, const run_plan *plan)
+{
+  const cli_trajectory_params *t = &plan->traj;
+  int rc = cli_thermal_step_check(cmd, "--kT", t->bd.kT, t->bd.dt, t->bd.drag);
+  if (rc != CLI_EXIT_OK)
+    return rc;
+  if (plan->has_zero_stage && !plan->zero.stage[0].solver
+      && (rc = cli_thermal_step_check(cmd, "--kT-zero", plan->zero.stage[0].kT,
+                                      plan->zero.dt, plan->zero.stage[0].drag))
+             != CLI_EXIT_OK)
+    return rc;
+  if (t->steps < t->sample_steps)
+    return cli_usage_error(cmd, "--time: %g is shorter than the sampling "
+                           "interval --sample-every %g: the only sample "
+                           "would be the initial state; give a longer --time "
+                           "or a shorter --sample-every", o->time,
+                           o->sample_every);
+  return CLI_EXIT_OK;
+}
+
 int shellbd_cli_run(int argc, char **argv)
 {
   char *command = cli_command_line(argc, argv);
@@ -670,6 +676,8 @@ int shellbd_cli_run(int argc, char **argv)
   int rc = parse_options(argc, argv, &o);
   if (rc == CLI_EXIT_OK)
     rc = plan_run(&o, &plan);
+  if (rc == CLI_EXIT_OK)
+    rc = check_run_sense(&o, &plan);
   if (rc == CLI_EXIT_OK)
     rc = execute(&o, &plan, command);
   free(command);

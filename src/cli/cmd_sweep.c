@@ -558,21 +558,12 @@ static int sweep_feasible(const cli_sweep_options *o)
     if (beads > largest)
       largest = beads;
     double measured = 0;
-    /* the samples the protocol will take (protocol.c: every sample_steps
-     * steps of a measured Euler stage), counted before any work so that a
-     * window too short for an average is refused before shell 0 is built */
-    unsigned long long sample_steps = (unsigned long long) llround(plan->sample_every / plan->dt);
-    unsigned long long sample_count = 0;
-    if (sample_steps < 1)
-      sample_steps = 1;
     for (size_t k = 0; k < pp.n_stages; k++) {
       const shellbd_stage_spec *st = &pp.stage[k];
       if (st->solver)
         continue;
-      if (st->measure) {
+      if (st->measure)
         measured += st->duration;
-        sample_count += (unsigned long long) llround(st->duration / plan->dt) / sample_steps;
-      }
       shellbd_stability bound;
       shellbd_stability_estimate(plan->build.z_max, task.kbond,
                                  plan->build.k_exc, st->drag, &bound);
@@ -582,10 +573,6 @@ static int sweep_feasible(const cli_sweep_options *o)
       if (shellbd_stability_check(&bound, plan->dt, st->drag, what, &err)
           != SHELLBD_OK)
         return cli_usage_error(cmd, "%s", err.message);
-      snprintf(what, sizeof what, "--kT (stage %s)", st->name);
-      int rc = cli_thermal_step_check(cmd, what, st->kT, plan->dt, st->drag);
-      if (rc != CLI_EXIT_OK)
-        return rc;
       if (plan->nucleus) {
         /* a polymer bead: two chain bonds, one cross-link and one tether of
          * the stiffest link class, and contacts of k_exc,p with as many */
@@ -601,11 +588,6 @@ static int sweep_feasible(const cli_sweep_options *o)
           return cli_usage_error(cmd, "%s", err.message);
       }
     }
-    if (sample_count < 2)
-      return cli_usage_error(cmd, "--window: %g tau gives %llu sample%s at --sample-every %g; "
-                                  "the averages need at least 2 (a window of at least "
-                                  "2 x --sample-every)", plan->spec.window, sample_count,
-                             sample_count == 1 ? "" : "s", plan->sample_every);
     if (measured / plan->sample_every + 1 > samples)
       samples = measured / plan->sample_every + 1;
   }
@@ -627,6 +609,52 @@ static int sweep_feasible(const cli_sweep_options *o)
   return CLI_EXIT_OK;
 }
 
+/* What the study can mean (issue 31), before any work: every Euler stage's
+ * thermal step (a kT that every step would blow up with is refused,
+ * naming kT), and the samples of the window, counted as the protocol
+ * takes them (protocol.c: every sample_steps steps of a measured Euler
+ * stage), so that a window too short for an average is refused before
+ * shell 0 is built and before the work directory exists. */
+static int sweep_sensible(const cli_sweep_options *o)
+{
+  const shellbd_sweep_plan *plan = &o->plan;
+  const size_t stride = plan->shells * (plan->path == SHELLBD_PATH_INDEPENDENT
+                                            ? plan->n_forces : 1);
+  unsigned long long sample_steps = (unsigned long long) llround(plan->sample_every / plan->dt);
+  if (sample_steps < 1)
+    sample_steps = 1;
+  shellbd_error err = { 0 };
+  for (size_t p = 0; p < shellbd_sweep_points(plan); p++) {
+    shellbd_sweep_task task;
+    shellbd_protocol_spec spec = plan->spec;
+    shellbd_protocol_params pp;
+    if (shellbd_sweep_task_describe(plan, p * stride, &task) != SHELLBD_OK)
+      continue; /* shellbd_sweep_plan_finish has refused such a plan */
+    spec.kT = task.kT;
+    if (shellbd_protocol_params_from_spec(&spec, &pp, &err) != SHELLBD_OK)
+      return cli_library_error(cmd, err.status, &err);
+    unsigned long long sample_count = 0;
+    for (size_t k = 0; k < pp.n_stages; k++) {
+      const shellbd_stage_spec *st = &pp.stage[k];
+      if (st->solver)
+        continue;
+      if (st->measure)
+        sample_count += (unsigned long long) llround(st->duration / plan->dt) / sample_steps;
+      char what[64];
+      snprintf(what, sizeof what, "--kT (stage %s)", st->name);
+      int rc = cli_thermal_step_check(cmd, what, st->kT, plan->dt, st->drag);
+      if (rc != CLI_EXIT_OK)
+        return rc;
+    }
+    if (sample_count < 2)
+      return cli_usage_error(cmd, "--window: %g tau gives %llu sample%s at --sample-every %g; "
+                                  "the averages need at least 2 (a window of at least "
+                                  "2 x --sample-every)", plan->spec.window, sample_count,
+                             sample_count == 1 ? "" : "s", plan->sample_every);
+  }
+  return CLI_EXIT_OK;
+}
+
 int shellbd_cli_sweep(int argc, char **argv)
 {
   char *command = cli_command_line(argc, argv);
@@ -639,6 +667,7 @@ int shellbd_cli_sweep(int argc, char **argv)
     return st;
   }
   if ((st = sweep_feasible(&o)) != CLI_EXIT_OK
+      || (st = sweep_sensible(&o)) != CLI_EXIT_OK
       || (st = cli_check_output(cmd, "-o", o.output)) != CLI_EXIT_OK) {
     free(command);
     return st;
