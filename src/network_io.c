@@ -115,23 +115,24 @@ typedef struct {
   shellbd_error *err;
 } reader;
 
-/* Next line without its newline; 0 at end of file, -1 on a read error. */
+/* Next line without its newline (shellbd_read_line: at most
+ * SHELLBD_LINE_MAX bytes, no NUL): 1, 0 at end of file, or a negative
+ * SHELLBD_LINE_* code, which line_fail reports. */
 static int next_line(reader *rd)
 {
+  size_t length;
   errno = 0;
-  ssize_t length = getline(&rd->line, &rd->capacity, rd->stream);
-  if (length < 0)
-    return ferror(rd->stream) ? -1 : 0;
-  rd->number++;
-  if (length > 0 && rd->line[length - 1] == '\n')
-    rd->line[--length] = '\0';
-  if (length > 0 && rd->line[length - 1] == '\r')
-    rd->line[--length] = '\0';
-  if (strlen(rd->line) != (size_t) length) {
-    rd->line[0] = '\0'; /* report a NUL byte as a malformed line */
-    return -2;
-  }
-  return 1;
+  int got = shellbd_read_line(rd->stream, &rd->line, &rd->capacity, &length);
+  if (got == SHELLBD_LINE_OK)
+    rd->number++;
+  return got;
+}
+
+/* The error of a negative code of next_line, on the line after the last
+ * one read; for a read error errno must still be the read's. */
+static int line_fail(reader *rd, int code)
+{
+  return shellbd_line_error(rd->err, code, rd->name, rd->number + 1);
 }
 
 static int fail(reader *rd, const char *fmt, const char *a, const char *b)
@@ -232,17 +233,16 @@ static int read_header(reader *rd, shellbd_meta *header)
   int first = next_line(rd);
   if (first == 0)
     return fail_eof(rd, "expected '# shellbd network'");
-  if (first == -1) /* not readable at all: a directory, an I/O error */
-    return shellbd_error_set(rd->err, SHELLBD_EIO, "%s: cannot read: %s",
-                             rd->name, strerror(errno));
-  if (first < 0 || strcmp(rd->line, "# shellbd network") != 0)
+  if (first < 0) /* not readable at all (a directory), binary, NUL-filled */
+    return line_fail(rd, first);
+  if (strcmp(rd->line, "# shellbd network") != 0)
     return fail(rd, "expected the first line '# shellbd network'%s%s", "", "");
   for (;;) {
     int got = next_line(rd);
     if (got == 0)
       return fail_eof(rd, "expected '[positions]'");
     if (got < 0)
-      return fail(rd, "unreadable line%s%s", "", "");
+      return line_fail(rd, got);
     char *p = rd->line;
     while (isspace((unsigned char) *p))
       p++;
@@ -303,6 +303,11 @@ static int parse_header(reader *rd, const shellbd_meta *header,
     return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
                              "%s:%zu: pole_min/pole_max: must be < beads (%zu)",
                              rd->name, rd->number, beads);
+  if (pole_min == pole_max)
+    return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
+                             "%s:%zu: pole_min = pole_max = %zu: the tension "
+                             "would pull one bead both ways (poles must be "
+                             "two beads)", rd->name, rd->number, pole_min);
   const char *mixing = shellbd_meta_get(header, "mixing");
   int mixing_rule = mixing ? lookup(mixing_names, 2, mixing) : -1;
   if (mixing_rule < 0)
@@ -311,12 +316,18 @@ static int parse_header(reader *rd, const shellbd_meta *header,
                              rd->name, rd->number, mixing ? mixing : "(none)");
   /* A header can claim any count: refuse what cannot fit before allocating
    * (shellbd/resources.h), naming the claim and the estimate. */
-  char claim[64], where[300];
+  char claim[96], where[300];
   snprintf(claim, sizeof claim, "beads = %zu", beads);
   snprintf(where, sizeof where, "%s:%zu", rd->name, rd->number);
   status = shellbd_resources_check(
-      shellbd_resources_network_bytes((double) beads, (double) bonds), claim,
-      rd->err);
+      shellbd_resources_network_bytes((double) beads, 0.0), claim, rd->err);
+  if (status == SHELLBD_OK) { /* the beads fit: the bonds are to blame */
+    snprintf(claim, sizeof claim, "bonds = %zu (with beads = %zu)", bonds,
+             beads);
+    status = shellbd_resources_check(
+        shellbd_resources_network_bytes((double) beads, (double) bonds), claim,
+        rd->err);
+  }
   if (status != SHELLBD_OK) {
     shellbd_error_prefix(rd->err, where);
     return status;
@@ -380,7 +391,12 @@ static int read_positions(reader *rd, shellbd_network *net)
                                "%s:%zu: positions: file ends after %zu of %zu beads",
                                rd->name, rd->number, i, n);
     if (got < 0)
-      return fail(rd, "positions: unreadable line%s%s", "", "");
+      return line_fail(rd, got);
+    if (strcmp(rd->line, "[bonds]") == 0 || strcmp(rd->line, "[end]") == 0)
+      return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
+                               "%s:%zu: positions: '%s' after %zu of %zu beads "
+                               "(the header says beads = %zu)", rd->name,
+                               rd->number, rd->line, i, n, n);
     char *words[4];
     size_t count = split(rd->line, words, 4);
     if (count != 4) {
@@ -406,7 +422,9 @@ static int read_positions(reader *rd, shellbd_network *net)
   int got = next_line(rd);
   if (got == 0)
     return fail_eof(rd, "expected '[bonds]'");
-  if (got < 0 || strcmp(rd->line, "[bonds]") != 0)
+  if (got < 0)
+    return line_fail(rd, got);
+  if (strcmp(rd->line, "[bonds]") != 0)
     return fail(rd, "expected '[bonds]' after %s positions, got '%s'", "all",
                 rd->line);
   return SHELLBD_OK;
@@ -414,6 +432,7 @@ static int read_positions(reader *rd, shellbd_network *net)
 
 static int read_bonds(reader *rd, shellbd_network *net, size_t bonds)
 {
+  const size_t first_line = rd->number + 1; /* bond b is on first_line + b */
   for (size_t b = 0; b < bonds; b++) {
     int got = next_line(rd);
     if (got == 0)
@@ -421,7 +440,12 @@ static int read_bonds(reader *rd, shellbd_network *net, size_t bonds)
                                "%s:%zu: bonds: file ends after %zu of %zu bonds",
                                rd->name, rd->number, b, bonds);
     if (got < 0)
-      return fail(rd, "bonds: unreadable line%s%s", "", "");
+      return line_fail(rd, got);
+    if (strcmp(rd->line, "[end]") == 0)
+      return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
+                               "%s:%zu: bonds: '[end]' after %zu of %zu bonds "
+                               "(the header says bonds = %zu)", rd->name,
+                               rd->number, b, bonds, bonds);
     char *words[6];
     if (split(rd->line, words, 6) != 6)
       return fail(rd, "bonds: expected 6 fields 'i j rest_length stiffness kind origin'%s%s",
@@ -457,10 +481,27 @@ static int read_bonds(reader *rd, shellbd_network *net, size_t bonds)
       return shellbd_error_set(rd->err, status, "%s:%zu: bonds: %s", rd->name,
                                rd->number, shellbd_strerror(status));
   }
+  /* A pair bonded twice with the same origin doubles its stiffness: almost
+   * surely a repeated line (docs/formats.md). */
+  size_t earlier, later;
+  int duplicate = shellbd_network_duplicate_bond(net, &earlier, &later);
+  if (duplicate < 0)
+    return shellbd_error_set(rd->err, SHELLBD_ENOMEM, "%s: out of memory",
+                             rd->name);
+  if (duplicate > 0)
+    return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
+                             "%s:%zu: bonds: %zu %zu repeats the bond of line "
+                             "%zu (%zu %zu, origin %s): a pair is bonded once",
+                             rd->name, first_line + later, net->bond_i[later],
+                             net->bond_j[later], first_line + earlier,
+                             net->bond_i[earlier], net->bond_j[earlier],
+                             origin_names[net->bond_origin[earlier]]);
   int got = next_line(rd);
   if (got == 0)
     return fail_eof(rd, "expected '[end]'");
-  if (got < 0 || strcmp(rd->line, "[end]") != 0)
+  if (got < 0)
+    return line_fail(rd, got);
+  if (strcmp(rd->line, "[end]") != 0)
     return fail(rd, "expected '[end]' after %s bonds, got '%s'", "all", rd->line);
   while ((got = next_line(rd)) == 1) {
     char *p = rd->line;
@@ -470,7 +511,7 @@ static int read_bonds(reader *rd, shellbd_network *net, size_t bonds)
       return fail(rd, "text after '[end]': '%s'%s", p, "");
   }
   if (got < 0)
-    return fail(rd, "unreadable line%s%s", "", "");
+    return line_fail(rd, got);
   return SHELLBD_OK;
 }
 

@@ -15,6 +15,9 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 #include "common.h"
 
@@ -232,8 +235,13 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
     case OPT_BEADS:
       st = parse_list("--beads", optarg, list, &n);
       for (size_t k = 0; st == CLI_EXIT_OK && k < n; k++) {
-        if (!(list[k] >= 1) || list[k] != floor(list[k]) || list[k] > 1e8)
+        /* any whole number a size_t and the plan file hold (2^53): the
+         * memory check before any work names what is too large */
+        if (!(list[k] >= 1) || list[k] != floor(list[k]))
           return cli_usage_error(cmd, "--beads: expected positive integers, got '%s'", optarg);
+        if (list[k] > 9007199254740992.0)
+          return cli_runtime_error(cmd, "--beads %.0f: too many beads to count "
+                                   "(more than 2^53)", list[k]);
         plan->beads[k] = (size_t) list[k];
       }
       plan->n_beads = n;
@@ -396,6 +404,9 @@ static void report_progress(void *context, size_t task, unsigned long long done,
           remaining);
 }
 
+/* In a job of --jobs: the sweep's process id (0 in the sweep itself). */
+static pid_t job_parent = 0;
+
 /* Runs the tasks of slice (slice, count) with index % jobs == job. */
 static int run_tasks(const cli_sweep_options *o, const char *workdir, int job,
                      size_t jobs, shellbd_error *err)
@@ -414,6 +425,8 @@ static int run_tasks(const cli_sweep_options *o, const char *workdir, int job,
     if (status != SHELLBD_OK)
       return status;
     ps.tasks_done++;
+    if (job_parent != 0 && getppid() != job_parent)
+      stop_requested = 1; /* the sweep is gone (where PR_SET_PDEATHSIG is not) */
     if (stop_requested)
       return shellbd_error_set(err, SHELLBD_ESTOPPED, "stopped between tasks");
   }
@@ -446,9 +459,10 @@ static char *shells_name(const char *output)
 int cli_sweep_merge_outputs(const cli_sweep_options *o, const char *const *workdirs,
                             size_t n_workdirs, const char *command)
 {
+  const char *name = o->name != NULL ? o->name : cmd;
   char *shells = o->shells_output ? NULL : shells_name(o->output);
   if (!o->shells_output && shells == NULL)
-    return cli_runtime_error(cmd, "out of memory");
+    return cli_runtime_error(name, "out of memory");
   shellbd_error err;
   int status = shellbd_sweep_merge(&o->plan, workdirs, n_workdirs, o->output,
                                    o->shells_output ? o->shells_output : shells,
@@ -458,7 +472,7 @@ int cli_sweep_merge_outputs(const cli_sweep_options *o, const char *const *workd
            o->shells_output ? o->shells_output : shells);
   free(shells);
   if (status != SHELLBD_OK)
-    return cli_library_error(cmd, status, &err);
+    return cli_library_error(name, status, &err);
   return CLI_EXIT_OK;
 }
 
@@ -600,6 +614,52 @@ static int sweep_feasible(const cli_sweep_options *o)
   return CLI_EXIT_OK;
 }
 
+/* What the study can mean (issue 31), before any work: every Euler stage's
+ * thermal step (a kT that every step would blow up with is refused,
+ * naming kT), and the samples of the window, counted as the protocol
+ * takes them (protocol.c: every sample_steps steps of a measured Euler
+ * stage), so that a window too short for an average is refused before
+ * shell 0 is built and before the work directory exists. */
+static int sweep_sensible(const cli_sweep_options *o)
+{
+  const shellbd_sweep_plan *plan = &o->plan;
+  const size_t stride = plan->shells * (plan->path == SHELLBD_PATH_INDEPENDENT
+                                            ? plan->n_forces : 1);
+  unsigned long long sample_steps = (unsigned long long) llround(plan->sample_every / plan->dt);
+  if (sample_steps < 1)
+    sample_steps = 1;
+  shellbd_error err = { 0 };
+  for (size_t p = 0; p < shellbd_sweep_points(plan); p++) {
+    shellbd_sweep_task task;
+    shellbd_protocol_spec spec = plan->spec;
+    shellbd_protocol_params pp;
+    if (shellbd_sweep_task_describe(plan, p * stride, &task) != SHELLBD_OK)
+      continue; /* shellbd_sweep_plan_finish has refused such a plan */
+    spec.kT = task.kT;
+    if (shellbd_protocol_params_from_spec(&spec, &pp, &err) != SHELLBD_OK)
+      return cli_library_error(cmd, err.status, &err);
+    unsigned long long sample_count = 0;
+    for (size_t k = 0; k < pp.n_stages; k++) {
+      const shellbd_stage_spec *st = &pp.stage[k];
+      if (st->solver)
+        continue;
+      if (st->measure)
+        sample_count += (unsigned long long) llround(st->duration / plan->dt) / sample_steps;
+      char what[64];
+      snprintf(what, sizeof what, "--kT (stage %s)", st->name);
+      int rc = cli_thermal_step_check(cmd, what, st->kT, plan->dt, st->drag);
+      if (rc != CLI_EXIT_OK)
+        return rc;
+    }
+    if (sample_count < 2)
+      return cli_usage_error(cmd, "--window: %g tau gives %llu sample%s at --sample-every %g; "
+                                  "the averages need at least 2 (a window of at least "
+                                  "2 x --sample-every)", plan->spec.window, sample_count,
+                             sample_count == 1 ? "" : "s", plan->sample_every);
+  }
+  return CLI_EXIT_OK;
+}
+
 int shellbd_cli_sweep(int argc, char **argv)
 {
   char *command = cli_command_line(argc, argv);
@@ -612,6 +672,7 @@ int shellbd_cli_sweep(int argc, char **argv)
     return st;
   }
   if ((st = sweep_feasible(&o)) != CLI_EXIT_OK
+      || (st = sweep_sensible(&o)) != CLI_EXIT_OK
       || (st = cli_check_output(cmd, "-o", o.output)) != CLI_EXIT_OK) {
     free(command);
     return st;
@@ -648,6 +709,7 @@ int shellbd_cli_sweep(int argc, char **argv)
     }
     fflush(NULL);
     size_t started = 0;
+    const pid_t parent = getpid();
     for (size_t j = 0; j < o.jobs; j++) {
       pid_t pid = fork();
       if (pid < 0) {
@@ -655,6 +717,21 @@ int shellbd_cli_sweep(int argc, char **argv)
         break;
       }
       if (pid == 0) {
+        /* A job dies with the sweep: if the parent is killed (even by
+         * SIGKILL, which it cannot pass on) the kernel sends the job
+         * SIGTERM, which checkpoints its task as a stop does (on_signal),
+         * so that --resume continues the study.  A parent already gone
+         * before the request was made is seen by getppid. */
+#ifdef __linux__
+        if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0) {
+          fprintf(stderr, "shellbd sweep: job %zu: prctl(PR_SET_PDEATHSIG): %s\n", j,
+                  strerror(errno));
+          _exit(1);
+        }
+#endif
+        if (getppid() != parent)
+          _exit(3);
+        job_parent = parent;
         shellbd_error child_err;
         int s = run_tasks(&o, workdir, (int) j, o.jobs, &child_err);
         if (s != SHELLBD_OK && s != SHELLBD_ESTOPPED)
@@ -728,6 +805,7 @@ int shellbd_cli_merge(int argc, char **argv)
     return cli_runtime_error(mcmd, "out of memory");
   cli_sweep_options o;
   memset(&o, 0, sizeof o);
+  o.name = mcmd;
   int c;
   optind = 1;
   opterr = 0;
