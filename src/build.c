@@ -27,6 +27,11 @@ void shellbd_build_params_default(shellbd_build_params *p)
   p->seed = 1;
   p->rng = SHELLBD_RNG_DEFAULT;
   p->mixing = SHELLBD_MIXING_PAPER;
+  p->drag = 1;
+  p->recentre_every = 0;
+  p->post_bond_steps = 0;
+  p->pole_rule = SHELLBD_POLES_EXTREMAL;
+  p->load_fraction = 0;
 }
 
 int shellbd_build_params_check(const shellbd_build_params *p,
@@ -93,9 +98,107 @@ static void project(size_t n, double *r, double radius)
   }
 }
 
+void shellbd_build_box_init(shellbd_build_box *box, double radius)
+{
+  box->lx = 4.05 * radius; /* initialize_system_params, BOX_RESIZE on */
+  box->ly = box->lx;
+}
+
+/* resize_box (run_resize_box.cpp:36-84); lengths in a = the code's
+ * MONO_DIAM. */
+int shellbd_build_box_resize(shellbd_build_box *box, double radius,
+                             double width_x, double width_y, double width_z)
+{
+  double predicted = 1.25 * (width_x + 0.75 * radius);
+  int changed = 0;
+  if (predicted > box->lx) {
+    box->lx = 1.14 * predicted;
+    changed = 1;
+  } else if (predicted < 0.73 * box->lx) {
+    box->lx = 0.9 * box->lx;
+    changed = 1;
+  }
+  if (width_y < 0.6 * box->ly) {
+    if (box->ly > 6.0 && width_z < 0.6 * box->ly) {
+      box->ly = 0.9 * box->ly;
+      changed = 1;
+    }
+  } else if (1.38 * width_y > box->ly || 1.38 * width_z > box->ly) {
+    box->ly = 1.09 * box->ly;
+    changed = 1;
+  }
+  return changed;
+}
+
+static void centre_of_mass(size_t n, const double *r, double cm[3])
+{
+  for (int d = 0; d < 3; d++) {
+    double sum = 0;
+    for (size_t i = 0; i < n; i++)
+      sum += r[(size_t) d * n + i];
+    cm[d] = sum / (double) n;
+  }
+}
+
+/* recenter (initialize_sim.cpp:443-476) in the frame centred on the box:
+ * subtract cm; should a bead then lie outside the box, shift every bead
+ * back by 1.5 times the largest overshoot on each side, as the code does. */
+static void recentre(size_t n, double *r, const double cm[3],
+                     const shellbd_build_box *box)
+{
+  for (int d = 0; d < 3; d++) {
+    double *c = r + (size_t) d * n;
+    double half = box == NULL ? INFINITY : 0.5 * (d == 0 ? box->lx : box->ly);
+    double low = 0, high = 0;
+    for (size_t i = 0; i < n; i++) {
+      c[i] -= cm[d];
+      if (c[i] < -half) {
+        if (c[i] + half < low)
+          low = c[i] + half;
+      } else if (c[i] > half) {
+        if (c[i] - half > high)
+          high = c[i] - half;
+      }
+    }
+    double shift = -1.5 * low - 1.5 * high;
+    if (shift != 0)
+      for (size_t i = 0; i < n; i++)
+        c[i] += shift;
+  }
+}
+
+static void extents(size_t n, const double *r, double width[3])
+{
+  for (int d = 0; d < 3; d++) {
+    const double *c = r + (size_t) d * n;
+    double lo = c[0], hi = c[0];
+    for (size_t i = 1; i < n; i++) {
+      if (c[i] < lo)
+        lo = c[i];
+      if (c[i] > hi)
+        hi = c[i];
+    }
+    width[d] = hi - lo;
+  }
+}
+
 int shellbd_build_relax(shellbd_network *net, double radius, double tau,
                         double dt, shellbd_error *err)
 {
+  return shellbd_build_relax_at(net, radius, tau, dt, 1.0, 0, NULL, err);
+}
+
+int shellbd_build_relax_at(shellbd_network *net, double radius, double tau,
+                           double dt, double drag,
+                           unsigned long recentre_every,
+                           shellbd_build_box *box, shellbd_error *err)
+{
+  if (!(drag > 0) || !isfinite(drag))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "relaxation: drag must be > 0, got %g", drag);
+  if (recentre_every > 0 && box == NULL)
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "relaxation: box checks need a box");
   size_t n = net->n_beads;
   double *f = malloc(3 * n * sizeof *f);
   shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
@@ -106,6 +209,7 @@ int shellbd_build_relax(shellbd_network *net, double radius, double tau,
   }
   unsigned long steps = (unsigned long) llround(tau / dt);
   double half = 0.5 * tau;
+  double mobility_dt = dt / drag; /* dt itself at drag 1 */
   int status = SHELLBD_OK;
   for (unsigned long s = 1; s <= steps; s++) {
     status = shellbd_forces_compute(net, net->r, 0.0, nl, f, NULL);
@@ -115,14 +219,91 @@ int shellbd_build_relax(shellbd_network *net, double radius, double tau,
       break;
     }
     for (size_t k = 0; k < 3 * n; k++)
-      net->r[k] += f[k] * dt; /* zero temperature, drag 1 */
+      net->r[k] += f[k] * mobility_dt; /* zero temperature */
+    /* the code's step index is s - 1; its centre of mass is taken after
+     * the move, before the projection (create_shell.cpp:53-92) */
+    int check = recentre_every > 0 && (s - 1) % recentre_every == 0;
+    double cm[3];
+    if (check)
+      centre_of_mass(n, net->r, cm);
     double t = (double) s * dt;
     double target = t < half ? radius * (2.0 - t / half) : radius;
     project(n, net->r, target);
+    if (check) {
+      double width[3];
+      extents(n, net->r, width);
+      if (shellbd_build_box_resize(box, radius, width[0], width[1], width[2]))
+        recentre(n, net->r, cm, box);
+    }
   }
   free(f);
   shellbd_neighbours_free(nl);
   return status;
+}
+
+int shellbd_build_settle(shellbd_network *net, unsigned long steps,
+                         double dt, double drag,
+                         const shellbd_build_box *box, shellbd_error *err)
+{
+  if (!(drag > 0) || !isfinite(drag) || !(dt > 0) || !isfinite(dt))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "post-bond steps: drag and dt must be > 0");
+  size_t n = net->n_beads;
+  double *f = malloc(3 * n * sizeof *f);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  if (f == NULL || nl == NULL) {
+    free(f);
+    shellbd_neighbours_free(nl);
+    return shellbd_error_set(err, SHELLBD_ENOMEM,
+                             "post-bond steps: out of memory");
+  }
+  double mobility_dt = dt / drag;
+  int status = SHELLBD_OK;
+  for (unsigned long s = 1; s <= steps; s++) {
+    status = shellbd_forces_compute(net, net->r, 0.0, nl, f, NULL);
+    if (status != SHELLBD_OK) {
+      shellbd_error_set(err, status, "post-bond step %lu: %s", s,
+                        shellbd_strerror(status));
+      break;
+    }
+    for (size_t k = 0; k < 3 * n; k++)
+      net->r[k] += f[k] * mobility_dt;
+  }
+  if (status == SHELLBD_OK) {
+    double cm[3];
+    centre_of_mass(n, net->r, cm);
+    recentre(n, net->r, cm, box);
+  }
+  free(f);
+  shellbd_neighbours_free(nl);
+  return status;
+}
+
+void shellbd_build_box_poles(const shellbd_network *net,
+                             const shellbd_build_box *box, size_t *pole_min,
+                             size_t *pole_max)
+{
+  size_t n = net->n_beads;
+  const double *x = net->r, *y = net->r + n, *z = net->r + 2 * n;
+  double half = 0.5 * box->lx, best_lo = INFINITY, best_hi = INFINITY;
+  size_t lo = 0, hi = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (net->species[i] != SHELLBD_SPECIES_SHELL)
+      continue;
+    double t = y[i] * y[i] + z[i] * z[i];
+    double d_lo = (x[i] + half) * (x[i] + half) + t;
+    double d_hi = (x[i] - half) * (x[i] - half) + t;
+    if (d_lo < best_lo) {
+      best_lo = d_lo;
+      lo = i;
+    }
+    if (d_hi < best_hi) {
+      best_hi = d_hi;
+      hi = i;
+    }
+  }
+  *pole_min = lo;
+  *pole_max = hi;
 }
 
 /* adjacency of the annulus phase: at most z_max partners per bead */
@@ -286,10 +467,63 @@ static int record(shellbd_network *net, const shellbd_build_params *p)
   return status == SHELLBD_OK ? SHELLBD_OK : SHELLBD_ENOMEM;
 }
 
+/* The construction parameters of the authors' code (build.h); recorded
+ * only where they differ from the paper's, so that a paper build's file is
+ * what it was before they existed. */
+static int record_code(shellbd_network *net, const shellbd_build_params *p,
+                       const shellbd_build_box *box)
+{
+  shellbd_meta *m = net->meta;
+  int status = SHELLBD_OK;
+  if (p->drag != 1)
+    status |= shellbd_meta_set_double(m, "build.drag", p->drag);
+  if (p->recentre_every > 0)
+    status |= shellbd_meta_setf(m, "build.recentre_every", "%lu",
+                                p->recentre_every);
+  if (p->post_bond_steps > 0)
+    status |= shellbd_meta_setf(m, "build.post_bond_steps", "%lu",
+                                p->post_bond_steps);
+  if (p->pole_rule == SHELLBD_POLES_BOX) {
+    status |= shellbd_meta_set(m, "build.poles", "box");
+    status |= shellbd_meta_set_double(m, "build.box_x", box->lx);
+  }
+  if (p->load_fraction > 0)
+    status |= shellbd_meta_set_double(m, "build.load_fraction",
+                                      p->load_fraction);
+  return status == SHELLBD_OK ? SHELLBD_OK : SHELLBD_ENOMEM;
+}
+
+/* The checks of the authors' construction parameters (build.h). */
+static int check_code(const shellbd_build_params *p, shellbd_error *err)
+{
+  if (!(p->drag > 0) || !isfinite(p->drag))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "build drag: must be > 0, got %g", p->drag);
+  if (p->pole_rule != SHELLBD_POLES_EXTREMAL && p->pole_rule != SHELLBD_POLES_BOX)
+    return shellbd_error_set(err, SHELLBD_EINVAL, "poles: unknown rule");
+  if (!(p->load_fraction >= 0) || !(p->load_fraction <= 1))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "load-fraction: must be in [0, 1], got %g",
+                             p->load_fraction);
+  if (p->load_fraction > 0) {
+    /* initialize_sim.cpp:15: (int) (N * frac) beads per pole */
+    double count = floor((double) p->beads * p->load_fraction);
+    if (count != 1)
+      return shellbd_error_set(err, SHELLBD_EINVAL,
+                               "load-fraction: floor(%zu * %g) = %.0f loaded "
+                               "beads per pole; shellbd loads exactly one "
+                               "(1/N <= fraction < 2/N)", p->beads,
+                               p->load_fraction, count);
+  }
+  return SHELLBD_OK;
+}
+
 int shellbd_build_shell(const shellbd_build_params *p, shellbd_network **out,
                         shellbd_error *err)
 {
   int status = shellbd_build_params_check(p, err);
+  if (status == SHELLBD_OK)
+    status = check_code(p, err);
   if (status != SHELLBD_OK)
     return status;
   shellbd_network *net = shellbd_network_alloc(p->beads);
@@ -305,16 +539,27 @@ int shellbd_build_shell(const shellbd_build_params *p, shellbd_network **out,
   }
   shellbd_build_place(p->beads, 2 * p->radius, rng, net->r);
   gsl_rng_free(rng);
-  status = shellbd_build_relax(net, p->radius, p->tau_build, p->dt, err);
+  shellbd_build_box box;
+  shellbd_build_box_init(&box, p->radius);
+  status = shellbd_build_relax_at(net, p->radius, p->tau_build, p->dt,
+                                  p->drag, p->recentre_every, &box, err);
   if (status == SHELLBD_OK)
     status = shellbd_build_bond(net, p->radius, p->z, p->z_max, p->k_bond,
                                 p->annulus_start, p->annulus_step, err);
   size_t added = 0;
   if (status == SHELLBD_OK)
     status = shellbd_build_connect(net, p->k_bond, &added, err);
+  if (status == SHELLBD_OK && p->post_bond_steps > 0)
+    status = shellbd_build_settle(net, p->post_bond_steps, p->dt, p->drag,
+                                  &box, err);
   if (status == SHELLBD_OK) {
-    shellbd_network_find_poles(net, net->r, &net->pole_min, &net->pole_max);
+    if (p->pole_rule == SHELLBD_POLES_BOX)
+      shellbd_build_box_poles(net, &box, &net->pole_min, &net->pole_max);
+    else
+      shellbd_network_find_poles(net, net->r, &net->pole_min, &net->pole_max);
     status = record(net, p);
+    if (status == SHELLBD_OK)
+      status = record_code(net, p, &box);
     if (status == SHELLBD_OK)
       status = shellbd_meta_setf(net->meta, "build.connectivity_bonds", "%zu",
                                  added);

@@ -54,3 +54,25 @@ int shellbd_preset_mixing(int preset)
   return preset == SHELLBD_PRESET_AUTHORS_CODE ? SHELLBD_MIXING_CODE
                                                : SHELLBD_MIXING_PAPER;
 }
+
+void shellbd_preset_build(int preset, double kT, shellbd_build_params *p)
+{
+  p->mixing = shellbd_preset_mixing(preset);
+  if (preset == SHELLBD_PRESET_AUTHORS_CODE) {
+    p->drag = 1.0 / kT;           /* D = TDIFF_COEFF = kT, params.h:135 */
+    p->recentre_every = 25000;    /* create_shell.cpp:91, 25 * NUMSKIP */
+    p->post_bond_steps = 10;      /* NUM_INIT_STEPS, params.h:78 */
+    p->pole_rule = SHELLBD_POLES_BOX; /* initialize_sim.cpp:275-330 */
+  } else {
+    p->drag = 1.0;
+    p->recentre_every = 0;
+    p->post_bond_steps = 0;
+    p->pole_rule = SHELLBD_POLES_EXTREMAL;
+  }
+}
+
+int shellbd_preset_has_zero_stage(int preset, double kT)
+{
+  return preset != SHELLBD_PRESET_AUTHORS_CODE
+         || kT < SHELLBD_PRESET_CODE_LOWT_BELOW;
+}

@@ -17,6 +17,8 @@
 #ifndef SHELLBD_PRESET_H
 #define SHELLBD_PRESET_H
 
+#include "shellbd/build.h"
+
 enum { SHELLBD_PRESET_PAPER = 0, SHELLBD_PRESET_AUTHORS_CODE = 1 };
 
 /* textbook parameters of one stage */
@@ -38,5 +40,19 @@ shellbd_stage shellbd_preset_sim_stage(int preset, double kT);
 shellbd_stage shellbd_preset_zero_stage(int preset, double kT);
 /* SHELLBD_MIXING_* of the preset. */
 int shellbd_preset_mixing(int preset);
+
+/* The preset's construction at temperature kT (build.h): paper, the
+ * Methods' reading (drag 1, no re-centring, no post-bond steps, extremal
+ * poles); authors-code, the code's (drag 1/kT, its box check every 25,000
+ * relaxation steps with a re-centre on a resize, 10 post-bond steps at
+ * drag 1/kT then a re-centre, poles nearest to the box's (+-L/2, 0, 0)).
+ * Sets the mixing rule too; kT > 0 for authors-code.  The code's own
+ * default -y is 1. */
+void shellbd_preset_build(int preset, double kT, shellbd_build_params *p);
+/* The authors' code runs its low-temperature stage only when kT < 0.5
+ * (main.cpp:310): whether the preset has a zero stage at kT. */
+int shellbd_preset_has_zero_stage(int preset, double kT);
+#define SHELLBD_PRESET_CODE_KT_DEFAULT 1.0
+#define SHELLBD_PRESET_CODE_LOWT_BELOW 0.5
 
 #endif
