@@ -22,7 +22,8 @@ struct shellbd_protocol {
   shellbd_bd *bd;
   shellbd_zerot *zerot;            /* allocated on the first solver stage */
   unsigned long long stage_steps[SHELLBD_MAX_STAGES];
-  unsigned long long sample_steps; /* steps between samples */
+  unsigned long long sample_steps[SHELLBD_MAX_STAGES]; /* between samples */
+  double stage_dt[SHELLBD_MAX_STAGES];
   size_t stage;                    /* current stage */
   unsigned long long stage_step;   /* steps done in the current stage */
   unsigned long long steps_done, steps_total;
@@ -49,6 +50,23 @@ void shellbd_protocol_params_init(shellbd_protocol_params *p)
   p->sample_every = 1.0;
   p->skin = 0.3;
   strcpy(p->rng, SHELLBD_RNG_DEFAULT);
+  p->textbook_dt = 5e-4;
+  p->textbook_drift = 0.05;
+}
+
+double shellbd_protocol_textbook_step(const shellbd_protocol_params *p,
+                                      double tension, double interval)
+{
+  double bound = p->textbook_dt;
+  if (fabs(tension) > 0 && p->textbook_drift / fabs(tension) < bound)
+    bound = p->textbook_drift / fabs(tension);
+  double m = ceil(interval / bound * (1 - 1e-12));
+  return interval / (m < 1 ? 1 : m);
+}
+
+double shellbd_protocol_spec_initial_kT(const shellbd_protocol_spec *s)
+{
+  return s->tau_transient > 0 ? s->kT_transient : s->kT;
 }
 
 void shellbd_protocol_spec_default(shellbd_protocol_spec *s)
@@ -73,6 +91,20 @@ static void add_stage(shellbd_protocol_params *p, const char *name,
   s->kT = stage.kT;
   s->measure = measure;
   s->solver = solver;
+  s->textbook = 0;
+  s->time_scale = 1;
+}
+
+/* Textbook time: t' = t / zeta at drag 1 (Euler-Maruyama sees dt / zeta
+ * only). */
+static void to_textbook(shellbd_stage_spec *s)
+{
+  if (s->solver || s->drag == 1)
+    return;
+  s->textbook = 1;
+  s->time_scale = 1 / s->drag;
+  s->duration = s->duration / s->drag;
+  s->drag = 1;
 }
 
 int shellbd_protocol_params_from_spec(const shellbd_protocol_spec *s,
@@ -90,8 +122,11 @@ int shellbd_protocol_params_from_spec(const shellbd_protocol_spec *s,
     return shellbd_error_set(err, SHELLBD_EINVAL,
                              "stage durations must be >= 0 and the window > 0");
   shellbd_protocol_params_init(p);
-  if (s->zero_solver || s->tau_zero > 0) {
-    shellbd_stage zero = shellbd_preset_zero_stage(s->preset, s->kT);
+  double initial_kT = shellbd_protocol_spec_initial_kT(s);
+  if ((s->zero_solver || s->tau_zero > 0)
+      && shellbd_preset_has_zero_stage(s->preset, initial_kT)) {
+    shellbd_stage zero = shellbd_preset_zero_stage(
+        s->preset, s->preset == SHELLBD_PRESET_AUTHORS_CODE ? initial_kT : s->kT);
     if (s->drag_zero > 0)
       zero.drag = s->drag_zero;
     if (s->kT_zero >= 0)
@@ -113,6 +148,9 @@ int shellbd_protocol_params_from_spec(const shellbd_protocol_spec *s,
   if (s->tau_sim > 0)
     add_stage(p, "sim", s->tau_sim, sim, 0, 0);
   add_stage(p, "window", s->window, sim, 1, 0);
+  if (s->textbook_time)
+    for (size_t k = 0; k < p->n_stages; k++)
+      to_textbook(&p->stage[k]);
   return SHELLBD_OK;
 }
 
@@ -129,6 +167,10 @@ int shellbd_protocol_params_check(const shellbd_protocol_params *p,
                              "sample-every: must be >= dt (%g)", p->dt);
   if (!(p->skin >= 0) || !isfinite(p->skin))
     return shellbd_error_set(err, SHELLBD_EINVAL, "skin: must be >= 0");
+  if (!(p->textbook_dt > 0) || !isfinite(p->textbook_dt)
+      || !(p->textbook_drift > 0) || !isfinite(p->textbook_drift))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "textbook-dt and textbook-drift: must be > 0");
   for (size_t k = 0; k < p->n_stages; k++) {
     const shellbd_stage_spec *s = &p->stage[k];
     if (!(s->duration >= 0) || !isfinite(s->duration) || !(s->drag > 0)
@@ -136,7 +178,10 @@ int shellbd_protocol_params_check(const shellbd_protocol_params *p,
       return shellbd_error_set(err, SHELLBD_EINVAL,
                                "stage %s: duration >= 0, drag > 0, kT >= 0 required",
                                s->name);
-    if (s->duration / p->dt > 1e15)
+    if (!(s->time_scale > 0) || !isfinite(s->time_scale))
+      return shellbd_error_set(err, SHELLBD_EINVAL,
+                               "stage %s: time scale must be > 0", s->name);
+    if (s->duration / (s->textbook ? p->textbook_dt : p->dt) > 1e15)
       return shellbd_error_set(err, SHELLBD_EINVAL,
                                "stage %s: too many steps", s->name);
   }
@@ -188,16 +233,27 @@ shellbd_protocol *shellbd_protocol_alloc(const shellbd_network *net,
     shellbd_protocol_free(run);
     return NULL;
   }
-  run->sample_steps = (unsigned long long) llround(p->sample_every / p->dt);
-  if (run->sample_steps < 1)
-    run->sample_steps = 1;
   size_t capacity = 0;
   for (size_t k = 0; k < p->n_stages; k++) {
     const shellbd_stage_spec *s = &p->stage[k];
-    run->stage_steps[k] = s->solver ? 1 : (unsigned long long) llround(s->duration / p->dt);
+    /* a textbook stage samples at the same times of the stage as given:
+     * every sample_every * time_scale of t' */
+    double interval = p->sample_every * s->time_scale;
+    double dt = s->textbook ? shellbd_protocol_textbook_step(p, tension, interval)
+                            : p->dt;
+    run->stage_dt[k] = dt;
+    run->sample_steps[k] = (unsigned long long) llround(interval / dt);
+    if (run->sample_steps[k] < 1)
+      run->sample_steps[k] = 1;
+    if (!s->solver && s->duration / dt > 1e15) {
+      shellbd_error_set(err, SHELLBD_EINVAL, "stage %s: too many steps", s->name);
+      shellbd_protocol_free(run);
+      return NULL;
+    }
+    run->stage_steps[k] = s->solver ? 1 : (unsigned long long) llround(s->duration / dt);
     run->steps_total += run->stage_steps[k];
     if (s->measure && !s->solver)
-      capacity += (size_t) (run->stage_steps[k] / run->sample_steps);
+      capacity += (size_t) (run->stage_steps[k] / run->sample_steps[k]);
   }
   run->sample_capacity = capacity;
   if (capacity > 0) {
@@ -267,7 +323,8 @@ int shellbd_protocol_advance(shellbd_protocol *run,
       run->steps_done++;
       max_steps--;
     } else {
-      shellbd_bd_params bp = { p->dt, s->drag, s->kT, run->tension };
+      shellbd_bd_params bp = { run->stage_dt[run->stage], s->drag, s->kT,
+                               run->tension };
       unsigned long long left = run->stage_steps[run->stage] - run->stage_step;
       unsigned long long chunk = left < max_steps ? left : max_steps;
       for (unsigned long long k = 0; k < chunk; k++) {
@@ -280,7 +337,7 @@ int shellbd_protocol_advance(shellbd_protocol *run,
         }
         run->stage_step++;
         run->steps_done++;
-        if (s->measure && run->stage_step % run->sample_steps == 0) {
+        if (s->measure && run->stage_step % run->sample_steps[run->stage] == 0) {
           status = take_sample(run, err);
           if (status != SHELLBD_OK)
             return status;
@@ -311,6 +368,11 @@ unsigned long long shellbd_protocol_steps_done(const shellbd_protocol *run)
 unsigned long long shellbd_protocol_steps_total(const shellbd_protocol *run)
 {
   return run->steps_total;
+}
+
+double shellbd_protocol_stage_dt(const shellbd_protocol *run, size_t k)
+{
+  return k < run->p.n_stages ? run->stage_dt[k] : run->p.dt;
 }
 
 size_t shellbd_protocol_stage(const shellbd_protocol *run)
@@ -534,7 +596,7 @@ int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
     if (k < stage)
       expected_done += run->stage_steps[k];
     if (sk->measure && !sk->solver)
-      expected_samples += (size_t) (steps / run->sample_steps);
+      expected_samples += (size_t) (steps / run->sample_steps[k]);
   }
   if (steps_done != expected_done || samples != expected_samples
       || (stage == run->p.n_stages && stage_step != 0)) {

@@ -33,6 +33,13 @@ typedef struct {
   double kT;        /* f0 a */
   int measure;      /* sample the observables during this stage */
   int solver;
+  /* textbook time (docs/protocol.md): the stage was given at a drag zeta
+   * and is integrated at drag 1 in t' = t / zeta (duration and drag above
+   * are already t' and 1; time_scale = 1 / zeta); its step is chosen at
+   * allocation from textbook_dt and textbook_drift of the protocol.  Euler-
+   * Maruyama depends on dt / zeta only: the same process, a coarser step. */
+  int textbook;
+  double time_scale;
 } shellbd_stage_spec;
 
 typedef struct {
@@ -42,7 +49,18 @@ typedef struct {
   double sample_every;  /* tau between samples in measured stages (1.0) */
   double skin;          /* neighbour-list skin, a (0.3) */
   char rng[32];         /* GSL generator name (mt19937) */
+  /* the step of textbook stages: the largest dt' <= textbook_dt with
+   * |F| dt' <= textbook_drift that divides the stage's sampling interval */
+  double textbook_dt;     /* tau' (5e-4, the zero stage's dt at drag 1) */
+  double textbook_drift;  /* a (0.05: a tenth of the a/2 step guard) */
 } shellbd_protocol_params;
+
+/* The step of a textbook stage for tension F and a sampling interval
+ * (tau'): interval / m, m = ceil(interval / min(textbook_dt,
+ * textbook_drift / |F|)). */
+double shellbd_protocol_textbook_step(const shellbd_protocol_params *p,
+                                      double tension, double interval);
+
 
 /* The observables sampled, in this order. */
 enum {
@@ -63,7 +81,11 @@ const char *shellbd_protocol_observable_name(int observable);
  * solver is 1), optional transient (tau_transient > 0 at kT_transient with
  * the preset's mapping), the finite-T stage (tau_sim) and the measured
  * window (window), both at the preset's finite-T stage for kT.  drag_zero
- * and drag override the preset's drags when > 0. */
+ * and drag override the preset's drags when > 0.  Under authors-code the
+ * zero stage (Euler or solver) is omitted unless the initial kT is below
+ * 0.5 (main.cpp:310), and its noise is that of the initial kT.  With
+ * textbook_time every Euler stage of drag zeta != 1 becomes a textbook
+ * stage (shellbd_stage_spec). */
 typedef struct {
   int preset;
   double kT;
@@ -72,7 +94,13 @@ typedef struct {
   double kT_zero;                /* < 0: from the preset */
   int zero_solver;
   double tau_transient, kT_transient;
+  int textbook_time;             /* integrate drag != 1 stages at drag 1 */
 } shellbd_protocol_spec;
+
+/* The temperature the authors' code is started at: kT_transient when there
+ * is a transient (its -y; the final kT is its -j), else kT.  Its build
+ * mobility and whether it runs the low-temperature stage follow it. */
+double shellbd_protocol_spec_initial_kT(const shellbd_protocol_spec *s);
 
 /* The paper's values: tau_zero 1000, tau_sim 7500, window 2500 (the
  * authors' production length 10^4 after the stages), kT 1e-3. */
@@ -104,6 +132,8 @@ int shellbd_protocol_done(const shellbd_protocol *run);
 /* Steps done and in all (solver stages count one). */
 unsigned long long shellbd_protocol_steps_done(const shellbd_protocol *run);
 unsigned long long shellbd_protocol_steps_total(const shellbd_protocol *run);
+/* The Euler step of stage k (the protocol's dt, or a textbook stage's). */
+double shellbd_protocol_stage_dt(const shellbd_protocol *run, size_t k);
 /* The current stage's index (n_stages when done). */
 size_t shellbd_protocol_stage(const shellbd_protocol *run);
 const double *shellbd_protocol_positions(const shellbd_protocol *run);
