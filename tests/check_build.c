@@ -623,6 +623,189 @@ START_TEST(test_build_options) {
 }
 END_TEST
 
+/* ------------------------------------------------- the authors' build */
+
+/* resize_box by hand, R = 1: a shell of width 4 in a box of 4.05 grows the
+ * box along x to 1.14 * 1.25 * (4 + 0.75) and along y, z to 1.09 * 4.05
+ * (1.38 * 4 > 4.05); a shell of width 2 in that box changes nothing along x
+ * (1.25 * 2.75 = 3.4375 lies in [0.73 lx, lx]) and shrinks y, z only when
+ * ly > 6. */
+START_TEST(test_box_rule) {
+  shellbd_build_box box;
+  shellbd_build_box_init(&box, 1.0);
+  ck_assert(box.lx == 4.05 && box.ly == 4.05);
+  ck_assert_int_eq(shellbd_build_box_resize(&box, 1.0, 4, 4, 4), 1);
+  ck_assert_close(box.lx, 1.14 * 1.25 * 4.75, 1e-15);
+  ck_assert_close(box.ly, 1.09 * 4.05, 1e-15);
+  shellbd_build_box b2 = { 4.0, 4.0 };
+  ck_assert_int_eq(shellbd_build_box_resize(&b2, 1.0, 2.0, 2.0, 2.0), 0);
+  ck_assert(b2.lx == 4.0 && b2.ly == 4.0); /* 2 < 0.6 * 4 but ly <= 6 */
+  shellbd_build_box b3 = { 4.0, 10.0 };
+  ck_assert_int_eq(shellbd_build_box_resize(&b3, 1.0, 2.0, 2.0, 2.0), 1);
+  ck_assert(b3.lx == 4.0 && b3.ly == 9.0);
+  shellbd_build_box b4 = { 10.0, 4.0 }; /* 1.25 * 2.75 < 7.3: shrink x */
+  ck_assert_int_eq(shellbd_build_box_resize(&b4, 1.0, 2.0, 2.5, 2.5), 1);
+  ck_assert(b4.lx == 9.0 && b4.ly == 4.0);
+}
+END_TEST
+
+/* The box poles: nearest to (-lx/2, 0, 0) and (lx/2, 0, 0), which need
+ * not be the extremal beads along x. */
+START_TEST(test_box_poles) {
+  const double xyz[4][3] = {
+      {-1.0, 0.9, 0.0}, {-0.9, 0.0, 0.0}, {1.0, 0.9, 0.0}, {0.95, 0.0, 0.0}};
+  shellbd_network *net = shellbd_network_alloc(4);
+  ck_assert_ptr_nonnull(net);
+  for (size_t i = 0; i < 4; i++)
+    for (int d = 0; d < 3; d++) net->r[(size_t)d * 4 + i] = xyz[i][d];
+  shellbd_build_box box = {4.0, 4.0};
+  size_t lo, hi;
+  shellbd_build_box_poles(net, &box, &lo, &hi);
+  ck_assert_uint_eq(lo, 1); /* 1.1^2 = 1.21 < 1^2 + 0.81 */
+  ck_assert_uint_eq(hi, 3);
+  shellbd_network_find_poles(net, net->r, &lo, &hi);
+  ck_assert_uint_eq(lo, 0);
+  ck_assert_uint_eq(hi, 2);
+  shellbd_network_free(net);
+}
+END_TEST
+
+/* floor(N frac) loaded beads per pole must be one. */
+START_TEST(test_load_fraction) {
+  shellbd_build_params p;
+  shellbd_build_params_default(&p);
+  p.beads = 40;
+  p.radius = sqrt(2.0);
+  p.tau_build = 0.5;
+  const double ok[] = {0.025, 0.049}, bad[] = {0.02, 0.05, 0.5};
+  shellbd_error err = {0};
+  shellbd_network *net = NULL;
+  for (size_t k = 0; k < 2; k++) {
+    p.load_fraction = ok[k];
+    ck_assert_msg(shellbd_build_shell(&p, &net, &err) == SHELLBD_OK, "%s",
+                  err.message);
+    shellbd_network_free(net);
+    net = NULL;
+  }
+  for (size_t k = 0; k < 3; k++) {
+    p.load_fraction = bad[k];
+    ck_assert_int_eq(shellbd_build_shell(&p, &net, &err), SHELLBD_EINVAL);
+    ck_assert_ptr_null(net);
+    ck_assert_msg(strstr(err.message, "load-fraction") != NULL, "%s",
+                  err.message);
+  }
+}
+END_TEST
+
+/* Post-bond steps end with the centre of mass at the origin; the preset
+ * sets the code's values. */
+START_TEST(test_code_build) {
+  shellbd_build_params p;
+  shellbd_build_params_default(&p);
+  ck_assert(p.drag == 1 && p.recentre_every == 0 && p.post_bond_steps == 0
+            && p.pole_rule == SHELLBD_POLES_EXTREMAL && p.load_fraction == 0);
+  shellbd_preset_build(SHELLBD_PRESET_AUTHORS_CODE, 1e-3, &p);
+  ck_assert(p.drag == 1000 && p.recentre_every == 25000
+            && p.post_bond_steps == 10 && p.pole_rule == SHELLBD_POLES_BOX
+            && p.mixing == SHELLBD_MIXING_CODE);
+  p.beads = 80;
+  p.radius = 2;
+  p.tau_build = 20;
+  shellbd_network *net = NULL;
+  shellbd_error err = {0};
+  ck_assert_msg(shellbd_build_shell(&p, &net, &err) == SHELLBD_OK, "%s",
+                err.message);
+  for (int d = 0; d < 3; d++) {
+    double sum = 0;
+    for (size_t i = 0; i < 80; i++) sum += net->r[(size_t)d * 80 + i];
+    ck_assert_close(sum / 80, 0.0, 1e-14); /* round-off of 80 sums ~ 2 a */
+  }
+  ck_assert_str_eq(shellbd_meta_get(net->meta, "build.poles"), "box");
+  shellbd_network_free(net);
+  shellbd_preset_build(SHELLBD_PRESET_PAPER, 1e-3, &p);
+  ck_assert(p.drag == 1 && p.recentre_every == 0 && p.post_bond_steps == 0
+            && p.pole_rule == SHELLBD_POLES_EXTREMAL);
+}
+END_TEST
+
+/* Per build: the mean over beads of the shortest rest length at the bead,
+ * and the fraction of bonds longer than a. */
+static void construction_stats(const shellbd_network *net, double *nn,
+                               double *longer) {
+  size_t n = net->n_beads, count = 0;
+  double *shortest = malloc(n * sizeof *shortest);
+  ck_assert_ptr_nonnull(shortest);
+  for (size_t i = 0; i < n; i++) shortest[i] = INFINITY;
+  for (size_t b = 0; b < net->n_bonds; b++) {
+    size_t i = net->bond_i[b], j = net->bond_j[b];
+    double rest = net->rest_length[b];
+    if (rest < shortest[i]) shortest[i] = rest;
+    if (rest < shortest[j]) shortest[j] = rest;
+    count += rest > 1.0;
+  }
+  double sum = 0;
+  for (size_t i = 0; i < n; i++) sum += shortest[i];
+  free(shortest);
+  *nn = sum / (double)n;
+  *longer = (double)count / (double)net->n_bonds;
+}
+
+/* The authors' construction at kT = 1e-3 (mobility 1000 times lower) gives
+ * less relaxed shells than the paper's drag 1, as measured with the
+ * authors' program itself (N = 250, sigma = 20): per-bead shortest bond
+ * 0.763 a against 0.800 a, 11 % against 6 % of bonds longer than a.  Six
+ * seed-paired builds of each; the paired differences' mean must lie beyond
+ * 4 SE of zero in the measured direction (SE = sd / sqrt(6), 5 degrees of
+ * freedom: P(|t| > 4) ~ 0.01), and the nearest-neighbour gap must agree
+ * with the authors' program's 0.037 within 4 combined SE (theirs: the gap
+ * was 73 of its SE, 5.1e-4). */
+START_TEST(test_code_construction_stats) {
+  enum { S = 6 };
+  double d_nn[S], d_long[S], code_nn = 0, code_long = 0;
+  for (int s = 0; s < S; s++) {
+    double nn[2], longer[2];
+    for (int preset = 0; preset < 2; preset++) {
+      shellbd_build_params p;
+      shellbd_build_params_default(&p);
+      shellbd_preset_build(preset, 1e-3, &p);
+      p.beads = 250;
+      p.radius = sqrt(250.0 / 20.0);
+      p.seed = (unsigned long)(1 + s);
+      shellbd_network *net = NULL;
+      shellbd_error err = {0};
+      ck_assert_msg(shellbd_build_shell(&p, &net, &err) == SHELLBD_OK, "%s",
+                    err.message);
+      construction_stats(net, &nn[preset], &longer[preset]);
+      shellbd_network_free(net);
+    }
+    d_nn[s] = nn[SHELLBD_PRESET_AUTHORS_CODE] - nn[SHELLBD_PRESET_PAPER];
+    d_long[s] = longer[SHELLBD_PRESET_AUTHORS_CODE] - longer[SHELLBD_PRESET_PAPER];
+    code_nn += nn[SHELLBD_PRESET_AUTHORS_CODE] / S;
+    code_long += longer[SHELLBD_PRESET_AUTHORS_CODE] / S;
+  }
+  double m[2] = {0, 0}, v[2] = {0, 0};
+  for (int s = 0; s < S; s++) {
+    m[0] += d_nn[s] / S;
+    m[1] += d_long[s] / S;
+  }
+  for (int s = 0; s < S; s++) {
+    v[0] += (d_nn[s] - m[0]) * (d_nn[s] - m[0]) / (S - 1);
+    v[1] += (d_long[s] - m[1]) * (d_long[s] - m[1]) / (S - 1);
+  }
+  double se_nn = sqrt(v[0] / S), se_long = sqrt(v[1] / S);
+  fprintf(stderr,
+          "authors-code - paper at kT 1e-3: nn %.4f +- %.4f (code %.4f), "
+          "bonds > a %.4f +- %.4f (code %.4f)\n",
+          m[0], se_nn, code_nn, m[1], se_long, code_long);
+  ck_assert_msg(m[0] < -4 * se_nn, "nn gap %g, SE %g", m[0], se_nn);
+  ck_assert_msg(m[1] > 4 * se_long, "long-bond gap %g, SE %g", m[1], se_long);
+  double se_gap = sqrt(se_nn * se_nn + 5.1e-4 * 5.1e-4);
+  ck_assert_msg(fabs(-m[0] - 0.037) <= 4 * se_gap,
+                "nn gap %g against the code's 0.037, 4 SE = %g", -m[0],
+                4 * se_gap);
+}
+END_TEST
+
 static Suite *build_suite(void) {
   Suite *s = suite_create("build");
   TCase *tc = tcase_create("params");
@@ -651,6 +834,15 @@ static Suite *build_suite(void) {
                       (int)(sizeof shell_sizes / sizeof shell_sizes[0]));
   tcase_add_test(tc, test_deterministic);
   tcase_add_test(tc, test_build_options);
+  suite_add_tcase(s, tc);
+
+  tc = tcase_create("authors-code");
+  tcase_set_timeout(tc, 300); /* 12 builds of N = 250, ~1 s each */
+  tcase_add_test(tc, test_box_rule);
+  tcase_add_test(tc, test_box_poles);
+  tcase_add_test(tc, test_load_fraction);
+  tcase_add_test(tc, test_code_build);
+  tcase_add_test(tc, test_code_construction_stats);
   suite_add_tcase(s, tc);
   return s;
 }

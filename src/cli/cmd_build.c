@@ -6,6 +6,7 @@
  * tethered inside (shellbd/polymer.h, docs/nucleus.md), defaults of the
  * --preset given. */
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,12 +22,16 @@ typedef struct {
   int nucleus;                      /* --nucleus */
   shellbd_polymer_params polymer;   /* its parameters (polymer.shell unused:
                                        the shell's are in build) */
+  /* the authors' construction (build.h): NAN / -1 = the preset's */
+  double kT;
+  int poles;
+  double load_fraction;
 } build_options;
 
 enum {
   OPT_BEADS = 256, OPT_RADIUS, OPT_Z, OPT_ZMAX, OPT_KBOND, OPT_KEXC,
   OPT_SEED, OPT_PRESET, OPT_TAU, OPT_DT, OPT_RNG, OPT_ANNULUS_START,
-  OPT_ANNULUS_STEP
+  OPT_ANNULUS_STEP, OPT_KT, OPT_POLES, OPT_LOAD_FRACTION
 };
 
 /* The shell's options; the nucleus options (common.h) are appended. */
@@ -44,6 +49,9 @@ static const struct option shell_options[] = {
   { "rng", required_argument, NULL, OPT_RNG },
   { "annulus-start", required_argument, NULL, OPT_ANNULUS_START },
   { "annulus-step", required_argument, NULL, OPT_ANNULUS_STEP },
+  { "kT", required_argument, NULL, OPT_KT },
+  { "poles", required_argument, NULL, OPT_POLES },
+  { "load-fraction", required_argument, NULL, OPT_LOAD_FRACTION },
   { "output", required_argument, NULL, 'o' },
   { "help", no_argument, NULL, 'h' },
   { NULL, 0, NULL, 0 }
@@ -71,8 +79,17 @@ static void print_help(void)
          "  --kbond K          bond stiffness, f0/a (default %g)\n"
          "  --kexc K           excluded-volume stiffness, f0/a (default %g)\n"
          "  --seed S           seed of the placement, > 0 (default %lu)\n"
-         "  --preset P         paper | authors-code: the mixing rule "
-         "(default paper)\n"
+         "  --preset P         paper | authors-code: the mixing rule and,\n"
+         "                     for authors-code, its construction: drag 1/kT,\n"
+         "                     box re-centring, 10 post-bond steps, box poles\n"
+         "                     (docs/model.md, Presets; default paper)\n"
+         "  --kT K             authors-code: build as the code does at its\n"
+         "                     kT = K (mobility D = K; default 1, its -y)\n"
+         "  --poles RULE       extremal (paper) | box (authors-code): the\n"
+         "                     extremal beads along x, or those nearest to\n"
+         "                     (+-L/2, 0, 0) of the code's box\n"
+         "  --load-fraction F  loaded beads per pole floor(N F), which must\n"
+         "                     be 1 (the code's -F; default: one bead)\n"
          "  --tau-build T      relaxation time tau_1 (default %g)\n"
          "  --dt DT            relaxation time step (default %g)\n"
          "  --rng NAME         GSL generator (default %s)\n"
@@ -109,6 +126,19 @@ static int parse_option(int c, build_options *o)
   case OPT_ANNULUS_STEP:
     return cli_positive_double(cmd, "--annulus-step", optarg,
                                &b->annulus_step);
+  case OPT_KT: return cli_positive_double(cmd, "--kT", optarg, &o->kT);
+  case OPT_POLES:
+    if (strcmp(optarg, "extremal") == 0)
+      o->poles = SHELLBD_POLES_EXTREMAL;
+    else if (strcmp(optarg, "box") == 0)
+      o->poles = SHELLBD_POLES_BOX;
+    else
+      return cli_usage_error(cmd, "--poles: expected 'extremal' or 'box', "
+                             "got '%s'", optarg);
+    return CLI_EXIT_OK;
+  case OPT_LOAD_FRACTION:
+    return cli_positive_double(cmd, "--load-fraction", optarg,
+                               &o->load_fraction);
   case 'o': o->output = optarg; return CLI_EXIT_OK;
   case CLI_OPT_NUCLEUS: return CLI_EXIT_OK; /* seen by the prescan */
   default:
@@ -116,6 +146,27 @@ static int parse_option(int c, build_options *o)
       return cli_nucleus_option(cmd, c, optarg, o->nucleus, &o->polymer);
     return CLI_EXIT_USAGE;
   }
+}
+
+/* The preset's construction at --kT, then --poles and --load-fraction. */
+static int apply_preset(build_options *o)
+{
+  int code = o->preset == SHELLBD_PRESET_AUTHORS_CODE;
+  if (o->nucleus && (!isnan(o->kT) || o->poles >= 0 || o->load_fraction > 0))
+    return cli_usage_error(cmd, "--kT, --poles and --load-fraction: for "
+                           "empty shells only, not with --nucleus");
+  if (o->nucleus)
+    return CLI_EXIT_OK;
+  if (!isnan(o->kT) && !code)
+    return cli_usage_error(cmd, "--kT: only the authors-code preset builds "
+                           "at a kT-dependent mobility (paper: drag 1)");
+  shellbd_preset_build(o->preset,
+                       isnan(o->kT) ? SHELLBD_PRESET_CODE_KT_DEFAULT : o->kT,
+                       &o->build);
+  if (o->poles >= 0)
+    o->build.pole_rule = o->poles;
+  o->build.load_fraction = o->load_fraction;
+  return CLI_EXIT_OK;
 }
 
 /* Returns -1 after --help, else an exit status. */
@@ -141,6 +192,9 @@ static int parse_options(int argc, char **argv, build_options *o)
     o->build.radius = 0.0;
   }
   o->output = NULL;
+  o->kT = NAN;
+  o->poles = -1;
+  o->load_fraction = 0;
   optind = 1;
   opterr = 0;
   int c;
@@ -155,7 +209,10 @@ static int parse_options(int argc, char **argv, build_options *o)
     if (rc != CLI_EXIT_OK)
       return rc;
   }
-  return cli_no_extra_arguments(cmd, argc, argv, optind, 0);
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind, 0);
+  if (rc != CLI_EXIT_OK)
+    return rc;
+  return apply_preset(o);
 }
 
 /* The checks the user can act on, naming options; the library's own check
@@ -256,6 +313,11 @@ int shellbd_cli_build(int argc, char **argv)
   if (rc == CLI_EXIT_OK)
     rc = o.nucleus ? build_nucleus(&o, command, &net)
                    : cli_build_network(cmd, &o.build, o.preset, command, &net);
+  if (rc == CLI_EXIT_OK && !o.nucleus
+      && o.preset == SHELLBD_PRESET_AUTHORS_CODE
+      && shellbd_meta_set_double(net->meta, "build.kT",
+                                 1.0 / o.build.drag) != SHELLBD_OK)
+    rc = cli_runtime_error(cmd, "recording provenance: out of memory");
   if (rc == CLI_EXIT_OK)
     rc = save(&o, net);
   if (rc == CLI_EXIT_OK)
