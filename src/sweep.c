@@ -285,6 +285,14 @@ static int obtain_shell(const shellbd_sweep_plan *plan,
   b.radius = task->radius;
   b.k_bond = task->kbond;
   b.mixing = shellbd_preset_mixing(plan->spec.preset);
+  /* the empty shell is built as the preset builds it at the kT the run
+   * starts at (authors-code: the code's mobility D = kT, its box
+   * re-centring, post-bond steps and poles; preset.h) */
+  shellbd_protocol_spec start = plan->spec;
+  start.kT = task->kT;
+  double build_kT = shellbd_protocol_spec_initial_kT(&start);
+  if (!plan->nucleus)
+    shellbd_preset_build(plan->spec.preset, build_kT, &b);
   char key[300];
   snprintf(key, sizeof key, "build/%s/shell=%zu", task->point_key, task->shell);
   b.seed = shellbd_seed_for_gsl(shellbd_seed_derive(plan->master_seed, key));
@@ -305,6 +313,9 @@ static int obtain_shell(const shellbd_sweep_plan *plan,
     status = shellbd_meta_set(net->meta, "sweep.seed_key", key);
   if (status == SHELLBD_OK && plan->nucleus)
     status = shellbd_meta_set(net->meta, "sweep.interior", task->interior);
+  if (status == SHELLBD_OK && !plan->nucleus
+      && plan->spec.preset == SHELLBD_PRESET_AUTHORS_CODE)
+    status = shellbd_meta_set_double(net->meta, "build.kT", build_kT);
   if (status != SHELLBD_OK) {
     shellbd_network_free(net);
     return shellbd_error_set(err, status, "out of memory");
