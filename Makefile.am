@@ -327,7 +327,7 @@ bench_bench_zerot_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 VERIFY_TESTS = verify/zerot_crosscheck verify/em_exact verify/weak_order \
 	verify/forces_fd verify/nucleus_t0 verify/tzero_quench
 VERIFY_SHELL_TESTS = verify/units.sh verify/tzero_limit.sh \
-	verify/paper_claims.sh
+	verify/paper_claims.sh verify/textbook_time.sh
 VERIFY_COMMON = verify/verify.c verify/verify.h
 # The verdict rule of a claim of the paper, in C and in sh, on one table.
 CHECK_TESTS += tests/check_verdict

@@ -370,6 +370,11 @@ unsigned long long shellbd_protocol_steps_total(const shellbd_protocol *run)
   return run->steps_total;
 }
 
+const shellbd_protocol_params *shellbd_protocol_params_of(const shellbd_protocol *run)
+{
+  return &run->p;
+}
+
 double shellbd_protocol_stage_dt(const shellbd_protocol *run, size_t k)
 {
   return k < run->p.n_stages ? run->stage_dt[k] : run->p.dt;

@@ -42,6 +42,8 @@ void shellbd_sweep_plan_default(shellbd_sweep_plan *plan)
   plan->dt = 5e-4;
   plan->sample_every = 1.0;
   plan->skin = 0.3;
+  plan->textbook_dt = 5e-4;
+  plan->textbook_drift = 0.05;
   strcpy(plan->rng, SHELLBD_RNG_DEFAULT);
   plan->nucleus = 0;
   shellbd_nucleus_params_default(&plan->polymer, SHELLBD_PRESET_PAPER);
@@ -78,6 +80,10 @@ int shellbd_sweep_plan_finish(shellbd_sweep_plan *plan, shellbd_error *err)
   }
   if (plan->shells < 1)
     return shellbd_error_set(err, SHELLBD_EINVAL, "shells: must be >= 1");
+  if (!(plan->textbook_dt > 0) || !isfinite(plan->textbook_dt)
+      || !(plan->textbook_drift > 0) || !isfinite(plan->textbook_drift))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "textbook-dt, textbook-drift: must be > 0");
   if (plan->density > 0) {
     plan->n_beads = 1;
     plan->beads[0] = 0;
@@ -350,8 +356,29 @@ static int protocol_for(const shellbd_sweep_plan *plan,
   pp->dt = plan->dt;
   pp->sample_every = plan->sample_every;
   pp->skin = plan->skin;
+  pp->textbook_dt = plan->textbook_dt;
+  pp->textbook_drift = plan->textbook_drift;
   snprintf(pp->rng, sizeof pp->rng, "%s", plan->rng);
   return SHELLBD_OK;
+}
+
+/* Textbook time in a header (only when on: the files of other runs keep
+ * their bits): each textbook stage's step and its time scale. */
+static void write_textbook(FILE *f, const shellbd_protocol *run)
+{
+  const shellbd_protocol_params *p = shellbd_protocol_params_of(run);
+  int any = 0;
+  for (size_t k = 0; k < p->n_stages; k++)
+    any |= p->stage[k].textbook;
+  if (!any)
+    return;
+  fprintf(f, "# textbook_time = 1\n# textbook_dt = %.17g\n# textbook_drift = %.17g\n",
+          p->textbook_dt, p->textbook_drift);
+  for (size_t k = 0; k < p->n_stages; k++)
+    if (p->stage[k].textbook)
+      fprintf(f, "# textbook.%s = drag 1, time_scale %.17g, duration %.17g, dt %.17g\n",
+              p->stage[k].name, p->stage[k].time_scale, p->stage[k].duration,
+              shellbd_protocol_stage_dt(run, k));
 }
 
 static const char *result_columns =
@@ -373,6 +400,7 @@ static int write_result(const char *path, const shellbd_sweep_task *task, size_t
           shellbd_version(), task->point_key, task->interior);
   fprintf(f, "# beads = %zu\n# radius = %.17g\n# kbond = %.17g\n# kT = %.17g\n",
           task->beads, task->radius, task->kbond, task->kT);
+  write_textbook(f, run);
   fprintf(f, "%s", result_columns);
   for (int o = 0; o < SHELLBD_OBS_COUNT; o++)
     fprintf(f, ",%s,%s_se", shellbd_protocol_observable_name(o),
@@ -734,6 +762,10 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
             plan->spec.drag, plan->spec.drag_zero, plan->spec.kT_zero, plan->dt,
             plan->sample_every, plan->rng, plan->build.z, plan->build.z_max,
             plan->build.k_exc, plan->density);
+    if (plan->spec.textbook_time)
+      fprintf(f, "# textbook_time = 1 (finite-T stages at drag 1 in t' = t / zeta)\n"
+              "# textbook_dt = %.17g\n# textbook_drift = %.17g\n",
+              plan->textbook_dt, plan->textbook_drift);
     if (plan->nucleus) {
       fprintf(f, "# interior = %s\n", interior);
       /* a failed write sets the stream error: shellbd_output_commit refuses */
@@ -926,6 +958,11 @@ int shellbd_sweep_plan_save(const char *path, const shellbd_sweep_plan *plan,
   st |= shellbd_meta_set_double(m, "skin", plan->skin);
   st |= shellbd_meta_set(m, "rng", plan->rng);
   st |= shellbd_meta_setf(m, "nucleus", "%d", plan->nucleus ? 1 : 0);
+  if (s->textbook_time) { /* absent: off (plans written before it existed) */
+    st |= shellbd_meta_set(m, "textbook_time", "1");
+    st |= shellbd_meta_set_double(m, "textbook_dt", plan->textbook_dt);
+    st |= shellbd_meta_set_double(m, "textbook_drift", plan->textbook_drift);
+  }
   if (plan->nucleus)
     st |= shellbd_nucleus_params_record(m, &plan->polymer);
   if (st != SHELLBD_OK) {
@@ -1092,6 +1129,13 @@ int shellbd_sweep_plan_load(const char *path, shellbd_sweep_plan *plan,
                                path);
   if (status == SHELLBD_OK && plan->nucleus)
     status = shellbd_nucleus_params_read(m, &plan->polymer, path, err);
+  if (status == SHELLBD_OK && shellbd_meta_get(m, "textbook_time") != NULL) {
+    status = get_int(m, "textbook_time", &plan->spec.textbook_time, path, err);
+    if (status == SHELLBD_OK)
+      status = get_double(m, "textbook_dt", &plan->textbook_dt, path, err);
+    if (status == SHELLBD_OK)
+      status = get_double(m, "textbook_drift", &plan->textbook_drift, path, err);
+  }
   shellbd_meta_free(m);
   if (status == SHELLBD_OK)
     status = shellbd_sweep_plan_finish(plan, err);

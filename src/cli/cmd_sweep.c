@@ -37,7 +37,8 @@ enum {
   OPT_TAU_ZERO, OPT_TAU_SIM, OPT_WINDOW, OPT_DRAG_ZERO, OPT_DRAG, OPT_KT_ZERO,
   OPT_ZERO_STAGE, OPT_TRANSIENT_KT, OPT_TRANSIENT_TIME, OPT_PATH, OPT_DT,
   OPT_SAMPLE_EVERY, OPT_RNG, OPT_SKIN, OPT_Z, OPT_ZMAX, OPT_KEXC, OPT_WORKDIR,
-  OPT_SHELLS_OUTPUT, OPT_CHECKPOINT_EVERY, OPT_QUIET, OPT_PROGRESS, OPT_RESUME
+  OPT_SHELLS_OUTPUT, OPT_CHECKPOINT_EVERY, OPT_QUIET, OPT_PROGRESS, OPT_RESUME,
+  OPT_TEXTBOOK, OPT_TEXTBOOK_DT, OPT_TEXTBOOK_DRIFT
 };
 
 /* The sweep's own options; the nucleus options (common.h) are appended. */
@@ -61,6 +62,9 @@ static const struct option sweep_options[] = {
   { "drag", required_argument, NULL, OPT_DRAG },
   { "kT-zero", required_argument, NULL, OPT_KT_ZERO },
   { "zero-t-stage", required_argument, NULL, OPT_ZERO_STAGE },
+  { "textbook-time", no_argument, NULL, OPT_TEXTBOOK },
+  { "textbook-dt", required_argument, NULL, OPT_TEXTBOOK_DT },
+  { "textbook-drift", required_argument, NULL, OPT_TEXTBOOK_DRIFT },
   { "transient-kT", required_argument, NULL, OPT_TRANSIENT_KT },
   { "transient-time", required_argument, NULL, OPT_TRANSIENT_TIME },
   { "path", required_argument, NULL, OPT_PATH },
@@ -115,6 +119,12 @@ static void print_help(void)
       "  --tau-sim T         finite-temperature stage (default 7500)\n"
       "  --window W          measured window after tau-sim (default 2500)\n"
       "  --drag Z            drag of the finite-T stages (default: preset)\n"
+      "  --textbook-time     integrate every Euler stage of drag zeta != 1 (the\n"
+      "                      authors-code finite-T stages, zeta = 1/kT) at drag 1\n"
+      "                      for duration/zeta: the same process (Euler-Maruyama\n"
+      "                      sees dt/zeta only) at a coarser step; docs/protocol.md\n"
+      "  --textbook-dt DT    its largest step (default 5e-4)\n"
+      "  --textbook-drift D  and |F| dt <= D, a (default 0.05)\n"
       "  --path P            independent | up | up-down (default independent: every\n"
       "                      tension from the built shell; up/up-down continue from\n"
       "                      the previous tension's state: hysteresis)\n"
@@ -290,6 +300,9 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
       plan->build.rng = optarg;
       break;
     case OPT_SKIN: st = cli_nonnegative_double(cmd, "--skin", optarg, &plan->skin); break;
+    case OPT_TEXTBOOK: plan->spec.textbook_time = 1; break;
+    case OPT_TEXTBOOK_DT: st = cli_positive_double(cmd, "--textbook-dt", optarg, &plan->textbook_dt); break;
+    case OPT_TEXTBOOK_DRIFT: st = cli_positive_double(cmd, "--textbook-drift", optarg, &plan->textbook_drift); break;
     case OPT_Z: st = cli_positive_int(cmd, "--z", optarg, &plan->build.z); z_given = 1; break;
     case OPT_ZMAX: st = cli_positive_int(cmd, "--zmax", optarg, &plan->build.z_max); break;
     case OPT_KEXC: st = cli_positive_double(cmd, "--kexc", optarg, &plan->build.k_exc); break;
@@ -505,6 +518,8 @@ int cli_sweep_prepare(const cli_sweep_options *o, const char *workdir,
         || shellbd_sweep_tasks(&mine) != shellbd_sweep_tasks(&saved)
         || memcmp(mine.forces, saved.forces, mine.n_forces * sizeof mine.forces[0]) != 0
         || mine.dt != saved.dt || mine.sample_every != saved.sample_every
+        || mine.textbook_dt != saved.textbook_dt
+        || mine.textbook_drift != saved.textbook_drift
         || strcmp(mine.rng, saved.rng) != 0 || !same_interior(&mine, &saved))
       return cli_usage_error(cmd, "%s: holds a different study (plan.txt differs); "
                                   "use another --workdir", workdir);
@@ -549,14 +564,17 @@ static int sweep_feasible(const cli_sweep_options *o)
       if (st->solver)
         continue;
       if (st->measure)
-        measured += st->duration;
+        measured += st->duration / st->time_scale; /* in the stage's own time */
+      /* a textbook stage's step is at most --textbook-dt (protocol.h) */
+      double dt = st->textbook ? plan->textbook_dt : plan->dt;
+      const char *dt_name = st->textbook ? "--textbook-dt" : "--dt";
       shellbd_stability bound;
       shellbd_stability_estimate(plan->build.z_max, task.kbond,
                                  plan->build.k_exc, st->drag, &bound);
       char what[96];
-      snprintf(what, sizeof what, "--dt (stage %s, kbond %g)", st->name,
+      snprintf(what, sizeof what, "%s (stage %s, kbond %g)", dt_name, st->name,
                task.kbond);
-      if (shellbd_stability_check(&bound, plan->dt, st->drag, what, &err)
+      if (shellbd_stability_check(&bound, dt, st->drag, what, &err)
           != SHELLBD_OK)
         return cli_usage_error(cmd, "%s", err.message);
       if (plan->nucleus) {
@@ -567,9 +585,9 @@ static int sweep_feasible(const cli_sweep_options *o)
                         fmax(np->crosslink.stiffness, np->tether.stiffness));
         shellbd_stability_estimate(4, k, fmax(np->k_exc, plan->build.k_exc),
                                    st->drag, &bound);
-        snprintf(what, sizeof what, "--dt (stage %s, polymer links %g)",
-                 st->name, k);
-        if (shellbd_stability_check(&bound, plan->dt, st->drag, what, &err)
+        snprintf(what, sizeof what, "%s (stage %s, polymer links %g)",
+                 dt_name, st->name, k);
+        if (shellbd_stability_check(&bound, dt, st->drag, what, &err)
             != SHELLBD_OK)
           return cli_usage_error(cmd, "%s", err.message);
       }

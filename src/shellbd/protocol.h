@@ -132,6 +132,8 @@ int shellbd_protocol_done(const shellbd_protocol *run);
 /* Steps done and in all (solver stages count one). */
 unsigned long long shellbd_protocol_steps_done(const shellbd_protocol *run);
 unsigned long long shellbd_protocol_steps_total(const shellbd_protocol *run);
+/* The run's parameters. */
+const shellbd_protocol_params *shellbd_protocol_params_of(const shellbd_protocol *run);
 /* The Euler step of stage k (the protocol's dt, or a textbook stage's). */
 double shellbd_protocol_stage_dt(const shellbd_protocol *run, size_t k);
 /* The current stage's index (n_stages when done). */

@@ -54,6 +54,8 @@ typedef struct {
   shellbd_build_params build;   /* beads, radius, k_bond, seed overridden */
   shellbd_protocol_spec spec;   /* kT overridden per point */
   double dt, sample_every, skin;
+  /* textbook time (spec.textbook_time; protocol.h): the step's bounds */
+  double textbook_dt, textbook_drift;
   char rng[32];
   int nucleus;                     /* 1: every shell a nucleus (polymer.h) */
   shellbd_polymer_params polymer;  /* used when nucleus; polymer.shell is
