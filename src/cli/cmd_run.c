@@ -30,6 +30,9 @@ typedef struct {
   /* the zero-temperature stage before the run (Methods): 0 = none */
   double tau_zero, drag_zero, kT_zero;
   int zero_solver;
+  /* textbook time (docs/protocol.md): drag 1 over time / zeta */
+  int textbook;
+  double textbook_dt, textbook_drift;
   unsigned long seed;
   int preset;
   const char *rng;
@@ -39,7 +42,8 @@ typedef struct {
 enum {
   OPT_FORCE = 256, OPT_KT, OPT_DRAG, OPT_TIME, OPT_DT, OPT_SEED,
   OPT_SAMPLE_EVERY, OPT_PRESET, OPT_RNG, OPT_SKIN, OPT_FINAL, OPT_XYZ,
-  OPT_TAU_ZERO, OPT_ZERO_STAGE, OPT_DRAG_ZERO, OPT_KT_ZERO
+  OPT_TAU_ZERO, OPT_ZERO_STAGE, OPT_DRAG_ZERO, OPT_KT_ZERO, OPT_TEXTBOOK,
+  OPT_TEXTBOOK_DT, OPT_TEXTBOOK_DRIFT
 };
 
 static const struct option long_options[] = {
@@ -60,6 +64,9 @@ static const struct option long_options[] = {
   { "zero-t-stage", required_argument, NULL, OPT_ZERO_STAGE },
   { "drag-zero", required_argument, NULL, OPT_DRAG_ZERO },
   { "kT-zero", required_argument, NULL, OPT_KT_ZERO },
+  { "textbook-time", no_argument, NULL, OPT_TEXTBOOK },
+  { "textbook-dt", required_argument, NULL, OPT_TEXTBOOK_DT },
+  { "textbook-drift", required_argument, NULL, OPT_TEXTBOOK_DRIFT },
   { "help", no_argument, NULL, 'h' },
   { NULL, 0, NULL, 0 }
 };
@@ -106,6 +113,12 @@ static void print_help(void)
          "steady state\n"
          "                      instead of the Euler zero stage\n"
          "  --drag-zero Z, --kT-zero T   override the preset's zero stage\n"
+         "  --textbook-time     integrate the run (drag zeta != 1, e.g. authors-code's\n"
+         "                      1/kT) at drag 1 over time/zeta: the same process\n"
+         "                      (Euler-Maruyama sees dt/zeta only) at a coarser step;\n"
+         "                      times written in the preset's tau (docs/protocol.md)\n"
+         "  --textbook-dt DT    its largest step, tau' (default 5e-4; --dt is unused)\n"
+         "  --textbook-drift D  and |F| dt' <= D, a (default 0.05)\n"
          "  -h, --help          this help\n"
          "\n"
          "columns: %s\n",
@@ -137,6 +150,12 @@ static int parse_option(int c, run_options *o)
     return cli_positive_double(cmd, "--drag-zero", optarg, &o->drag_zero);
   case OPT_KT_ZERO:
     return cli_nonnegative_double(cmd, "--kT-zero", optarg, &o->kT_zero);
+  case OPT_TEXTBOOK: o->textbook = 1; return CLI_EXIT_OK;
+  case OPT_TEXTBOOK_DT:
+    return cli_positive_double(cmd, "--textbook-dt", optarg, &o->textbook_dt);
+  case OPT_TEXTBOOK_DRIFT:
+    return cli_positive_double(cmd, "--textbook-drift", optarg,
+                               &o->textbook_drift);
   case OPT_ZERO_STAGE:
     if (strcmp(optarg, "euler") == 0)
       o->zero_solver = 0;
@@ -159,7 +178,8 @@ static int parse_options(int argc, char **argv, run_options *o)
     .skin = default_skin, .seed = default_seed,
     .preset = SHELLBD_PRESET_PAPER, .rng = SHELLBD_RNG_DEFAULT,
     .output = NULL, .final = NULL, .xyz = NULL,
-    .tau_zero = 0, .drag_zero = 0, .kT_zero = -1, .zero_solver = 0
+    .tau_zero = 0, .drag_zero = 0, .kT_zero = -1, .zero_solver = 0,
+    .textbook = 0, .textbook_dt = 5e-4, .textbook_drift = 0.05
   };
   optind = 1;
   opterr = 0;
@@ -188,6 +208,8 @@ typedef struct {
   cli_trajectory_params traj;
   int has_zero_stage;
   shellbd_protocol_params zero;   /* the zero-temperature stage alone */
+  double time_factor;             /* preset's tau per integrated tau (zeta
+                                     under --textbook-time, else 1) */
 } run_plan;
 
 static int check_required(const run_options *o)
@@ -239,11 +261,26 @@ static int plan_run(const run_options *o, run_plan *plan)
   int status = shellbd_bd_params_check(&t->bd, &err);
   if (status != SHELLBD_OK)
     return cli_library_error(cmd, status, &err);
-  if ((rc = cli_step_count(cmd, "--time", o->time, o->dt, 0, &t->steps)))
+  plan->time_factor = 1;
+  double time = o->time, sample_every = o->sample_every;
+  if (o->textbook && t->bd.drag != 1) {
+    /* t' = t / zeta at drag 1; the step divides the sampling interval */
+    plan->time_factor = t->bd.drag;
+    time /= t->bd.drag;
+    sample_every /= t->bd.drag;
+    t->bd.drag = 1;
+    shellbd_protocol_params tb;
+    shellbd_protocol_params_init(&tb);
+    tb.textbook_dt = o->textbook_dt;
+    tb.textbook_drift = o->textbook_drift;
+    t->bd.dt = shellbd_protocol_textbook_step(&tb, o->tension, sample_every);
+  }
+  if ((rc = cli_step_count(cmd, "--time", time, t->bd.dt, 0, &t->steps)))
     return rc;
   /* The zero-temperature stage shares the protocol of `sweep`
    * (protocol.h): a one-stage protocol run before the sampled run. */
-  plan->has_zero_stage = o->tau_zero > 0 || o->zero_solver;
+  plan->has_zero_stage = (o->tau_zero > 0 || o->zero_solver)
+                         && shellbd_preset_has_zero_stage(o->preset, o->kT);
   if (plan->has_zero_stage) {
     shellbd_protocol_spec spec;
     shellbd_protocol_spec_default(&spec);
@@ -264,7 +301,7 @@ static int plan_run(const run_options *o, run_plan *plan)
     if (status != SHELLBD_OK)
       return cli_library_error(cmd, status, &err);
   }
-  return cli_step_count(cmd, "--sample-every", o->sample_every, o->dt, 1,
+  return cli_step_count(cmd, "--sample-every", sample_every, t->bd.dt, 1,
                         &t->sample_steps);
 }
 
@@ -289,6 +326,15 @@ static int describe_run(const run_options *o, const run_plan *plan,
     s = shellbd_meta_set_double(m, "tau_zero", o->tau_zero);
     if (!s) s = shellbd_meta_set_double(m, "drag_zero", plan->zero.stage[0].drag);
     if (!s) s = shellbd_meta_set_double(m, "kT_zero", plan->zero.stage[0].kT);
+  }
+  if (!s && o->textbook) {
+    s = shellbd_meta_set(m, "textbook_time", plan->time_factor != 1
+                             ? "1 (integrated at drag 1 over time / drag_preset; "
+                               "times in the preset's tau)"
+                             : "1 (drag 1 already: no change)");
+    if (!s) s = shellbd_meta_set_double(m, "drag_preset", plan->time_factor);
+    if (!s) s = shellbd_meta_set_double(m, "textbook_dt", o->textbook_dt);
+    if (!s) s = shellbd_meta_set_double(m, "textbook_drift", o->textbook_drift);
   }
   if (!s) s = shellbd_meta_set_double(m, "time", o->time);
   if (!s) s = shellbd_meta_set_double(m, "dt", t->bd.dt);
@@ -378,12 +424,14 @@ typedef struct {
   unsigned long long index, first_averaged;
   double extension_sum;
   unsigned long long averaged;
+  double time_factor;  /* the preset's tau per integrated tau */
 } run_recorder;
 
-static int write_row(FILE *f, const cli_sample *s)
+static int write_row(FILE *f, const cli_sample *s, double time_factor)
 {
   const shellbd_observables *obs = &s->obs;
-  if (fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g", s->time, obs->extension,
+  if (fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g", s->time * time_factor,
+              obs->extension,
               obs->pole_distance, obs->transverse_y, obs->transverse_z) < 0)
     return SHELLBD_EIO;
   for (int n = 0; n < SHELLBD_N_MODES; n++)
@@ -394,12 +442,12 @@ static int write_row(FILE *f, const cli_sample *s)
 }
 
 static int write_frame(FILE *f, const shellbd_network *net,
-                       const cli_sample *s)
+                       const cli_sample *s, double time_factor)
 {
   const size_t n = net->n_beads;
   const double *r = s->r;
   if (fprintf(f, "%zu\nProperties=species:S:1:pos:R:3 Time=%.17g\n", n,
-              s->time) < 0)
+              s->time * time_factor) < 0)
     return SHELLBD_EIO;
   for (size_t i = 0; i < n; i++)
     if (fprintf(f, "%s %.17g %.17g %.17g\n",
@@ -413,10 +461,11 @@ static int record_sample(void *context, const shellbd_network *net,
                          const cli_sample *s, shellbd_error *err)
 {
   run_recorder *rec = context;
-  if (write_row(rec->series, s) != SHELLBD_OK)
+  if (write_row(rec->series, s, rec->time_factor) != SHELLBD_OK)
     return shellbd_error_set(err, SHELLBD_EIO, "%s: write failed: %s",
                              rec->series_path, strerror(errno));
-  if (rec->xyz != NULL && write_frame(rec->xyz, net, s) != SHELLBD_OK)
+  if (rec->xyz != NULL
+      && write_frame(rec->xyz, net, s, rec->time_factor) != SHELLBD_OK)
     return shellbd_error_set(err, SHELLBD_EIO, "%s: write failed: %s",
                              rec->xyz_path, strerror(errno));
   if (rec->index >= rec->first_averaged) {
@@ -547,11 +596,15 @@ static int check_feasible(const run_options *o, const run_plan *plan,
   int count = 1;
   if (plan->has_zero_stage && !o->zero_solver)
     drags[count++] = plan->zero.stage[0].drag;
+  if (o->textbook && plan->time_factor != 1)
+    names[0] = "--textbook-dt";
   for (int k = 0; k < count; k++) {
     shellbd_stability s;
+    /* the run's own step (the textbook step under --textbook-time) */
+    double dt = k == 0 ? plan->traj.bd.dt : o->dt;
     status = shellbd_stability_bound(net, NULL, drags[k], &s, &err);
     if (status == SHELLBD_OK)
-      status = shellbd_stability_check(&s, o->dt, drags[k], names[k], &err);
+      status = shellbd_stability_check(&s, dt, drags[k], names[k], &err);
     if (status != SHELLBD_OK)
       return cli_library_error(cmd, status, &err);
   }
@@ -569,7 +622,7 @@ static int simulate(const run_options *o, const run_plan *plan,
     .xyz = out->xyz != NULL ? shellbd_output_stream(out->xyz) : NULL,
     .xyz_path = o->xyz, .index = 0,
     .first_averaged = cli_sample_count(&plan->traj) / 2,
-    .extension_sum = 0.0, .averaged = 0
+    .extension_sum = 0.0, .averaged = 0, .time_factor = plan->time_factor
   };
   if (cli_write_header(series, run_meta, net) != SHELLBD_OK
       || fprintf(series, "%s\n", columns) < 0)
