@@ -67,10 +67,16 @@ for preset in $presets; do
   if [ "$preset" = paper ]; then temps=0,1e-3,1e-2,1e-1,1; else temps=1e-3,1e-2,1e-1,1; fi
   curve=kT-$preset.csv
   method="sweep $size --force 0..100 (18) --kT $temps --preset $preset $protocol; buckling --per-shell"
+  [ "$preset" = authors-code ] && method="$method; ${SHELLBD_VERIFY_CODE_OPTS---textbook-time}"
   if [ ! -f "$curve" ]; then
     resume=""
     [ -d "$curve.work" ] && resume=--resume
-    verify_sweep $size --force $forces --kT $temps --preset $preset $protocol \
+    # authors-code: its finite-T stages in textbook time (docs/protocol.md;
+    # SHELLBD_VERIFY_CODE_OPTS='' runs them at drag 1/kT)
+    code_opts=""
+    [ "$preset" = authors-code ] && code_opts=${SHELLBD_VERIFY_CODE_OPTS---textbook-time}
+    # shellcheck disable=SC2086 # option lists: split on purpose
+    verify_sweep $size --force $forces --kT $temps --preset $preset $protocol $code_opts \
       --jobs ${SHELLBD_VERIFY_JOBS:-2} --quiet $resume -o "$curve" > "$tmp/out" 2> "$tmp/err" \
       || verify_die "sweep ($preset)"
   fi

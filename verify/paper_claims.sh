@@ -68,11 +68,17 @@ verify_enter_work "$work"
 for preset in $presets; do
   curve=curve-$preset.csv
   method="sweep --radius $radii --density 20 --force 0..100 (18) --kT 1e-3 --preset $preset $protocol"
+  [ "$preset" = authors-code ] && method="$method ${SHELLBD_VERIFY_CODE_OPTS---textbook-time}"
   if [ ! -f "$curve" ]; then
     resume=""
     [ -d "$curve.work" ] && resume=--resume
+    # authors-code in the full tier: its finite-T stage in textbook time
+    # (docs/protocol.md; SHELLBD_VERIFY_CODE_OPTS='' runs it at drag 1/kT)
+    code_opts=""
+    [ "$preset" = authors-code ] && code_opts=${SHELLBD_VERIFY_CODE_OPTS---textbook-time}
+    # shellcheck disable=SC2086 # option lists: split on purpose
     verify_sweep --radius $radii --density 20 --force $forces --kT 1e-3 \
-      --preset $preset $protocol --jobs ${SHELLBD_VERIFY_JOBS:-2} --quiet $resume \
+      --preset $preset $protocol $code_opts --jobs ${SHELLBD_VERIFY_JOBS:-2} --quiet $resume \
       -o "$curve" > "$tmp/out" 2> "$tmp/err" || verify_die "sweep ($preset)"
   fi
   "$SHELLBD" fit "$curve" --skip-refused --per-shell "${curve%.csv}-shells.csv" \
