@@ -126,6 +126,7 @@ CHECK_TESTS = \
 	tests/check_buckling \
 	tests/check_bd \
 	tests/check_polymer \
+	tests/check_preset \
 	tests/check_neighbours
 
 # Shell tests, run with $(SHELL) against the built ./shellbd.
