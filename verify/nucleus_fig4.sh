@@ -152,8 +152,13 @@ for preset in paper authors-code; do
     shell="--beads 250 --radius $r --z 4"
     polymer="--polymer-beads 69 --crosslinks $((nc / 8)) --tethers 10 --tether-margin 1"
   fi
+  # authors-code in the full tier: its finite-T stage in textbook time
+  # (docs/protocol.md; SHELLBD_VERIFY_CODE_OPTS='' runs it at drag 1/kT)
+  code_opts=""
+  [ "$preset" = authors-code ] && [ "$verify_tier" = full ] \
+    && code_opts=${SHELLBD_VERIFY_CODE_OPTS---textbook-time}
   common="--preset $preset $shell --force $forces --shells $shells $stages \
-    --kT 1e-3 --seed 1 --jobs $jobs --quiet $resume"
+    --kT 1e-3 --seed 1 --jobs $jobs --quiet $resume $code_opts"
   ok=1
   for interior in empty filled; do
     extra=
