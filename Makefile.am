@@ -131,6 +131,7 @@ CHECK_TESTS = \
 	tests/check_buckling \
 	tests/check_bd \
 	tests/check_polymer \
+	tests/check_preset \
 	tests/check_neighbours
 
 # Shell tests, run with $(SHELL) against the built ./shellbd.
@@ -351,7 +352,7 @@ bench_bench_zerot_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 VERIFY_TESTS = verify/zerot_crosscheck verify/em_exact verify/weak_order \
 	verify/forces_fd verify/nucleus_t0 verify/tzero_quench
 VERIFY_SHELL_TESTS = verify/units.sh verify/tzero_limit.sh \
-	verify/paper_claims.sh
+	verify/paper_claims.sh verify/textbook_time.sh
 VERIFY_COMMON = verify/verify.c verify/verify.h
 # The verdict rule of a claim of the paper, in C and in sh, on one table.
 CHECK_TESTS += tests/check_verdict
