@@ -31,6 +31,7 @@ LIB_SOURCES = \
 	src/linescan.c \
 	src/buckling.c \
 	src/hessian.c \
+	src/cholesky.c \
 	src/zerot.c \
 	src/protocol.c \
 	src/sweep.c \
@@ -39,7 +40,8 @@ LIB_SOURCES = \
 
 # Headers of the library's sources that are not installed.
 LIB_PRIVATE_HEADER_FILES = \
-	src/sundials_compat.h
+	src/sundials_compat.h \
+	src/cholesky.h
 
 # Installed as $(includedir)/shellbd/NAME.h.
 PUBLIC_HEADER_FILES = \

@@ -35,6 +35,16 @@ AC_DEFINE([SHELLBD_HAVE_GSL], [1], [Define to 1 when GSL is available.])
 # SUNDIALS (CVODE, KINSOL, KLU) and SuiteSparse KLU: m4/shellbd_sundials.m4.
 SHELLBD_CHECK_SUNDIALS
 
+# SuiteSparse CHOLMOD (the T = 0 solver's LDL^T of positive definite
+# systems, src/cholesky.c; its header sits beside klu.h).
+shellbd_save_CPPFLAGS=$CPPFLAGS
+CPPFLAGS="$SUNDIALS_CPPFLAGS $CPPFLAGS"
+AC_CHECK_HEADERS([cholmod.h], [],
+  [AC_MSG_ERROR([cholmod.h not found: install libsuitesparse-dev (Debian: apt-get install libsuitesparse-dev)])])
+CPPFLAGS=$shellbd_save_CPPFLAGS
+AC_SEARCH_LIBS([cholmod_l_start], [cholmod], [],
+  [AC_MSG_ERROR([CHOLMOD not found: install libsuitesparse-dev (Debian: apt-get install libsuitesparse-dev)])])
+
 # LAPACK (dense symmetric eigenvalues for the T = 0 stability check; the
 # Fortran symbols, so no header).
 AC_SEARCH_LIBS([dsyevr_], [lapack], [],

@@ -35,6 +35,7 @@
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include "cholesky.h"
 #include "sundials_compat.h"
 
 #include "shellbd/forces.h"
@@ -105,6 +106,12 @@ struct shellbd_zerot {
   SUNLinearSolver lsd;           /* KLU with diagonal pivots only */
   int escape_ready;              /* vec holds unstable_count's direction */
   SUNLinearSolver kept_c, kept_k;     /* CVODE's and KINSOL's wrappers */
+  /* CHOLMOD LDL^T of CVODE's, KINSOL's and the inertia test's matrices
+   * where they are positive definite (cholesky.h); chol_p_current: the
+   * inertia factor of the last factor_pinned is chol_p's, not lsp's. */
+  shellbd_cholesky *chol_c, *chol_k, *chol_p;
+  int chol_p_current;
+  double *chol_rhs;              /* 3N: KINSOL's reduced right-hand side */
   pattern pc, pk, pp, pe;
   void *cvode, *kinsol;
   shellbd_sun_log log;
@@ -122,7 +129,7 @@ void shellbd_zerot_params_default(shellbd_zerot_params *p)
     .eigen_max_iter = 400, .escape = 1e-3,
     .floppy_shift = 1e-6, .floppy_share = 1e-6,
     .descent = SHELLBD_ZEROT_DESCENT_FLOW, .max_move = 0.1,
-    .max_minimize = 20000
+    .max_minimize = 20000, .linear = SHELLBD_ZEROT_LINEAR_CHOLMOD
   };
 }
 
@@ -187,6 +194,11 @@ int shellbd_zerot_params_check(const shellbd_zerot_params *p,
     return shellbd_error_set(err, SHELLBD_EINVAL,
                              "zerot: max_minimize must be >= 1, got %ld",
                              p->max_minimize);
+  if (p->linear != SHELLBD_ZEROT_LINEAR_CHOLMOD
+      && p->linear != SHELLBD_ZEROT_LINEAR_KLU)
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "zerot: linear must be cholmod or klu, got %d",
+                             p->linear);
   return SHELLBD_OK;
 }
 
@@ -433,6 +445,67 @@ static int fill_pinned_symmetric(const shellbd_zerot *z, SUNMatrix a,
   return 0;
 }
 
+/* ---- CHOLMOD's upper triangles ----------------------------------------------
+ * H and the matrices built from it are symmetric with every row sorted, so
+ * the entries j <= i of CSR row i are, ascending, column i of the upper
+ * triangle in compressed sparse columns (cholesky.h). */
+
+/* The upper triangle of a symmetric CSR SUNMatrix (CVODE's I - gamma J). */
+static int chol_fill_matrix(shellbd_cholesky *c, SUNMatrix a)
+{
+  size_t dim = (size_t) SUNSparseMatrix_Rows(a);
+  const sunindextype *ap = SUNSparseMatrix_IndexPointers(a);
+  const sunindextype *ai = SUNSparseMatrix_IndexValues(a);
+  const shellbd_sunreal *ax = SUNSparseMatrix_Data(a);
+  if (shellbd_cholesky_reserve(c, dim, (size_t) ap[dim]) != 0)
+    return -1;
+  long *cp = shellbd_cholesky_colptr(c), *ci = shellbd_cholesky_rowind(c);
+  double *cx = shellbd_cholesky_values(c);
+  size_t e = 0;
+  for (size_t row = 0; row < dim; row++) {
+    cp[row] = (long) e;
+    for (sunindextype k = ap[row]; k < ap[row + 1] && (size_t) ai[k] <= row;
+         k++) {
+      ci[e] = (long) ai[k];
+      cx[e++] = ax[k];
+    }
+  }
+  cp[dim] = (long) e;
+  return 0;
+}
+
+/* The upper triangle of H + shift I on the free coordinates of the gauge,
+ * beta on the pinned diagonal: fill_pinned_symmetric's matrix (and the
+ * symmetric part of fill_pinned_jacobian's), stored on the pattern of H
+ * itself (the entries of pinned rows and columns kept as zeros), so that a
+ * new gauge does not change the pattern and needs no new analysis. */
+static int chol_fill_pinned(const shellbd_zerot *z, shellbd_cholesky *c,
+                            double shift)
+{
+  const shellbd_hessian *h = z->h;
+  const size_t *row_ptr = shellbd_hessian_row_ptr(h);
+  const size_t *col = shellbd_hessian_col(h);
+  const double *val = shellbd_hessian_val(h);
+  if (shellbd_cholesky_reserve(c, z->dim, shellbd_hessian_nnz(h)) != 0)
+    return -1;
+  long *cp = shellbd_cholesky_colptr(c), *ci = shellbd_cholesky_rowind(c);
+  double *cx = shellbd_cholesky_values(c);
+  size_t e = 0;
+  for (size_t row = 0; row < z->dim; row++) {
+    cp[row] = (long) e;
+    for (size_t k = row_ptr[row]; k < row_ptr[row + 1] && col[k] <= row;
+         k++) {
+      ci[e] = (long) col[k];
+      if (col[k] == row)
+        cx[e++] = z->pinned[row] ? z->beta : val[k] + shift;
+      else
+        cx[e++] = z->pinned[row] || z->pinned[col[k]] ? 0.0 : val[k];
+    }
+  }
+  cp[z->dim] = (long) e;
+  return 0;
+}
+
 /* a = [H + shift I, beta Q; beta Q^T, 0] with the first m of the N_BORDER
  * border rows active and the others the identity (a fixed pattern for any
  * m: every border entry is stored). */
@@ -642,6 +715,22 @@ static void select_gauge(shellbd_zerot *z, const double *r, unsigned rotations)
  * setup still recomputes the factorisation when its condition estimate
  * degrades). */
 
+/* The wrapper also factorises by CHOLMOD (cholesky.h) first, when the
+ * parameters ask for it, and keeps to it whenever the matrix is positive
+ * definite: CVODE's I + (gamma/zeta) H away from saddles, KINSOL's H_free
+ * near a stable equilibrium.  KLU (with its pivoting) factorises the
+ * others.  KINSOL's Jacobian (rows of H, beta e_k on the pinned rows) is
+ * not symmetric; its solve is: x_p = b_p / beta on the pinned coordinates,
+ * then H_free x_f = b_f - H_fp x_p, the symmetric system
+ * chol_fill_pinned factorises. */
+enum { KEPT_CVODE, KEPT_KINSOL };
+typedef struct {
+  SUNLinearSolver klu;
+  shellbd_zerot *z;
+  int kind;
+  int use_chol;  /* the last setup's factor is CHOLMOD's */
+} kept;
+
 static SUNLinearSolver_Type kept_gettype(SUNLinearSolver s)
 {
   (void) s;
@@ -677,34 +766,85 @@ static int klu_setup(SUNLinearSolver klu, SUNMatrix a)
 
 static int kept_setup(SUNLinearSolver s, SUNMatrix a)
 {
-  return klu_setup((SUNLinearSolver) s->content, a);
+  kept *k = s->content;
+  shellbd_zerot *z = k->z;
+  k->use_chol = 0;
+  if (z->p.linear == SHELLBD_ZEROT_LINEAR_CHOLMOD) {
+    /* KINSOL's setup follows kin_jacobian, which left H at the iterate in
+     * z->h. */
+    shellbd_cholesky *c = k->kind == KEPT_CVODE ? z->chol_c : z->chol_k;
+    int filled = k->kind == KEPT_CVODE
+                     ? chol_fill_matrix(c, a)
+                     : chol_fill_pinned(z, c, z->jacobian_shift);
+    int st = filled == 0 ? shellbd_cholesky_factor(c) : -1;
+    if (st < 0)
+      return -1;
+    if (st == 0) {
+      k->use_chol = 1;
+      return 0;
+    }
+  }
+  return klu_setup(k->klu, a);
 }
 
 static int kept_solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b,
                       shellbd_sunreal tol)
 {
-  return SUNLinSolSolve((SUNLinearSolver) s->content, a, x, b, tol);
+  kept *k = s->content;
+  if (!k->use_chol)
+    return SUNLinSolSolve(k->klu, a, x, b, tol);
+  shellbd_zerot *z = k->z;
+  const double *bd = N_VGetArrayPointer(b);
+  double *xd = N_VGetArrayPointer(x);
+  if (k->kind == KEPT_CVODE)
+    return shellbd_cholesky_solve(z->chol_c, bd, xd) == 0 ? 0 : -1;
+  /* b_f - H_fp x_p with x_p = b_p / beta: the pinned columns of the free
+   * rows of the Jacobian a. */
+  const sunindextype *ap = SUNSparseMatrix_IndexPointers(a);
+  const sunindextype *ai = SUNSparseMatrix_IndexValues(a);
+  const shellbd_sunreal *ax = SUNSparseMatrix_Data(a);
+  double *rhs = z->chol_rhs;
+  for (size_t row = 0; row < z->dim; row++) {
+    double v = bd[row];
+    if (!z->pinned[row])
+      for (sunindextype e = ap[row]; e < ap[row + 1]; e++)
+        if (z->pinned[ai[e]])
+          v -= ax[e] * (bd[ai[e]] / z->beta);
+    rhs[row] = v;
+  }
+  return shellbd_cholesky_solve(z->chol_k, rhs, xd) == 0 ? 0 : -1;
 }
 
 static sunindextype kept_lastflag(SUNLinearSolver s)
 {
-  return SUNLinSolLastFlag((SUNLinearSolver) s->content);
+  kept *k = s->content;
+  return k->use_chol ? 0 : SUNLinSolLastFlag(k->klu);
 }
 
 /* Frees the wrapper only; the KLU solver has its own owner. */
 static int kept_free(SUNLinearSolver s)
 {
-  if (s != NULL)
+  if (s != NULL) {
+    free(s->content);
+    s->content = NULL;
     SUNLinSolFreeEmpty(s);
+  }
   return 0;
 }
 
-static SUNLinearSolver kept_klu(SUNLinearSolver klu, SUNContext ctx)
+static SUNLinearSolver kept_klu(SUNLinearSolver klu, shellbd_zerot *z,
+                                int kind)
 {
-  SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+  SUNLinearSolver s = SUNLinSolNewEmpty(z->ctx);
   if (s == NULL)
     return NULL;
-  s->content = klu;
+  kept *k = malloc(sizeof *k);
+  if (k == NULL) {
+    SUNLinSolFreeEmpty(s);
+    return NULL;
+  }
+  *k = (kept) { .klu = klu, .z = z, .kind = kind, .use_chol = 0 };
+  s->content = k;
   s->ops->gettype = kept_gettype;
   s->ops->getid = kept_getid;
   s->ops->initialize = kept_initialize;
@@ -889,10 +1029,17 @@ shellbd_zerot *shellbd_zerot_alloc(const shellbd_network *net,
       || SUNLinSolInitialize(z->lsp) != 0 || SUNLinSolInitialize(z->lse) != 0
       || SUNLinSolInitialize(z->lsd) != 0)
     SUN_FAIL("SUNLinSolInitialize");
-  z->kept_c = kept_klu(z->lsc, z->ctx);
-  z->kept_k = kept_klu(z->lsk, z->ctx);
+  z->kept_c = kept_klu(z->lsc, z, KEPT_CVODE);
+  z->kept_k = kept_klu(z->lsk, z, KEPT_KINSOL);
   if (z->kept_c == NULL || z->kept_k == NULL)
     SUN_FAIL("SUNLinSolNewEmpty");
+  z->chol_c = shellbd_cholesky_alloc();
+  z->chol_k = shellbd_cholesky_alloc();
+  z->chol_p = shellbd_cholesky_alloc();
+  z->chol_rhs = malloc(dim * sizeof *z->chol_rhs);
+  if (z->chol_c == NULL || z->chol_k == NULL || z->chol_p == NULL
+      || z->chol_rhs == NULL)
+    ALLOC_FAIL("CHOLMOD");
 
   z->cvode = CVodeCreate(CV_BDF, z->ctx);
   if (z->cvode == NULL)
@@ -975,6 +1122,10 @@ void shellbd_zerot_free(shellbd_zerot *z)
       N_VDestroy(vectors[k]);
   if (z->ctx != NULL)
     SUNContext_Free(&z->ctx);
+  shellbd_cholesky_free(z->chol_c);
+  shellbd_cholesky_free(z->chol_k);
+  shellbd_cholesky_free(z->chol_p);
+  free(z->chol_rhs);
   shellbd_neighbours_free(z->nl);
   shellbd_hessian_free(z->h);
   pattern_free(&z->pc);
@@ -1247,6 +1398,22 @@ static int factor_pinned(shellbd_zerot *z, double shift, int *negative,
                          shellbd_error *err)
 {
   z->inertia_current = 0;
+  z->chol_p_current = 0;
+  if (z->p.linear == SHELLBD_ZEROT_LINEAR_CHOLMOD) {
+    /* Positive definite: no negative pivot (Sylvester), and the factor
+     * serves tangent() and minimize's step. */
+    int st = chol_fill_pinned(z, z->chol_p, shift) == 0
+                 ? shellbd_cholesky_factor(z->chol_p)
+                 : -1;
+    if (st < 0)
+      return shellbd_error_set(err, SHELLBD_ENOMEM,
+                               "zerot: CHOLMOD: out of memory");
+    if (st == 0) {
+      z->chol_p_current = 1;
+      *negative = 0;
+      return SHELLBD_OK;
+    }
+  }
   int changed = pattern_update(&z->pp, z->h, z->pins, z->n_pins);
   if (changed < 0 || fill_pinned_symmetric(z, z->jp, shift) != 0)
     return shellbd_error_set(err, SHELLBD_ENOMEM, "zerot: out of memory");
@@ -1270,6 +1437,15 @@ static int factor_pinned(shellbd_zerot *z, double shift, int *negative,
       count++;
   *negative = count;
   return SHELLBD_OK;
+}
+
+/* z->tangent = A^-1 z->load with the factor of the last factor_pinned
+ * (CHOLMOD's or lsp's); 0 on success. */
+static int pinned_solve(shellbd_zerot *z)
+{
+  if (z->chol_p_current)
+    return shellbd_cholesky_solve(z->chol_p, z->load, z->tangent);
+  return SUNLinSolSolve(z->lsp, z->jp, z->tv, z->lv, 0.0);
 }
 
 /* The number of negative eigenvalues of H on the complement of the symmetry
@@ -1518,7 +1694,7 @@ static int minimize_to(shellbd_zerot *z, double *r, double threshold,
     }
     for (size_t k = 0; k < dim; k++)
       rhs[k] = z->pinned[k] ? 0.0 : force[k];
-    if (SUNLinSolSolve(z->lsp, z->jp, z->tv, z->lv, 0.0) != 0) {
+    if (pinned_solve(z) != 0) {
       mu *= 4;
       continue;
     }
@@ -2110,7 +2286,7 @@ static int tangent(shellbd_zerot *z)
     z->load[z->net->pole_max] += 1.0;
   if (!z->pinned[z->net->pole_min])
     z->load[z->net->pole_min] -= 1.0;
-  if (SUNLinSolSolve(z->lsp, z->jp, z->tv, z->lv, 0.0) != 0)
+  if (pinned_solve(z) != 0)
     return -1;
   for (size_t k = 0; k < z->dim; k++)
     if (!isfinite(z->tangent[k]))

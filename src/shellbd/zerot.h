@@ -86,6 +86,11 @@ enum { SHELLBD_ZEROT_NONE = 0, SHELLBD_ZEROT_KINSOL = 1, SHELLBD_ZEROT_CVODE = 2
 /* How relax and steady_state descend (shellbd_zerot_params.descent). */
 enum { SHELLBD_ZEROT_DESCENT_FLOW = 0, SHELLBD_ZEROT_DESCENT_MINIMIZE = 1 };
 
+/* The factorisation of the symmetric systems (shellbd_zerot_params.linear):
+ * CHOLMOD's LDL^T where the matrix is positive definite, KLU otherwise
+ * (default), or KLU always (the solver before issue 26; for benchmarks). */
+enum { SHELLBD_ZEROT_LINEAR_CHOLMOD = 0, SHELLBD_ZEROT_LINEAR_KLU = 1 };
+
 typedef struct {
   double drag;             /* zeta, f0 tau / a (1) */
   double force_tol;        /* steady state: max_i |f_i| <= this, f0 (1e-9) */
@@ -122,6 +127,8 @@ typedef struct {
   double max_move;         /* minimize: largest bead displacement of one
                               step, a (0.1) */
   long max_minimize;       /* minimize: steps at most (20000) */
+  int linear;              /* SHELLBD_ZEROT_LINEAR_CHOLMOD (default) or
+                              _KLU */
 } shellbd_zerot_params;
 
 /* The defaults above. */
