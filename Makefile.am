@@ -317,6 +317,10 @@ SHELL_TESTS += verify/zerot_curve.sh
 BENCHMARKS += bench/bench_zerot
 bench_bench_zerot_SOURCES = bench/bench_zerot.c
 bench_bench_zerot_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+# The T = 0 curve and k1 at the paper's density (issue 26).
+BENCHMARKS += bench/bench_zerot_curve
+bench_bench_zerot_curve_SOURCES = bench/bench_zerot_curve.c
+bench_bench_zerot_curve_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 
 # ---------------------------------------------------------------- verification
 # The verification suite (issue 7, verify/README.md, docs/verification.md).
