@@ -729,7 +729,17 @@ typedef struct {
   shellbd_zerot *z;
   int kind;
   int use_chol;  /* the last setup's factor is CHOLMOD's */
+  int klu_only;  /* a setup of this solve found the matrix indefinite */
 } kept;
+
+/* At the start of a KINSOL or CVODE solve: CHOLMOD first again.  Within a
+ * solve, once a matrix was not positive definite the next ones (nearby
+ * iterates or steps, as a rule indefinite as well) go to KLU directly, so
+ * that a Newton iteration beyond a fold does not pay for both. */
+static void kept_reset(SUNLinearSolver s)
+{
+  ((kept *) s->content)->klu_only = 0;
+}
 
 static SUNLinearSolver_Type kept_gettype(SUNLinearSolver s)
 {
@@ -769,7 +779,7 @@ static int kept_setup(SUNLinearSolver s, SUNMatrix a)
   kept *k = s->content;
   shellbd_zerot *z = k->z;
   k->use_chol = 0;
-  if (z->p.linear == SHELLBD_ZEROT_LINEAR_CHOLMOD) {
+  if (z->p.linear == SHELLBD_ZEROT_LINEAR_CHOLMOD && !k->klu_only) {
     /* KINSOL's setup follows kin_jacobian, which left H at the iterate in
      * z->h. */
     shellbd_cholesky *c = k->kind == KEPT_CVODE ? z->chol_c : z->chol_k;
@@ -783,6 +793,7 @@ static int kept_setup(SUNLinearSolver s, SUNMatrix a)
       k->use_chol = 1;
       return 0;
     }
+    k->klu_only = 1;
   }
   return klu_setup(k->klu, a);
 }
@@ -843,7 +854,8 @@ static SUNLinearSolver kept_klu(SUNLinearSolver klu, shellbd_zerot *z,
     SUNLinSolFreeEmpty(s);
     return NULL;
   }
-  *k = (kept) { .klu = klu, .z = z, .kind = kind, .use_chol = 0 };
+  *k = (kept) { .klu = klu, .z = z, .kind = kind, .use_chol = 0,
+                .klu_only = 0 };
   s->content = k;
   s->ops->gettype = kept_gettype;
   s->ops->getid = kept_getid;
@@ -1206,6 +1218,7 @@ static void cvode_stats(shellbd_zerot *z, shellbd_zerot_stats *s)
 
 static int cvode_start(shellbd_zerot *z, double t_stop, shellbd_error *err)
 {
+  kept_reset(z->kept_c);
   if (CVodeReInit(z->cvode, 0.0, z->yv) != CV_SUCCESS)
     return solver_failure(z, err, "CVodeReInit", -1);
   if (CVodeSetStopTime(z->cvode, t_stop) != CV_SUCCESS)
@@ -1325,6 +1338,7 @@ static int newton_attempt(shellbd_zerot *z, double *r,
   memcpy(z->r0, r, dim * sizeof *r);
   select_gauge(z, z->r0, shellbd_hessian_symmetries(z->tension));
   memcpy(z->u, r, dim * sizeof *r);
+  kept_reset(z->kept_k);
   int flag = KINSol(z->kinsol, z->uv, KIN_LINESEARCH, z->ones_v, z->ones_v);
   long v = 0;
   s->kin_solves++;
