@@ -349,6 +349,16 @@ verify_nucleus_t0_SOURCES = verify/nucleus_t0.c $(VERIFY_COMMON)
 verify_nucleus_t0_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 verify_tzero_quench_SOURCES = verify/tzero_quench.c $(VERIFY_COMMON)
 verify_tzero_quench_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+# The paper's empty-shell claims at T = 0 over radii and shells (issue 26).
+VERIFY_TESTS += verify/paper_t0
+verify_paper_t0_SOURCES = verify/paper_t0.c $(VERIFY_COMMON)
+verify_paper_t0_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+# Fig. 4 B at T = 0 by the Euler flow, filled against empty (run by hand,
+# see its header; not yet a check group): built by make check so that it
+# keeps compiling.
+check_PROGRAMS += verify/nucleus_compare
+verify_nucleus_compare_SOURCES = verify/nucleus_compare.c
+verify_nucleus_compare_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 SHELL_TESTS += $(VERIFY_SHELL_TESTS)
 AM_TESTS_ENVIRONMENT += \
 	SHELLBD_VERIFY_TIER=fast; export SHELLBD_VERIFY_TIER; \

@@ -1,0 +1,700 @@
+/* verify/paper_t0.c: the paper's empty-shell claims at zero temperature
+ * (issue 26), over radii at the paper's density and >= 11 shells per
+ * radius, with bootstrap confidence intervals over shells.
+ *
+ * Shells.  sigma = N / R^2 = 20, the paper's construction
+ * (shellbd_build_params_default, the preset's mixing rule), built with the
+ * seeds `shellbd sweep` derives for the same study: master seed 1,
+ * build seed = derive(1, "build/<point>/shell=<s>") with the point of
+ * `sweep --radius R --density 20 --kT 1e-3 --preset P` (shellbd/sweep.h),
+ * so shell s of radius R here is shell s of verify/paper_claims.sh's BD
+ * sweep at that radius: the two can be paired shell by shell.
+ *
+ * Per shell, at the tensions of paper_claims.sh (0 .. 100 f0, 18):
+ *   independent   each tension's steady state from the built shell
+ *                 (shellbd_zerot_steady_state: the paper's protocol, a
+ *                 zero-temperature stage per tension, done exactly);
+ *   up, down      continuation (shellbd_zerot_follow, sub-steps of 0.1 f0)
+ *                 up through the tensions and back down: the hysteresis;
+ *   snaps         the intervals where the continued branch ended at a
+ *                 fold (lambda_min reached 0: Newton's continuation was
+ *                 refused and the gradient flow decided); the first fold;
+ *   Eq. 3         the fit of the independent curve, dL = L(F) - L(0),
+ *                 unit weights (shellbd_fit_eq3), counted as refused when
+ *                 it does not constrain both regimes (shellbd_fit_eq3_check);
+ *   k1 Hessian    1 / (e . H^+ e) at the F = 0 steady state
+ *                 (shellbd_zerot_k1; a diagnostic: pole-local);
+ *   f_n(0)        n = 0..8 at the F = 0 steady state (Eq. 9, the authors'
+ *                 normalisation, shellbd/observe.h).
+ * The table of all of it goes to SHELLBD_VERIFY_DIR/paper_t0-shells.csv.
+ *
+ * Ensemble (each claim from the ensemble-mean curves, as the paper fits
+ * averages over >= 11 shells):
+ *   k1-exponent   Eq. 6: k1 / (sigma sqrt(k_bond)) ~ R^-1 (sigma, k_bond
+ *                 fixed: the slope of ln k1 on ln R);
+ *   k2-exponent   Eq. 7: k2 / k_bond ~ R^-0.25;
+ *   l1-, l2-exponent  Fig. 1 B: l1, l2 ~ R;
+ *   l2-over-l1    l2 / l1 ~ 4 (Results, the k2 >> k1 limit), over radii;
+ *   mode-exponent f_n(0) ~ n^-1, n = 2..8, at the largest radius;
+ *   t0-jump       Fig. 2 C, red: at T = 0 the curve is "relatively smooth";
+ *                 the largest strain jump beyond the local trend
+ *                 (shellbd/buckling.h's J_i) of the mean independent curve
+ *                 of the largest radius.
+ * Each estimate has a 95% percentile bootstrap interval over shells (2000
+ * resamples, shells drawn with replacement within each radius, the same
+ * draws for every claim, a derived fixed seed); a resample whose fit fails
+ * at any radius is dropped and counted.  Verdict (the rule of issue 25):
+ * REPRODUCED when the interval lies inside the paper's value +- the margin,
+ * NOT REPRODUCED when it lies wholly outside, INCONCLUSIVE otherwise.  The
+ * margins are fixed here, before the data, each with its reason.  Until
+ * verify.h has that verdict, each row is reported as a replication check
+ * `within` the margin, its interval and its own verdict in the method text.
+ *
+ * Tiers.  fast (make check): R = 2, 2.5, 2.8 (N = 80, 125, 157), 3 shells:
+ * a smoke test of the chain, whose intervals are wide (mostly INCONCLUSIVE,
+ * honestly).  full (make verify): N = 250, 500, 1000, 2000, 4000, 11
+ * shells, the paper preset (SHELLBD_VERIFY_PRESETS="paper authors-code"
+ * adds the other), SHELLBD_VERIFY_SHELLS and SHELLBD_VERIFY_RADII override
+ * the shells and the radii. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <gsl/gsl_rng.h>
+
+#include "shellbd.h"
+#include "shellbd/buckling.h"
+#include "shellbd/fit.h"
+#include "shellbd/sweep.h"
+#include "shellbd/zerot.h"
+#include "verify.h"
+
+static const double tensions[] = { 0, 1, 2, 3, 4, 6, 8, 10, 13, 16, 20, 25,
+                                   30, 40, 50, 60, 80, 100 };
+#define NF (sizeof tensions / sizeof tensions[0])
+#define MAX_RADII 8
+#define MAX_SHELLS 64
+#define REPLICATES 2000
+#define NM SHELLBD_N_MODES
+
+typedef struct {
+  unsigned long seed;
+  double L_ind[NF], L_up[NF], L_down[NF];
+  int snap_up[NF];          /* the interval (k-1, k) crossed a fold */
+  int snap_down[NF];
+  double fn0[NM];
+  double k1_hessian;
+  int fit_ok;               /* the shell's own Eq. 3 fit constrained */
+  double k1, k2, F1, l1, l2;
+  double cpu;
+} shell_result;
+
+typedef struct {
+  size_t beads;
+  double radius;
+  size_t shells;
+  shell_result *s;
+} radius_result;
+
+static double cpu_seconds(void)
+{
+  return (double) clock() / CLOCKS_PER_SEC;
+}
+
+/* Eq. 3 on the curve L (NF tensions): 0 and the fit, or -1 (no fit) or 1
+ * (fitted but not constraining both regimes). */
+static int fit_curve(shellbd_fit_workspace *w, const double *L,
+                     shellbd_fit_result *out)
+{
+  double F[NF - 1], dL[NF - 1], sigma[NF - 1];
+  for (size_t k = 1; k < NF; k++) {
+    F[k - 1] = tensions[k];
+    dL[k - 1] = L[k] - L[0];
+    sigma[k - 1] = 1;
+  }
+  shellbd_fit_params p;
+  shellbd_fit_params_default(&p);
+  p.weighted = 0;
+  shellbd_error err = { 0 };
+  if (shellbd_fit_eq3(w, F, dL, sigma, &p, out, &err) != SHELLBD_OK)
+    return -1;
+  return shellbd_fit_eq3_check(out, &p, &err) == SHELLBD_OK ? 0 : 1;
+}
+
+/* The largest strain jump beyond the local trend (shellbd/buckling.h):
+ * J_i = (e_{i+1} - e_i) - h_i (s_{i-1} + s_{i+1}) / 2; returns J and the
+ * interval's upper tension in *at. */
+static double largest_jump(const double *L, double *at)
+{
+  double e[NF];
+  for (size_t k = 0; k < NF; k++)
+    e[k] = L[k] / L[0] - 1;
+  double best = -INFINITY;
+  *at = NAN;
+  for (size_t i = 1; i + 2 < NF; i++) {
+    double h = tensions[i + 1] - tensions[i];
+    double sl = (e[i] - e[i - 1]) / (tensions[i] - tensions[i - 1]);
+    double sr = (e[i + 2] - e[i + 1]) / (tensions[i + 2] - tensions[i + 1]);
+    double J = (e[i + 1] - e[i]) - h * (sl + sr) / 2;
+    if (J > best) {
+      best = J;
+      *at = tensions[i + 1];
+    }
+  }
+  return best;
+}
+
+/* Slope of least squares of y on x (n points). */
+static double slope(const double *x, const double *y, size_t n)
+{
+  double mx = 0, my = 0;
+  for (size_t i = 0; i < n; i++) {
+    mx += x[i];
+    my += y[i];
+  }
+  mx /= (double) n;
+  my /= (double) n;
+  double sxy = 0, sxx = 0;
+  for (size_t i = 0; i < n; i++) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  return sxy / sxx;
+}
+
+static int compare_doubles(const void *a, const void *b)
+{
+  double x = *(const double *) a, y = *(const double *) b;
+  return (x > y) - (x < y);
+}
+
+/* ---- one shell ---------------------------------------------------------- */
+
+static int run_shell(const shellbd_network *net, shell_result *out,
+                     shellbd_error *err)
+{
+  double t0 = cpu_seconds();
+  shellbd_zerot_params zp;
+  shellbd_zerot_params_default(&zp);
+  shellbd_zerot *z = shellbd_zerot_alloc(net, &zp, err);
+  size_t dim = 3 * net->n_beads;
+  double *r = malloc(dim * sizeof *r);
+  if (z == NULL || r == NULL) {
+    shellbd_zerot_free(z);
+    free(r);
+    return z == NULL ? err->status : SHELLBD_ENOMEM;
+  }
+  int status = SHELLBD_OK;
+  shellbd_zerot_stats s;
+  shellbd_observables o;
+  /* the paper's protocol: every tension from the built shell */
+  for (size_t k = 0; k < NF && status == SHELLBD_OK; k++) {
+    memcpy(r, net->r, dim * sizeof *r);
+    status = shellbd_zerot_steady_state(z, net, r, tensions[k], &s, err);
+    if (status == SHELLBD_OK)
+      status = shellbd_observe(net, r, &o);
+    if (status != SHELLBD_OK)
+      break;
+    out->L_ind[k] = o.extension;
+    if (k == 0)
+      memcpy(out->fn0, o.f, sizeof out->fn0);
+  }
+  /* continuation up, then down */
+  memcpy(r, net->r, dim * sizeof *r);
+  for (size_t k = 0; k < NF && status == SHELLBD_OK; k++) {
+    status = k == 0 ? shellbd_zerot_steady_state(z, net, r, 0.0, &s, err)
+                    : shellbd_zerot_follow(z, net, r, tensions[k - 1],
+                                           tensions[k], &s, err);
+    if (status == SHELLBD_OK)
+      status = shellbd_observe(net, r, &o);
+    if (status != SHELLBD_OK)
+      break;
+    out->L_up[k] = o.extension;
+    out->snap_up[k] = k > 0 && s.method != SHELLBD_ZEROT_KINSOL;
+  }
+  out->L_down[NF - 1] = out->L_up[NF - 1];
+  out->snap_down[NF - 1] = 0;
+  for (size_t k = NF - 1; k-- > 0 && status == SHELLBD_OK;) {
+    status = shellbd_zerot_follow(z, net, r, tensions[k + 1], tensions[k],
+                                  &s, err);
+    if (status == SHELLBD_OK)
+      status = shellbd_observe(net, r, &o);
+    if (status != SHELLBD_OK)
+      break;
+    out->L_down[k] = o.extension;
+    out->snap_down[k] = s.method != SHELLBD_ZEROT_KINSOL;
+  }
+  if (status == SHELLBD_OK)
+    status = shellbd_zerot_k1(z, net, net->r, &out->k1_hessian, NULL, NULL,
+                              err);
+  shellbd_zerot_free(z);
+  free(r);
+  out->cpu = cpu_seconds() - t0;
+  return status;
+}
+
+/* ---- the ensemble ------------------------------------------------------- */
+
+/* The claims' estimates from the shells chosen by pick[r][j] (NULL: all,
+ * as they are): per radius the fit of the mean independent curve and the
+ * mean f_n(0).  The power laws and l2/l1 use the radii whose mean curve
+ * constrains both regimes of Eq. 3 (*used of them); returns 0, or -1 when
+ * fewer than 2 do (the f_n, jump and Hessian estimates are set anyway). */
+enum { C_K1, C_K2, C_L1, C_L2, C_RATIO, C_MODE, C_JUMP, C_K1H, C_CLAIMS };
+
+static int estimate(const radius_result *rr, size_t nr, size_t **pick,
+                    shellbd_fit_workspace *w, double *est, double *per_radius,
+                    size_t *used)
+{
+  double lnR[MAX_RADII], lk1[MAX_RADII], lk2[MAX_RADII], ll1[MAX_RADII],
+      ll2[MAX_RADII], lnRh[MAX_RADII], lk1h[MAX_RADII];
+  double ratio = 0;
+  size_t m = 0; /* radii whose mean curve constrains Eq. 3 */
+  for (size_t i = 0; i < nr; i++) {
+    const radius_result *x = &rr[i];
+    double L[NF] = { 0 }, fn[NM] = { 0 }, k1h = 0;
+    for (size_t j = 0; j < x->shells; j++) {
+      const shell_result *s = &x->s[pick ? pick[i][j] : j];
+      for (size_t k = 0; k < NF; k++)
+        L[k] += s->L_ind[k] / (double) x->shells;
+      for (size_t n = 0; n < NM; n++)
+        fn[n] += s->fn0[n] / (double) x->shells;
+      k1h += s->k1_hessian / (double) x->shells;
+    }
+    lnRh[i] = log(x->radius);
+    lk1h[i] = log(k1h);
+    shellbd_fit_result f;
+    int fitted = fit_curve(w, L, &f) == 0;
+    if (fitted) {
+      lnR[m] = log(x->radius);
+      lk1[m] = log(f.k1);
+      lk2[m] = log(f.k2);
+      ll1[m] = log(f.l1);
+      ll2[m] = log(f.l2);
+      ratio += f.l2 / f.l1;
+      m++;
+    }
+    if (per_radius != NULL) {
+      double *p = per_radius + i * 7;
+      p[0] = fitted ? f.k1 : NAN;
+      p[1] = fitted ? f.k2 : NAN;
+      p[2] = fitted ? f.l1 : NAN;
+      p[3] = fitted ? f.l2 : NAN;
+      p[4] = k1h;
+      p[5] = fitted ? f.F1 : NAN;
+      p[6] = fitted;
+    }
+    if (i + 1 == nr) {
+      double lnn[7], lf[7];
+      for (size_t n = 2; n <= 8; n++) {
+        lnn[n - 2] = log((double) n);
+        lf[n - 2] = log(fn[n]);
+      }
+      est[C_MODE] = slope(lnn, lf, 7);
+      double at;
+      est[C_JUMP] = largest_jump(L, &at);
+    }
+  }
+  est[C_K1H] = slope(lnRh, lk1h, nr);
+  if (used != NULL)
+    *used = m;
+  if (m < 2)
+    return -1;
+  est[C_K1] = slope(lnR, lk1, m);
+  est[C_K2] = slope(lnR, lk2, m);
+  est[C_L1] = slope(lnR, ll1, m);
+  est[C_L2] = slope(lnR, ll2, m);
+  est[C_RATIO] = ratio / (double) m;
+  return 0;
+}
+
+static const char *verdict(double lo, double hi, double expected,
+                           double margin)
+{
+  if (lo >= expected - margin && hi <= expected + margin)
+    return "REPRODUCED";
+  if (hi < expected - margin || lo > expected + margin)
+    return "NOT REPRODUCED";
+  return "INCONCLUSIVE";
+}
+
+static int parse_list(const char *text, double *v, size_t max)
+{
+  size_t n = 0;
+  char buffer[512];
+  snprintf(buffer, sizeof buffer, "%s", text);
+  for (char *t = strtok(buffer, ", "); t != NULL && n < max;
+       t = strtok(NULL, ", "))
+    if (shellbd_parse_double(t, &v[n]) == SHELLBD_OK && v[n] > 0)
+      n++;
+  return (int) n;
+}
+
+static int run_preset(verify_run *run, int preset, const double *radii,
+                      size_t nr, size_t shells, FILE *table)
+{
+  const char *pname = shellbd_preset_name(preset);
+  shellbd_sweep_plan plan;
+  shellbd_sweep_plan_default(&plan);
+  plan.density = 20;
+  plan.n_radius = nr;
+  memcpy(plan.radius, radii, nr * sizeof *radii);
+  plan.kT[0] = 1e-3;
+  plan.n_forces = NF;
+  memcpy(plan.forces, tensions, sizeof tensions);
+  plan.shells = shells;
+  plan.spec.preset = preset;
+  shellbd_error err = { 0 };
+  if (shellbd_sweep_plan_finish(&plan, &err) != SHELLBD_OK) {
+    verify_error(run, "paper-t0-plan", "-", err.message);
+    return 1;
+  }
+  radius_result rr[MAX_RADII];
+  memset(rr, 0, sizeof rr);
+  shellbd_fit_workspace *w = shellbd_fit_alloc(NF - 1);
+  int failed = w == NULL;
+  size_t refused_total = 0, fitted_total = 0;
+  /* tasks are (point, shell, force) in independent mode: the force-0 task
+   * of each (point, shell) names its shell */
+  size_t tasks = shellbd_sweep_tasks(&plan);
+  for (size_t t = 0; t < tasks && !failed; t++) {
+    shellbd_sweep_task task;
+    if (shellbd_sweep_task_describe(&plan, t, &task) != SHELLBD_OK
+        || task.first_force != 0)
+      continue;
+    radius_result *x = &rr[task.point];
+    if (x->s == NULL) {
+      x->s = calloc(shells, sizeof *x->s);
+      if (x->s == NULL) {
+        failed = 1;
+        break;
+      }
+      x->beads = task.beads;
+      x->radius = task.radius;
+    }
+    /* sweep.c's build of a task's shell */
+    shellbd_build_params b = plan.build;
+    b.beads = task.beads;
+    b.radius = task.radius;
+    b.k_bond = task.kbond;
+    b.mixing = shellbd_preset_mixing(preset);
+    char key[300];
+    snprintf(key, sizeof key, "build/%s/shell=%zu", task.point_key,
+             task.shell);
+    b.seed = shellbd_seed_for_gsl(shellbd_seed_derive(plan.master_seed, key));
+    shellbd_network *net = NULL;
+    shell_result *s = &x->s[task.shell];
+    s->seed = b.seed;
+    int st = shellbd_build_shell(&b, &net, &err);
+    if (st == SHELLBD_OK)
+      st = run_shell(net, s, &err);
+    shellbd_network_free(net);
+    if (st != SHELLBD_OK) {
+      char id[80];
+      snprintf(id, sizeof id, "paper-t0-shell-%s", pname);
+      verify_error(run, id, "-", err.message);
+      failed = 1;
+      break;
+    }
+    x->shells = task.shell + 1 > x->shells ? task.shell + 1 : x->shells;
+    shellbd_fit_result f;
+    int fr = fit_curve(w, s->L_ind, &f);
+    s->fit_ok = fr == 0;
+    if (fr == 0) {
+      s->k1 = f.k1;
+      s->k2 = f.k2;
+      s->F1 = f.F1;
+      s->l1 = f.l1;
+      s->l2 = f.l2;
+      fitted_total++;
+    } else {
+      s->k1 = s->k2 = s->F1 = s->l1 = s->l2 = NAN;
+      refused_total++;
+    }
+    double at_ind, at_up;
+    double j_ind = largest_jump(s->L_ind, &at_ind);
+    double j_up = largest_jump(s->L_up, &at_up);
+    double hyst = 0, first_fold = NAN;
+    int folds = 0;
+    for (size_t k = 0; k < NF; k++) {
+      double d = fabs(s->L_up[k] - s->L_down[k]);
+      if (d > hyst)
+        hyst = d;
+      if (s->snap_up[k]) {
+        folds++;
+        if (isnan(first_fold))
+          first_fold = tensions[k];
+      }
+    }
+    if (table != NULL) {
+      fprintf(table, "%s,%zu,%.17g,%zu,%lu,%.4g,%d,%.10g,%.10g,%.10g,%.10g,"
+              "%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%d,%.8g,%.8g,%.8g",
+              pname, task.beads, task.radius, task.shell, s->seed, s->cpu,
+              s->fit_ok, s->k1, s->k2, s->F1, s->l1, s->l2, s->k1_hessian,
+              j_ind, at_ind, j_up, at_up, folds, first_fold, hyst,
+              s->L_ind[0]);
+      for (size_t n = 0; n < NM; n++)
+        fprintf(table, ",%.8g", s->fn0[n]);
+      for (size_t k = 0; k < NF; k++)
+        fprintf(table, ",%.12g", s->L_ind[k]);
+      for (size_t k = 0; k < NF; k++)
+        fprintf(table, ",%.12g", s->L_up[k]);
+      for (size_t k = 0; k < NF; k++)
+        fprintf(table, ",%.12g", s->L_down[k]);
+      fprintf(table, "\n");
+      fflush(table);
+    }
+    verify_info(run, "%s N = %zu shell %zu (seed %lu): %.1f CPU s; own "
+                "Eq. 3 fit %s; Hessian k1 = %.4g; %d folds on the way up "
+                "(first in the interval ending at F = %g); largest jump "
+                "%.4g (independent, at %g) %.4g (continued, at %g); "
+                "largest up/down gap %.4g a", pname, task.beads, task.shell,
+                s->seed, s->cpu, s->fit_ok ? "constrained" : "refused",
+                s->k1_hessian, folds, first_fold, j_ind, at_ind, j_up, at_up,
+                hyst);
+  }
+  if (failed) {
+    for (size_t i = 0; i < nr; i++)
+      free(rr[i].s);
+    shellbd_fit_free(w);
+    return 1;
+  }
+  verify_info(run, "%s: own Eq. 3 fits of the independent curves: %zu "
+              "constrained, %zu refused (both regimes not constrained)",
+              pname, fitted_total, refused_total);
+
+  /* the estimates, then the bootstrap */
+  double est[C_CLAIMS], per_radius[MAX_RADII * 7];
+  for (size_t c = 0; c < C_CLAIMS; c++)
+    est[c] = NAN;
+  size_t used = 0;
+  int have = estimate(rr, nr, NULL, w, est, per_radius, &used) == 0;
+  for (size_t i = 0; i < nr; i++)
+    verify_info(run, "%s N = %zu (R = %.6g), mean independent curve of %zu "
+                "shells: Eq. 3 %s: k1 = %.5g, k2 = %.5g, F1 = %.5g, "
+                "l1 = %.5g, l2 = %.5g (f0/a, f0, a); mean Hessian k1 = %.5g",
+                pname, rr[i].beads, rr[i].radius, rr[i].shells,
+                per_radius[i * 7 + 6] != 0 ? "constrained" : "refused",
+                per_radius[i * 7], per_radius[i * 7 + 1],
+                per_radius[i * 7 + 5], per_radius[i * 7 + 2],
+                per_radius[i * 7 + 3], per_radius[i * 7 + 4]);
+  verify_info(run, "%s: the power laws use the %zu of %zu radii whose mean "
+              "curve constrains Eq. 3", pname, used, nr);
+  double *boot = malloc((size_t) REPLICATES * C_CLAIMS * sizeof *boot);
+  size_t *pick_store = malloc(nr * shells * sizeof *pick_store);
+  size_t *pick[MAX_RADII];
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  unsigned char *valid = malloc(REPLICATES);
+  size_t good = 0, dropped = 0;
+  if (boot != NULL && pick_store != NULL && rng != NULL && valid != NULL) {
+    char key[64];
+    snprintf(key, sizeof key, "paper_t0/bootstrap/%s", pname);
+    gsl_rng_set(rng, shellbd_seed_for_gsl(shellbd_seed_derive(1, key)));
+    for (size_t i = 0; i < nr; i++)
+      pick[i] = pick_store + i * shells;
+    for (size_t b = 0; b < REPLICATES; b++) {
+      for (size_t i = 0; i < nr; i++)
+        for (size_t j = 0; j < rr[i].shells; j++)
+          pick[i][j] = gsl_rng_uniform_int(rng, rr[i].shells);
+      int ok = estimate(rr, nr, pick, w, boot + b * C_CLAIMS, NULL, NULL)
+               == 0;
+      valid[b] = (unsigned char) ok;
+      good += ok;
+      dropped += !ok;
+    }
+  }
+  static const struct {
+    int claim;
+    const char *id, *item, *text, *source, *reason;
+    double expected, margin;
+  } claims[] = {
+    { C_K1, "t0-k1-exponent", "26", "Eq. 6: k1 / (sigma sqrt(k_bond)) ~ R^-1",
+      "Eq. 6", "an exponent read off a log-log plot over one decade of R",
+      -1, 0.15 },
+    { C_K2, "t0-k2-exponent", "26", "Eq. 7: k2 / k_bond ~ R^-0.25", "Eq. 7",
+      "an exponent read off a log-log plot over one decade of R", -0.25,
+      0.15 },
+    { C_L1, "t0-l1-exponent", "26", "Fig. 1 B: l1 ~ R", "Fig. 1 B",
+      "an exponent read off a log-log plot over one decade of R", 1, 0.15 },
+    { C_L2, "t0-l2-exponent", "26", "Fig. 1 B: l2 ~ R", "Fig. 1 B",
+      "an exponent read off a log-log plot over one decade of R", 1, 0.15 },
+    { C_RATIO, "t0-l2-over-l1", "26", "l2 / l1 ~ 4 (mean over radii)",
+      "Results (k2 >> k1)",
+      "l2/l1 = 4 (k2/(k1+k2))^2 >= 3.4 holds for k2/k1 >= 12, the paper's "
+      "k2 >> k1", 4, 0.6 },
+    { C_MODE, "t0-mode-exponent", "26",
+      "zero-tension amplitudes f_n(0) ~ n^-1, n = 2..8 (largest radius)",
+      "Results, Fig. 2", "an exponent over less than one decade of n", -1,
+      0.15 },
+    { C_JUMP, "t0-jump", "26",
+      "Fig. 2 C (red): at T = 0 the tension-strain curve is relatively "
+      "smooth (largest strain jump beyond the trend, largest radius)",
+      "Fig. 2 C",
+      "a quarter of the ~20% jump the paper reports at high temperature",
+      0, 0.05 },
+  };
+  for (size_t c = 0; c < sizeof claims / sizeof claims[0]; c++) {
+    char id[80], claim[300], method[900], derivation[600];
+    snprintf(id, sizeof id, "%s-%s", claims[c].id, pname);
+    snprintf(claim, sizeof claim, "%s (T = 0, %s preset)", claims[c].text,
+             pname);
+    int from_fit = claims[c].claim != C_MODE && claims[c].claim != C_JUMP;
+    double lo = NAN, hi = NAN;
+    double measured = have || !from_fit ? est[claims[c].claim] : NAN;
+    const char *v = "INCONCLUSIVE";
+    size_t count = 0;
+    double *col = malloc(REPLICATES * sizeof *col);
+    for (size_t b = 0; col != NULL && valid != NULL && b < REPLICATES
+                       && (good > 0 || !from_fit) && boot != NULL; b++)
+      if (!from_fit || valid[b])
+        col[count++] = boot[b * C_CLAIMS + claims[c].claim];
+    if (count >= 2 && isfinite(measured)) {
+      qsort(col, count, sizeof *col, compare_doubles);
+      lo = col[(size_t) floor(0.025 * (double) (count - 1))];
+      hi = col[(size_t) ceil(0.975 * (double) (count - 1))];
+      v = verdict(lo, hi, claims[c].expected, claims[c].margin);
+    }
+    free(col);
+    char radii_text[200] = "";
+    for (size_t i = 0; i < nr; i++) {
+      size_t len = strlen(radii_text);
+      snprintf(radii_text + len, sizeof radii_text - len, "%s%zu",
+               i ? "," : "", rr[i].beads);
+    }
+    snprintf(method, sizeof method,
+             "T = 0 steady states (KINSOL/CVODE, force_tol 1e-9 f0) of %zu "
+             "shells per N = %s (sigma = 20, sweep's seeds, %s preset) at the "
+             "paper's tensions 0..100 f0, each from the built shell; Eq. 3 "
+             "on the mean curve per N; 95%% percentile bootstrap CI over "
+             "shells [%.4g, %.4g] (%zu of %d resamples%s); verdict by the "
+             "CI rule: %s", shells, radii_text, pname, lo, hi, count,
+             REPLICATES, from_fit ? ", the others with fewer than 2 radii "
+             "whose mean curve constrains Eq. 3" : "", v);
+    snprintf(derivation, sizeof derivation,
+             "margin fixed before the data: %s; 95%% CI [%.4g, %.4g]; %s",
+             claims[c].reason, lo, hi, v);
+    verify_info(run, "%s: estimate %.4g, 95%% CI [%.4g, %.4g], paper %g "
+                "+- %g: %s", id, measured, lo, hi, claims[c].expected,
+                claims[c].margin, v);
+    verify_check check = {
+      .id = id, .item = claims[c].item, .kind = VERIFY_REPLICATION,
+      .compare = VERIFY_WITHIN, .claim = claim, .method = method,
+      .source = claims[c].source, .derivation = derivation, .unit = "",
+      .expected = claims[c].expected, .tolerance = claims[c].margin,
+      .measured = measured, .se = NAN
+    };
+    verify_report(run, &check);
+  }
+  verify_info(run, "%s: %zu of %d bootstrap resamples had >= 2 radii whose "
+              "mean curve constrains Eq. 3 (%zu dropped for the fitted "
+              "claims)", pname, good, REPLICATES, dropped);
+  /* the Hessian k1 (diagnostic) */
+  if (boot != NULL && valid != NULL) {
+    double *col = malloc(REPLICATES * sizeof *col);
+    size_t good_all = REPLICATES;
+    if (col != NULL) {
+      for (size_t b = 0; b < REPLICATES; b++)
+        col[b] = boot[b * C_CLAIMS + C_K1H];
+      qsort(col, good_all, sizeof *col, compare_doubles);
+      size_t good = good_all;
+      verify_info(run, "%s: exponent of the mean Hessian k1 on R: %.4g, 95%% "
+                  "CI [%.4g, %.4g] (a diagnostic: pole-local, Eq. 6 says -1)",
+                  pname, est[C_K1H],
+                  col[(size_t) floor(0.025 * (double) (good - 1))],
+                  col[(size_t) ceil(0.975 * (double) (good - 1))]);
+      free(col);
+    }
+  }
+  gsl_rng_free(rng);
+  free(valid);
+  free(boot);
+  free(pick_store);
+  for (size_t i = 0; i < nr; i++)
+    free(rr[i].s);
+  shellbd_fit_free(w);
+  return 0;
+}
+
+int main(void)
+{
+  setvbuf(stdout, NULL, _IOLBF, 0); /* progress, shell by shell */
+  verify_run *run = verify_begin("paper_t0");
+  if (run == NULL)
+    return 1;
+  int full = verify_tier_get() == VERIFY_TIER_FULL;
+  double radii[MAX_RADII];
+  size_t nr, shells;
+  if (full) {
+    static const double paper[] = { 3.5355339059327378, 5,
+                                    7.0710678118654755, 10,
+                                    14.142135623730951 };
+    nr = 5;
+    memcpy(radii, paper, sizeof paper);
+    shells = 11;
+  } else {
+    static const double fast[] = { 2, 2.5, 2.8 };
+    nr = 3;
+    memcpy(radii, fast, sizeof fast);
+    shells = 3;
+  }
+  const char *env = getenv("SHELLBD_VERIFY_RADII");
+  if (env != NULL && *env) {
+    int n = parse_list(env, radii, MAX_RADII);
+    if (n >= 1)
+      nr = (size_t) n;
+  }
+  env = getenv("SHELLBD_VERIFY_SHELLS");
+  if (env != NULL && *env) {
+    long s = strtol(env, NULL, 10);
+    if (s >= 1 && s <= MAX_SHELLS)
+      shells = (size_t) s;
+  }
+  const char *presets = getenv("SHELLBD_VERIFY_PRESETS");
+  if (presets == NULL || !*presets)
+    presets = "paper";
+  FILE *table = NULL;
+  const char *dir = getenv("SHELLBD_VERIFY_DIR");
+  char path[1024];
+  if (dir != NULL && *dir) {
+    snprintf(path, sizeof path, "%s/paper_t0-shells.csv", dir);
+    table = fopen(path, "w");
+    if (table == NULL)
+      verify_info(run, "cannot write paper_t0-shells.csv: the shell table "
+                  "is not kept");
+  }
+  if (table != NULL) {
+    fprintf(table, "# paper_t0 (verify/paper_t0.c), %s tier: per shell, "
+            "T = 0, tensions", verify_tier_name(verify_tier_get()));
+    for (size_t k = 0; k < NF; k++)
+      fprintf(table, "%s%g", k ? " " : " ", tensions[k]);
+    fprintf(table, "\npreset,beads,radius,shell,seed,cpu_seconds,fit_ok,k1,"
+            "k2,F1,l1,l2,k1_hessian,jump_independent,jump_independent_at,"
+            "jump_up,jump_up_at,folds_up,first_fold_at,hysteresis,L0");
+    for (size_t n = 0; n < NM; n++)
+      fprintf(table, ",f%zu_0", n);
+    const char *curve_names[] = { "ind", "up", "down" };
+    for (size_t c = 0; c < 3; c++)
+      for (size_t k = 0; k < NF; k++)
+        fprintf(table, ",L_%s_%g", curve_names[c], tensions[k]);
+    fprintf(table, "\n");
+  }
+  char buffer[128];
+  snprintf(buffer, sizeof buffer, "%s", presets);
+  int failed = 0;
+  for (char *p = strtok(buffer, ", "); p != NULL; p = strtok(NULL, ", ")) {
+    int preset = shellbd_preset_from_name(p);
+    if (preset < 0) {
+      verify_error(run, "paper-t0-preset", "-", "SHELLBD_VERIFY_PRESETS: "
+                   "unknown preset");
+      failed = 1;
+      continue;
+    }
+    failed |= run_preset(run, preset, radii, nr, shells, table);
+  }
+  if (table != NULL && fclose(table) != 0)
+    verify_info(run, "paper_t0-shells.csv: write failed");
+  (void) failed;
+  return verify_end(run);
+}
