@@ -34,6 +34,7 @@ LIB_SOURCES = \
 	src/linescan.c \
 	src/buckling.c \
 	src/hessian.c \
+	src/cholesky.c \
 	src/zerot.c \
 	src/protocol.c \
 	src/sweep.c \
@@ -42,7 +43,8 @@ LIB_SOURCES = \
 
 # Headers of the library's sources that are not installed.
 LIB_PRIVATE_HEADER_FILES = \
-	src/sundials_compat.h
+	src/sundials_compat.h \
+	src/cholesky.h
 
 # Installed as $(includedir)/shellbd/NAME.h.
 PUBLIC_HEADER_FILES = \
@@ -340,6 +342,10 @@ SHELL_TESTS += verify/zerot_curve.sh
 BENCHMARKS += bench/bench_zerot
 bench_bench_zerot_SOURCES = bench/bench_zerot.c
 bench_bench_zerot_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+# The T = 0 curve and k1 at the paper's density (issue 26).
+BENCHMARKS += bench/bench_zerot_curve
+bench_bench_zerot_curve_SOURCES = bench/bench_zerot_curve.c
+bench_bench_zerot_curve_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 
 # ---------------------------------------------------------------- verification
 # The verification suite (issue 7, verify/README.md, docs/verification.md).
@@ -373,6 +379,16 @@ verify_nucleus_t0_SOURCES = verify/nucleus_t0.c $(VERIFY_COMMON)
 verify_nucleus_t0_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 verify_tzero_quench_SOURCES = verify/tzero_quench.c $(VERIFY_COMMON)
 verify_tzero_quench_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+# The paper's empty-shell claims at T = 0 over radii and shells (issue 26).
+VERIFY_TESTS += verify/paper_t0
+verify_paper_t0_SOURCES = verify/paper_t0.c $(VERIFY_COMMON)
+verify_paper_t0_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+# Fig. 4 B at T = 0 by the Euler flow, filled against empty (run by hand,
+# see its header; not yet a check group): built by make check so that it
+# keeps compiling.
+check_PROGRAMS += verify/nucleus_compare
+verify_nucleus_compare_SOURCES = verify/nucleus_compare.c
+verify_nucleus_compare_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 SHELL_TESTS += $(VERIFY_SHELL_TESTS)
 AM_TESTS_ENVIRONMENT += \
 	SHELLBD_VERIFY_TIER=fast; export SHELLBD_VERIFY_TIER; \
