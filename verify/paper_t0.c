@@ -310,16 +310,6 @@ static int estimate(const radius_result *rr, size_t nr, size_t **pick,
   return 0;
 }
 
-static const char *verdict(double lo, double hi, double expected,
-                           double margin)
-{
-  if (lo >= expected - margin && hi <= expected + margin)
-    return "REPRODUCED";
-  if (hi < expected - margin || lo > expected + margin)
-    return "NOT REPRODUCED";
-  return "INCONCLUSIVE";
-}
-
 static int parse_list(const char *text, double *v, size_t max)
 {
   size_t n = 0;
@@ -505,56 +495,74 @@ static int run_preset(verify_run *run, int preset, const double *radii,
       dropped += !ok;
     }
   }
+  /* The margins, fixed before the data (verify/README.md, "Margins"), the
+   * same as the thermal groups'. */
   static const struct {
     int claim;
     const char *id, *item, *text, *source, *reason;
-    double expected, margin;
+    double paper, low, high;
   } claims[] = {
     { C_K1, "t0-k1-exponent", "26", "Eq. 6: k1 / (sigma sqrt(k_bond)) ~ R^-1",
-      "Eq. 6", "an exponent read off a log-log plot over one decade of R",
-      -1, 0.15 },
+      "Eq. 6", "+-0.15 on every exponent: separates Eq. 7's -0.25 from both "
+      "0 and -0.5", -1, -1.15, -0.85 },
     { C_K2, "t0-k2-exponent", "26", "Eq. 7: k2 / k_bond ~ R^-0.25", "Eq. 7",
-      "an exponent read off a log-log plot over one decade of R", -0.25,
-      0.15 },
+      "+-0.15 on every exponent: separates Eq. 7's -0.25 from both 0 and "
+      "-0.5", -0.25, -0.4, -0.1 },
     { C_L1, "t0-l1-exponent", "26", "Fig. 1 B: l1 ~ R", "Fig. 1 B",
-      "an exponent read off a log-log plot over one decade of R", 1, 0.15 },
+      "+-0.15 on every exponent", 1, 0.85, 1.15 },
     { C_L2, "t0-l2-exponent", "26", "Fig. 1 B: l2 ~ R", "Fig. 1 B",
-      "an exponent read off a log-log plot over one decade of R", 1, 0.15 },
-    { C_RATIO, "t0-l2-over-l1", "26", "l2 / l1 ~ 4 (mean over radii)",
-      "Results (k2 >> k1)",
-      "l2/l1 = 4 (k2/(k1+k2))^2 >= 3.4 holds for k2/k1 >= 12, the paper's "
-      "k2 >> k1", 4, 0.6 },
+      "+-0.15 on every exponent", 1, 0.85, 1.15 },
+    { C_RATIO, "t0-l2-over-l1", "26",
+      "l2 / l1 ~ 4 (4 k2^2/(k1 + k2)^2, Eqs. 4-5, mean over radii)",
+      "Fig. 1 B", "+-20 %: a ratio read off Fig. 1B", 4, 3.2, 4.8 },
     { C_MODE, "t0-mode-exponent", "26",
       "zero-tension amplitudes f_n(0) ~ n^-1, n = 2..8 (largest radius)",
-      "Results, Fig. 2", "an exponent over less than one decade of n", -1,
-      0.15 },
+      "Results, Fig. 2", "+-0.15 on every exponent", -1, -1.15, -0.85 },
     { C_JUMP, "t0-jump", "26",
       "Fig. 2 C (red): at T = 0 the tension-strain curve is relatively "
       "smooth (largest strain jump beyond the trend, largest radius)",
       "Fig. 2 C",
-      "a quarter of the ~20% jump the paper reports at high temperature",
-      0, 0.05 },
+      "below 0.05: a quarter of the ~20 % jump of the hot curves", NAN,
+      -INFINITY, 0.05 },
   };
+  /* The fewest shells at a radius: below 5 a percentile bootstrap covers
+   * far less than 95 % (verify/bootstrap.awk gives no CI then either). */
+  size_t fewest = SIZE_MAX;
+  for (size_t i = 0; i < nr; i++)
+    if (rr[i].shells < fewest)
+      fewest = rr[i].shells;
   for (size_t c = 0; c < sizeof claims / sizeof claims[0]; c++) {
-    char id[80], claim[300], method[900], derivation[600];
+    char id[80], claim[300], method[900];
     snprintf(id, sizeof id, "%s-%s", claims[c].id, pname);
     snprintf(claim, sizeof claim, "%s (T = 0, %s preset)", claims[c].text,
              pname);
     int from_fit = claims[c].claim != C_MODE && claims[c].claim != C_JUMP;
     double lo = NAN, hi = NAN;
     double measured = have || !from_fit ? est[claims[c].claim] : NAN;
-    const char *v = "INCONCLUSIVE";
-    size_t count = 0;
+    /* Percentile ends with the failed resamples counted as -inf at the
+     * lower end and +inf at the upper (as verify/bootstrap.awk): failures
+     * widen the interval, and more than 2.5 % of them leave it open. */
+    size_t count = 0, failed = 0;
     double *col = malloc(REPLICATES * sizeof *col);
-    for (size_t b = 0; col != NULL && valid != NULL && b < REPLICATES
-                       && (good > 0 || !from_fit) && boot != NULL; b++)
-      if (!from_fit || valid[b])
+    for (size_t b = 0; col != NULL && valid != NULL && boot != NULL
+                       && b < REPLICATES; b++) {
+      if (from_fit && !valid[b])
+        failed++;
+      else
         col[count++] = boot[b * C_CLAIMS + claims[c].claim];
-    if (count >= 2 && isfinite(measured)) {
+    }
+    if (col != NULL && count >= 2 && isfinite(measured)
+        && fewest >= 5 && fewest != SIZE_MAX) {
       qsort(col, count, sizeof *col, compare_doubles);
-      lo = col[(size_t) floor(0.025 * (double) (count - 1))];
-      hi = col[(size_t) ceil(0.975 * (double) (count - 1))];
-      v = verdict(lo, hi, claims[c].expected, claims[c].margin);
+      const size_t B = REPLICATES;
+      size_t kl = (size_t) ceil(0.025 * (double) B);
+      if (kl < 1)
+        kl = 1;
+      const size_t kh = B + 1 - kl;
+      lo = kl > failed ? col[kl - failed - 1] : NAN;
+      hi = kh <= count ? col[kh - 1] : NAN;
+      if (isnan(lo) || isnan(hi))
+        lo = hi = NAN;
     }
     free(col);
     char radii_text[200] = "";
@@ -567,25 +575,18 @@ static int run_preset(verify_run *run, int preset, const double *radii,
              "T = 0 steady states (KINSOL/CVODE, force_tol 1e-9 f0) of %zu "
              "shells per N = %s (sigma = 20, sweep's seeds, %s preset) at the "
              "paper's tensions 0..100 f0, each from the built shell; Eq. 3 "
-             "on the mean curve per N; 95%% percentile bootstrap CI over "
-             "shells [%.4g, %.4g] (%zu of %d resamples%s); verdict by the "
-             "CI rule: %s", shells, radii_text, pname, lo, hi, count,
-             REPLICATES, from_fit ? ", the others with fewer than 2 radii "
-             "whose mean curve constrains Eq. 3" : "", v);
-    snprintf(derivation, sizeof derivation,
-             "margin fixed before the data: %s; 95%% CI [%.4g, %.4g]; %s",
-             claims[c].reason, lo, hi, v);
-    verify_info(run, "%s: estimate %.4g, 95%% CI [%.4g, %.4g], paper %g "
-                "+- %g: %s", id, measured, lo, hi, claims[c].expected,
-                claims[c].margin, v);
-    verify_check check = {
-      .id = id, .item = claims[c].item, .kind = VERIFY_REPLICATION,
-      .compare = VERIFY_WITHIN, .claim = claim, .method = method,
-      .source = claims[c].source, .derivation = derivation, .unit = "",
-      .expected = claims[c].expected, .tolerance = claims[c].margin,
-      .measured = measured, .se = NAN
-    };
-    verify_report(run, &check);
+             "on the mean curve per N", shells, radii_text, pname);
+    char ci_method[200];
+    snprintf(ci_method, sizeof ci_method,
+             "95%% percentile bootstrap over shells, %d resamples, %zu failed "
+             "(counted at both ends), none below 5 shells", REPLICATES,
+             failed);
+    verify_replicate(run, &(verify_claim) {
+      .id = id, .item = claims[c].item, .claim = claim, .method = method,
+      .source = claims[c].source, .reason = claims[c].reason,
+      .ci_method = ci_method, .unit = "", .paper = claims[c].paper,
+      .region_low = claims[c].low, .region_high = claims[c].high,
+      .measured = measured, .se = NAN, .ci_low = lo, .ci_high = hi });
   }
   verify_info(run, "%s: %zu of %d bootstrap resamples had >= 2 radii whose "
               "mean curve constrains Eq. 3 (%zu dropped for the fitted "
