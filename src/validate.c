@@ -601,6 +601,8 @@ static void describe_tolerance(const shellbd_validate_check *c,
              c->alpha, o->family);
   else if (c->alpha > 0.0)
     snprintf(buffer, size, "z: Bonferroni, alpha %g", c->alpha);
+  else if (c->rtol == 0.0 && c->atol == 0.0)
+    snprintf(buffer, size, "equal, bit for bit");
   else if (c->rtol >= 0.0)
     snprintf(buffer, size, "%g + %g |r|", c->atol, c->rtol);
   else
@@ -815,10 +817,15 @@ static int write_states(const char *path, const shellbd_network *net,
 
 /* inputs/<check>-points.csv: the reference's metadata and the key columns
  * of its rows, the points at which the candidate reports (rows = 0: the
- * column names only, for a trajectory whose rows are every bead at every
- * step). */
+ * column names only, for a trajectory whose rows are every bead at each
+ * step of "# validate.steps = S0 S1 ...", the distinct values of the
+ * reference's column "step", and whose noise "# validate.noise" names;
+ * "# validate.candidate" and "# validate.network" name the file to write
+ * and the network to start from). */
 static int write_points(const char *path, const shellbd_table *ref,
-                        const char *key, int rows, shellbd_error *err)
+                        const char *key, int rows,
+                        const shellbd_validate_check *c, const char *base,
+                        shellbd_error *err)
 {
   shellbd_output *out = shellbd_output_open(path, err);
   if (out == NULL)
@@ -826,6 +833,25 @@ static int write_points(const char *path, const shellbd_table *ref,
   FILE *s = shellbd_output_stream(out);
   int failed = shellbd_meta_write(s, shellbd_table_meta(ref), "# ")
                != SHELLBD_OK;
+  long step = shellbd_table_find(ref, "step");
+  if (!rows && !failed) {
+    failed |= fputs("# validate.noise = the counter-based noise of "
+                    "docs/model.md (\"Counter-based noise\"): the rng, "
+                    "seed, stage and layout above\n", s) < 0;
+    failed |= fprintf(s, "# validate.candidate = %s\n", c->candidate) < 0;
+    if (base[0] != '\0')
+      failed |= fprintf(s, "# validate.network = %s.net\n", base) < 0;
+    failed |= fputs("# validate.steps =", s) < 0;
+    /* The reference's rows are grouped by step. */
+    for (size_t row = 0; step >= 0 && row < shellbd_table_rows(ref)
+                         && !failed; row++) {
+      const char *cell = shellbd_table_cell(ref, row, (size_t) step);
+      if (row == 0
+          || strcmp(cell, shellbd_table_cell(ref, row - 1, (size_t) step)) != 0)
+        failed |= fprintf(s, " %s", cell) < 0;
+    }
+    failed |= fputc('\n', s) == EOF;
+  }
   long cols[64];
   size_t n_cols = 0;
   for (size_t c = 0; c < shellbd_table_columns(ref) && n_cols < 64; c++)
@@ -915,7 +941,7 @@ static int write_readme(const char *path, const shellbd_validate_manifest *m,
     static const char *const titles[] = {
       "", "Level 1: energy, forces and H v at given states",
       "Level 2: T = 0 equilibria along a path",
-      "Level 3: the same-noise trajectory",
+      "Level 3: the same noise, the same trajectory",
       "Level 4: Brownian-dynamics ensemble statistics" };
     failed |= fprintf(s, "## %s\n\n", titles[level]) < 0;
     for (size_t k = 0; k < m->n_checks && !failed; k++) {
@@ -950,17 +976,23 @@ static int write_readme(const char *path, const shellbd_validate_manifest *m,
                             "number in the column `%s`", c->name,
                             c->count != NULL ? c->count : "n") < 0;
         else if (c->input != NULL && strcmp(c->input, "trajectory") == 0)
-          failed |= fprintf(s, "; from `inputs/%s.net`, the trajectory whose "
-                            "parameters (seed, kT, time step, steps, the "
-                            "noise) are the `#` lines of "
-                            "`inputs/%s-points.csv`, with the documented "
-                            "noise (docs/model.md)", base, c->name) < 0;
+          failed |= fprintf(s, "; with the documented noise (docs/model.md, "
+                            "\"Counter-based noise\") and, for a trajectory, "
+                            "Euler-Maruyama steps r <- r + (dt / drag) f(r) + "
+                            "sqrt(2 kT dt / drag) xi from the positions of "
+                            "`inputs/%s.net`: the parameters (rng, seed, "
+                            "stage, kT, drag, dt, tension, steps) are the `#` "
+                            "lines of `inputs/%s-points.csv`, the steps to "
+                            "write (every bead at each) its `# validate.steps` "
+                            "line", base, c->name) < 0;
         else if (c->input != NULL)
           failed |= fprintf(s, "; inputs: `inputs/%s-points.csv`", c->name) < 0;
         if (c->alpha > 0.0)
           failed |= fprintf(s, ".  Tolerance: z-score with both SEs (Welch), "
                             "Bonferroni over the level at family-wise "
                             "alpha = %g.\n", c->alpha) < 0;
+        else if (c->rtol == 0.0 && c->atol == 0.0)
+          failed |= fputs(".  Tolerance: equal, bit for bit.\n", s) < 0;
         else
           failed |= fprintf(s, ".  Tolerance: |c - r| <= %g + %g |r|.\n",
                             c->atol, c->rtol) < 0;
@@ -1021,7 +1053,7 @@ int shellbd_validate_init(const shellbd_validate_manifest *m, const char *dir,
         status = input_path(path, sizeof path, inputs, c->name,
                             "-points.csv", err);
       if (status == SHELLBD_OK)
-        status = write_points(path, ref, c->key, 1, err);
+        status = write_points(path, ref, c->key, 1, c, base, err);
     } else if (status == SHELLBD_OK && (strcmp(c->input, "protocol") == 0
                                         || strcmp(c->input, "trajectory")
                                            == 0)) {
@@ -1029,7 +1061,8 @@ int shellbd_validate_init(const shellbd_validate_manifest *m, const char *dir,
                           err);
       if (status == SHELLBD_OK)
         status = write_points(path, ref, c->key,
-                              strcmp(c->input, "protocol") == 0, err);
+                              strcmp(c->input, "protocol") == 0, c, base,
+                              err);
     } else if (status == SHELLBD_OK)
       status = shellbd_error_set(err, SHELLBD_EFORMAT, "%s:%zu: [%s]: input: "
                                  "expected states, path, protocol or "

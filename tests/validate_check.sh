@@ -147,10 +147,10 @@ x1=$(grep '^0,0,0,' "$init/inputs/shell-N80-states.csv" | cut -d, -f4)
 grep -q '^- \*\*`forces-shell-N80.csv`\*\* (forces): columns `state,bead,fx,fy,fz`' \
   "$init/README.md" && pass || fail "README.md: no forces-shell-N80.csv entry"
 
-# Level 3 is one more check: once a same-noise trajectory is stored and
-# its check not pending, --init writes its network and parameters and
-# validate compares positions.  A stand-in ladder with a made-up
-# trajectory (the N = 80 network's positions at steps 0 and 1).
+# A level-3 check: --init writes its network and parameters (the steps,
+# the file to write, the network) and validate compares positions.  A
+# stand-in ladder with a made-up trajectory (the N = 80 network's positions
+# at steps 0 and 1), and a pending check, reported not run with its reason.
 ladder="$work/ladder"
 mkdir -p "$ladder/networks" "$ladder/trajectory"
 cp "$ref/networks/shell-N80.net" "$ladder/networks/"
@@ -172,10 +172,23 @@ atol = 1e-12
 network = networks/shell-N80.net
 input = trajectory
 why = a stand-in for the test
+
+[later]
+level = 4
+quantity = later
+reference = trajectory/t.csv
+candidate = later.csv
+key = step,bead
+columns = x
+pending = not stored yet
+why = a stand-in for the test
 INI
 "$SHELLBD" validate --manifest "$ladder/manifest.ini" --init "$work/l3" \
   > /dev/null 2>&1 || fail "level 3 --init failed"
 if grep -q '^# seed = 7$' "$work/l3/inputs/traj-N80-points.csv" \
+   && grep -q '^# validate.steps = 0 1$' "$work/l3/inputs/traj-N80-points.csv" \
+   && grep -q '^# validate.candidate = traj-N80.csv$' "$work/l3/inputs/traj-N80-points.csv" \
+   && grep -q '^# validate.network = shell-N80.net$' "$work/l3/inputs/traj-N80-points.csv" \
    && [ "$(grep -v '^#' "$work/l3/inputs/traj-N80-points.csv")" = "step,bead" ] \
    && [ -s "$work/l3/inputs/shell-N80.net" ]; then
   pass
@@ -185,7 +198,8 @@ fi
 cp "$ladder/trajectory/t.csv" "$work/l3/traj-N80.csv"
 "$SHELLBD" validate --manifest "$ladder/manifest.ini" "$work/l3" > "$work/out" 2>&1
 status=$?
-check "level 3 stand-in" 0 "level 3: agree (1 of 1"
+check "level 3 stand-in" 0 "level 3: agree (1 of 1" \
+  "level 4: not run (0 of 1 checks run, 0 disagree); reference pending: not stored yet"
 awk -F, -v OFS=, '$1 == "1" && $2 == "5" { $3 = $3 + 1e-9 } { print }' \
   "$ladder/trajectory/t.csv" > "$work/l3/traj-N80.csv"
 "$SHELLBD" validate --manifest "$ladder/manifest.ini" "$work/l3" > "$work/out" 2>&1

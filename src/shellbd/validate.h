@@ -29,7 +29,9 @@
  *              positions, tensions and the vector of H v), "path" (level
  *              2: shellbd's F = 0 equilibrium and the tensions), "protocol"
  *              (level 4: the protocol's parameters and points),
- *              "trajectory" (level 3)
+ *              "trajectory" (level 3: the reference's parameters, the
+ *              steps to write, the candidate file and the network; a
+ *              trajectory or a table of the noise)
  *   pending    the reference is not stored yet: why; the check is reported
  *              not run
  *   why        the derivation of the tolerance (required)
