@@ -41,7 +41,7 @@ new_case_dir
 v "$dir" > "$work/out" 2>&1
 status=$?
 check "empty directory" 1 "nothing validated" "level 1: not run" \
-  "level 4: not run" "reference pending: issue 27"
+  "level 3: not run" "level 4: not run"
 [ "$(grep -c ' not run$' "$work/out")" -eq "$(grep -c '^\[' "$manifest")" ] \
   && pass || fail "empty directory: not every check is 'not run'"
 
@@ -57,6 +57,7 @@ done
 for n in shell-N80 shell-N250; do
   cp "$ref/tzero/tzero-$n.csv" "$cand/"
 done
+cp "$ref/trajectory/"*.csv "$cand/"
 command=$(sed -n 's/^# command = shellbd //p' "$ref/bd/sweep-paper.csv")
 (cd "$work" && eval "\"$SHELLBD\" $command --seed 2" > /dev/null 2>&1) \
   && mv "$work/sweep-paper.csv" "$cand/sweep-paper.csv" \
@@ -64,7 +65,7 @@ command=$(sed -n 's/^# command = shellbd //p' "$ref/bd/sweep-paper.csv")
 v "$cand" --report "$work/report.md" > "$work/out" 2>&1
 status=$?
 check "shellbd as candidate" 0 "level 1: agree (9 of 9" "level 2: agree (2 of 2" \
-  "level 3: not run" "^4  *sweep-paper .* agree$" "sweep-authors-code .*not run$" \
+  "level 3: agree (3 of 3" "^4  *sweep-paper .* agree$" "sweep-authors-code .*not run$" \
   "validate: agree"
 cat "$work/out"
 if grep -q '^| level | check | quantity | worst cell | tolerance | verdict |$' \
