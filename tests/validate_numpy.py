@@ -15,9 +15,13 @@ writes back what DIR/README.md asks for:
            in sub-steps of at most 0.1 f0, by Newton's method on the force
            balance with the exact Hessian (damped gradient-flow steps when a
            Newton step does not lower the residual), to max_i |f_i| <= 1e-9.
-  level 3  the Euler-Maruyama step r' = r + (dt/zeta) f + sqrt(2 kT dt/zeta)
-           xi is em_step() below; the documented noise xi (issue 27) is not
-           in shellbd yet, so no trajectory is written.
+  level 3  for each inputs/CHECK-points.csv with a "# validate.steps" line:
+           the documented noise (docs/model.md, "Counter-based noise"; the
+           numpy code of tests/numpy_noise.py, imported) at those steps,
+           or, when the file has a kT, the Euler-Maruyama steps
+           r' = r + (dt/zeta) f + sqrt(2 kT dt/zeta) xi (em_step() below,
+           the forces of this file) from the network's positions, written
+           at those steps, into the file its "# validate.candidate" names.
 
     U = sum_bonds k (d - l)^2 / 2              (pull bonds: d > l only)
       + sum_{pairs i<j, d < c_ij} k_ij (d - c_ij)^2 / 2   (Eq. 1, bonded too)
@@ -27,9 +31,14 @@ writes back what DIR/README.md asks for:
                           (LAMMPS's bond_style harmonic with K = k)
   --wrong exclude-bonded  bonded pairs left out of Eq. 1 (LAMMPS's default
                           special_bonds lj 0 0 0)
-make a deliberately wrong candidate, which level 1 must reject.
+make a deliberately wrong candidate, which level 1 must reject;
 
-usage: validate_numpy.py DIR [--levels 1,2] [--wrong KIND]
+  --wrong noise-ulp       the Gaussian xi_x of bead 0 at step 1 moved by one
+                          ulp (in the noise and in the trajectories)
+  --wrong seed            the noise of seed + 1
+make one that level 3 must reject.
+
+usage: validate_numpy.py DIR [--levels 1,2,3] [--wrong KIND]
 """
 import argparse
 import glob
@@ -37,6 +46,9 @@ import os
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import numpy_noise  # noqa: E402  (the noise of docs/model.md, in numpy)
 
 
 # ---- the network format --------------------------------------------------
@@ -244,9 +256,21 @@ def observables(net, r):
 
 def em_step(net, r, tension, dt, kT, zeta, xi):
     """r + (dt / zeta) f + sqrt(2 kT dt / zeta) xi, xi the (N, 3) standard
-    Gaussians of the documented noise for this step (issue 27)."""
+    Gaussians of the documented noise for this step (noise() above)."""
     _, f = energy_forces(net, r, tension)
     return r + (dt / zeta) * f + np.sqrt(2 * kT * dt / zeta) * xi
+
+
+def noise(seed, stage, step, n, wrong):
+    """(words (n, 4), Gaussians (n, 3)) of (seed, stage, step): shellbd's
+    counter-based noise, or a deliberately wrong one."""
+    if wrong == "seed":
+        seed += 1
+    w = numpy_noise.philox_words(seed, stage, step, n)
+    xi = numpy_noise.gaussians(w)
+    if wrong == "noise-ulp" and step == 1:
+        xi[0, 0] = np.nextafter(xi[0, 0], np.inf)
+    return w, xi
 
 
 # ---- the candidate's files ------------------------------------------------
@@ -330,17 +354,63 @@ def level2(d, wrong):
         print("level 2: %s: %d tensions" % (base, len(out)))
 
 
+def read_meta(path):
+    meta = {}
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                key, _, value = line[1:].partition("=")
+                meta[key.strip()] = value.strip()
+    return meta
+
+
+def level3(d, wrong):
+    for points in sorted(glob.glob(os.path.join(d, "inputs", "*-points.csv"))):
+        meta = read_meta(points)
+        if "validate.steps" not in meta:
+            continue
+        seed, stage = int(meta["seed"]), int(meta["stage"])
+        steps_out = [int(x) for x in meta["validate.steps"].split()]
+        net = load(os.path.join(d, "inputs", meta["validate.network"]), None)
+        out = os.path.join(d, meta["validate.candidate"])
+        rows = []
+        if "kT" not in meta:
+            for step in steps_out:
+                w, xi = noise(seed, stage, step, net.n, wrong)
+                rows += [(step, b, *[int(x) for x in w[b]], *xi[b])
+                         for b in range(net.n)]
+            write_csv(out, "step,bead,w0,w1,w2,w3,xi_x,xi_y,xi_z", rows)
+            print("level 3: %s: noise at steps %s"
+                  % (meta["validate.candidate"], meta["validate.steps"]))
+            continue
+        kT, zeta, dt = float(meta["kT"]), float(meta["drag"]), float(meta["dt"])
+        tension, steps = float(meta["tension"]), int(meta["steps"])
+        r = net.r.copy()
+        for step in range(steps + 1):
+            if step in steps_out:
+                rows += [(step, b, *r[b]) for b in range(net.n)]
+            if step < steps:
+                _, xi = noise(seed, stage, step, net.n, wrong)
+                r = em_step(net, r, tension, dt, kT, zeta, xi)
+        write_csv(out, "step,bead,x,y,z", rows)
+        print("level 3: %s: %d steps at kT = %g"
+              % (meta["validate.candidate"], steps, kT))
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("dir")
-    p.add_argument("--levels", default="1,2")
-    p.add_argument("--wrong", choices=["half-bond", "exclude-bonded"])
+    p.add_argument("--levels", default="1,2,3")
+    p.add_argument("--wrong", choices=["half-bond", "exclude-bonded",
+                                       "noise-ulp", "seed"])
     a = p.parse_args()
     levels = a.levels.split(",")
     if "1" in levels:
         level1(a.dir, a.wrong)
     if "2" in levels:
         level2(a.dir, a.wrong)
+    if "3" in levels:
+        level3(a.dir, a.wrong)
     return 0
 
 
