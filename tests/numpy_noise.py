@@ -302,6 +302,7 @@ def check_trajectory(network, path):
     injected = 0.0     # sum over steps of ||e_n||_2, this step's round-off
     growth = 1.0
     worst, worst_bound, worst_ratio = 0.0, 0.0, 0.0
+    worst_step, worst_growth, worst_injected, bound = 0, 1.0, 0.0, 0.0
     for step in range(steps):
         f, scale, count = model.forces(r, tension)
         xi = gaussians(philox_words(seed, stage, step, n)).T
@@ -321,18 +322,21 @@ def check_trajectory(network, path):
             diff = np.abs(r - stored[step + 1]).max()
             if diff > worst:
                 worst, worst_bound = diff, bound
+                worst_step, worst_growth, worst_injected = step + 1, growth, injected
             worst_ratio = max(worst_ratio, diff / bound)
     report(worst_ratio <= 1,
-           "%s: kT = %g, %d steps: max |r_numpy - r_shellbd| = %.3g a, within "
-           "the round-off tolerance %.3g a (%g x growth %.3g x injected "
-           "round-off %.3g a; largest ratio %.2g)"
-           % (path, kT, steps, worst, worst_bound, SAFETY, growth,
-              worst_bound / SAFETY / growth, worst_ratio))
+           "%s: kT = %g, %d steps: max |r_numpy - r_shellbd| = %.3g a at step "
+           "%d, within the round-off tolerance there, %.3g a (%g x growth %.3g "
+           "x injected round-off %.3g a; largest ratio %.2g); at step %d the "
+           "tolerance is %.3g a (growth %.3g, injected %.3g a)"
+           % (path, kT, steps, worst, worst_step, worst_bound, SAFETY,
+              worst_growth, worst_injected, worst_ratio, steps, bound, growth,
+              injected))
     # The tolerance must tell a wrong noise from round-off: one step's
     # noise moves a bead by ~sqrt(2 kT dt / drag).
-    report(kT == 0 or worst_bound < 1e-3 * noise,
-           "%s: the tolerance is below 1e-3 of one step's noise (%.3g a)"
-           % (path, noise))
+    report(kT == 0 or max(worst_bound, bound) < 1e-3 * noise,
+           "%s: the tolerance (%.3g a at most) is below 1e-3 of one step's "
+           "noise (%.3g a)" % (path, max(worst_bound, bound), noise))
 
 
 # The twin follows one direction of perturbation; round-off excites all of
