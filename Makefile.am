@@ -318,8 +318,9 @@ EXTRA_DIST += tests/numpy_noise.py
 # `shellbd validate` (issue 32): the ladder of verify/reference/manifest.ini
 # run on a candidate's files: shellbd's own and perturbed ones
 # (validate_check.sh), and the independent numpy candidate of
-# tests/validate_numpy.py with its two wrong variants (validate_numpy.sh;
-# SKIP, exit 77, without a Python with numpy).
+# tests/validate_numpy.py (levels 1-3; its noise imported from
+# tests/numpy_noise.py) with two wrong variants at level 1 and two at level
+# 3 (validate_numpy.sh; SKIP, exit 77, without a Python with numpy).
 LIB_SOURCES += src/validate.c
 PUBLIC_HEADER_FILES += src/shellbd/validate.h
 CLI_SOURCES += src/cli/cmd_validate.c
