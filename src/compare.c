@@ -20,6 +20,7 @@ void shellbd_compare_params_default(shellbd_compare_params *p)
   p->key = NULL;
   p->ignore = NULL;
   p->count = NULL;
+  p->text = NULL;
 }
 
 void shellbd_compare_result_free(shellbd_compare_result *r)
@@ -304,7 +305,8 @@ static int row_count(const shellbd_table *t, size_t row, long col, double *n,
 }
 
 static int compare_column(const shellbd_table *ref, const shellbd_table *cand,
-                          size_t col, const size_t *match, const long *key_cols,
+                          size_t col, int as_text, const size_t *match,
+                          const long *key_cols,
                           size_t n_key, long ref_count, long cand_count,
                           const shellbd_compare_result *r,
                           shellbd_compare_quantity *q, shellbd_error *err)
@@ -321,7 +323,7 @@ static int compare_column(const shellbd_table *ref, const shellbd_table *cand,
   snprintf(se_name, sizeof se_name, "%s_se", name);
   long ref_se = shellbd_table_find(ref, se_name);
   long cand_se = shellbd_table_find(cand, se_name);
-  int numeric = numeric_column(ref, col);
+  int numeric = !as_text && numeric_column(ref, col);
   q->kind = !numeric ? SHELLBD_COMPARE_TEXT
             : ref_se >= 0 ? SHELLBD_COMPARE_ZSCORE : SHELLBD_COMPARE_TOLERANCE;
   for (size_t row = 0; row < shellbd_table_rows(ref); row++) {
@@ -460,8 +462,9 @@ int shellbd_compare_tables(const shellbd_table *ref, const shellbd_table *cand,
       if (skip)
         continue;
       shellbd_compare_quantity *q = &r->quantity[r->n_quantities++];
-      status = compare_column(ref, cand, c, match, ref_keys, n_key, ref_count,
-                              cand_count, r, q, err);
+      status = compare_column(ref, cand, c, in_list(p->text, name), match,
+                              ref_keys, n_key, ref_count, cand_count, r, q,
+                              err);
     }
     if (status == SHELLBD_OK && r->missing_rows > 0) {
       shellbd_compare_quantity *q = &r->quantity[r->n_quantities++];

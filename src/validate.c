@@ -115,8 +115,8 @@ static char *dup_string(const char *s)
 static void check_clear(shellbd_validate_check *c)
 {
   char **fields[] = { &c->quantity, &c->reference, &c->candidate, &c->key,
-                      &c->columns, &c->count, &c->network, &c->input,
-                      &c->pending, &c->why };
+                      &c->columns, &c->text, &c->count, &c->network,
+                      &c->input, &c->pending, &c->why };
   for (size_t k = 0; k < sizeof fields / sizeof fields[0]; k++) {
     free(*fields[k]);
     *fields[k] = NULL;
@@ -138,11 +138,11 @@ void shellbd_validate_manifest_free(shellbd_validate_manifest *m)
 static char **string_field(shellbd_validate_check *c, const char *name)
 {
   static const char *const names[] = { "quantity", "reference", "candidate",
-                                       "key", "columns", "count", "network",
-                                       "input", "pending", "why" };
+                                       "key", "columns", "text", "count",
+                                       "network", "input", "pending", "why" };
   char **fields[] = { &c->quantity, &c->reference, &c->candidate, &c->key,
-                      &c->columns, &c->count, &c->network, &c->input,
-                      &c->pending, &c->why };
+                      &c->columns, &c->text, &c->count, &c->network,
+                      &c->input, &c->pending, &c->why };
   for (size_t k = 0; k < sizeof names / sizeof names[0]; k++)
     if (strcmp(name, names[k]) == 0)
       return fields[k];
@@ -472,6 +472,7 @@ static int run_check(const shellbd_validate_manifest *m,
     p.key = c->key;
     p.ignore = ignore;
     p.count = c->count;
+    p.text = c->text;
     if (c->alpha > 0.0) {
       /* Stochastic cells by z; a deterministic one (both SEs 0, e.g. a
        * quantity zero by symmetry) by rounding. */
@@ -588,7 +589,11 @@ static void describe_worst(const shellbd_validate_outcome *o, char *buffer,
     snprintf(buffer, size, "%zu rows missing, first %s", q->failed, q->key);
     break;
   default:
-    snprintf(buffer, size, "%s: text differs at %s", q->name, q->key);
+    if (q->failed > 0)
+      snprintf(buffer, size, "%s: text differs at %s", q->name, q->key);
+    else
+      snprintf(buffer, size, "%s: equal as text in %zu cells", q->name,
+               q->compared);
   }
 }
 
@@ -676,6 +681,12 @@ int shellbd_validate_write(FILE *stream, const shellbd_validate_manifest *m,
                           markdown ? "- " : "", m->check[k].level,
                           m->check[k].name, q->failed, q->compared, q->line,
                           q->key) < 0;
+      else if (q->kind == SHELLBD_COMPARE_TEXT)
+        failed |= fprintf(stream, "%slevel %d %s: %s disagrees in %zu of %zu "
+                          "cells (as text); first at %s (line %zu)\n",
+                          markdown ? "- " : "", m->check[k].level,
+                          m->check[k].name, q->name, q->failed, q->compared,
+                          q->key, q->line) < 0;
       else
         failed |= fprintf(stream, "%slevel %d %s: %s disagrees in %zu of %zu "
                           "cells; worst at %s (line %zu): reference %.17g, "

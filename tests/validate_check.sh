@@ -94,6 +94,18 @@ check "missing column and rows" 1 \
   "level 1 forces-shell-N80: fz: the candidate has no such column" \
   "level 1 hv-shell-N80: 80 of 240 reference rows missing"
 
+# The noise's 64-bit words are compared as text (manifest: text = ...):
+# one word off by 1 in its last digit, which a double (53 bits) would
+# round to the same number.
+awk -F, -v OFS=, '!/^#/ && $1 == "1" && $2 == "7" {
+    $3 = substr($3, 1, length($3) - 1) ((substr($3, length($3)) + 1) % 10) }
+  { print }' "$ref/trajectory/noise-shell-N250.csv" > "$bad/noise-shell-N250.csv"
+v "$bad" > "$work/out" 2>&1
+status=$?
+check "a Philox word off by 1" 1 \
+  "level 3 noise-N250: w0 disagrees in 1 of 500 cells (as text); first at step=1 bead=7" \
+  "level 3: DISAGREE (1 of 3 checks run, 1 disagree)"
+
 # Welch's z (compare --count, level 4): means 0 and 3, SEs 1, 3 samples
 # each: t = 3 / sqrt 2 = 2.121 with nu = (1 + 1)^2 / (1/2 + 1/2) = 4; the
 # Student tail Q_4(2.121) = 0.05060 (numerical integration) is the normal

@@ -47,6 +47,10 @@ typedef struct {
                            keys, in addition to the reference's
                            compare.ignore and the default ones (NULL:
                            none) */
+  const char *text;     /* comma list of columns compared as text (equal
+                           strings) even when they are numbers: integers
+                           beyond 2^53, which a double would round (NULL:
+                           none) */
   const char *count;    /* NULL, or the column holding the number n of
                            independent samples behind each row's means
                            (a sweep's "shells"): the z-score of a

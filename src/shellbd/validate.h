@@ -19,6 +19,8 @@
  *   columns    the quantities compared (comma list); every other column
  *              of the reference is ignored
  *   rtol, atol deterministic: |c - r| <= atol + rtol |r|
+ *   text       columns (of columns) compared as text, digit for digit:
+ *              integers beyond 2^53, which a double would round
  *   alpha      stochastic: the family-wise error rate of the level; the
  *              z threshold is Bonferroni's, z = Q^{-1}(alpha / 2m) over
  *              the m cells of the level compared (Holm's step-down gives
@@ -54,8 +56,8 @@ typedef struct {
   int level;
   size_t line;          /* the manifest line of "[name]" */
   /* Owned strings; NULL when absent. */
-  char *quantity, *reference, *candidate, *key, *columns, *count, *network,
-       *input, *pending, *why;
+  char *quantity, *reference, *candidate, *key, *columns, *text, *count,
+       *network, *input, *pending, *why;
   double rtol, atol;    /* < 0: not given */
   double alpha;         /* > 0: stochastic */
 } shellbd_validate_check;
