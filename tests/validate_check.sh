@@ -41,7 +41,7 @@ new_case_dir
 v "$dir" > "$work/out" 2>&1
 status=$?
 check "empty directory" 1 "nothing validated" "level 1: not run" \
-  "level 4: not run" "reference pending: issue 27"
+  "level 3: not run" "level 4: not run"
 [ "$(grep -c ' not run$' "$work/out")" -eq "$(grep -c '^\[' "$manifest")" ] \
   && pass || fail "empty directory: not every check is 'not run'"
 
@@ -57,6 +57,7 @@ done
 for n in shell-N80 shell-N250; do
   cp "$ref/tzero/tzero-$n.csv" "$cand/"
 done
+cp "$ref/trajectory/"*.csv "$cand/"
 command=$(sed -n 's/^# command = shellbd //p' "$ref/bd/sweep-paper.csv")
 (cd "$work" && eval "\"$SHELLBD\" $command --seed 2" > /dev/null 2>&1) \
   && mv "$work/sweep-paper.csv" "$cand/sweep-paper.csv" \
@@ -64,7 +65,7 @@ command=$(sed -n 's/^# command = shellbd //p' "$ref/bd/sweep-paper.csv")
 v "$cand" --report "$work/report.md" > "$work/out" 2>&1
 status=$?
 check "shellbd as candidate" 0 "level 1: agree (9 of 9" "level 2: agree (2 of 2" \
-  "level 3: not run" "^4  *sweep-paper .* agree$" "sweep-authors-code .*not run$" \
+  "level 3: agree (3 of 3" "^4  *sweep-paper .* agree$" "sweep-authors-code .*not run$" \
   "validate: agree"
 cat "$work/out"
 if grep -q '^| level | check | quantity | worst cell | tolerance | verdict |$' \
@@ -92,6 +93,18 @@ status=$?
 check "missing column and rows" 1 \
   "level 1 forces-shell-N80: fz: the candidate has no such column" \
   "level 1 hv-shell-N80: 80 of 240 reference rows missing"
+
+# The noise's 64-bit words are compared as text (manifest: text = ...):
+# one word off by 1 in its last digit, which a double (53 bits) would
+# round to the same number.
+awk -F, -v OFS=, '!/^#/ && $1 == "1" && $2 == "7" {
+    $3 = substr($3, 1, length($3) - 1) ((substr($3, length($3)) + 1) % 10) }
+  { print }' "$ref/trajectory/noise-shell-N250.csv" > "$bad/noise-shell-N250.csv"
+v "$bad" > "$work/out" 2>&1
+status=$?
+check "a Philox word off by 1" 1 \
+  "level 3 noise-N250: w0 disagrees in 1 of 500 cells (as text); first at step=1 bead=7" \
+  "level 3: DISAGREE (1 of 3 checks run, 1 disagree)"
 
 # Welch's z (compare --count, level 4): means 0 and 3, SEs 1, 3 samples
 # each: t = 3 / sqrt 2 = 2.121 with nu = (1 + 1)^2 / (1/2 + 1/2) = 4; the
@@ -147,10 +160,10 @@ x1=$(grep '^0,0,0,' "$init/inputs/shell-N80-states.csv" | cut -d, -f4)
 grep -q '^- \*\*`forces-shell-N80.csv`\*\* (forces): columns `state,bead,fx,fy,fz`' \
   "$init/README.md" && pass || fail "README.md: no forces-shell-N80.csv entry"
 
-# Level 3 is one more check: once a same-noise trajectory is stored and
-# its check not pending, --init writes its network and parameters and
-# validate compares positions.  A stand-in ladder with a made-up
-# trajectory (the N = 80 network's positions at steps 0 and 1).
+# A level-3 check: --init writes its network and parameters (the steps,
+# the file to write, the network) and validate compares positions.  A
+# stand-in ladder with a made-up trajectory (the N = 80 network's positions
+# at steps 0 and 1), and a pending check, reported not run with its reason.
 ladder="$work/ladder"
 mkdir -p "$ladder/networks" "$ladder/trajectory"
 cp "$ref/networks/shell-N80.net" "$ladder/networks/"
@@ -172,10 +185,23 @@ atol = 1e-12
 network = networks/shell-N80.net
 input = trajectory
 why = a stand-in for the test
+
+[later]
+level = 4
+quantity = later
+reference = trajectory/t.csv
+candidate = later.csv
+key = step,bead
+columns = x
+pending = not stored yet
+why = a stand-in for the test
 INI
 "$SHELLBD" validate --manifest "$ladder/manifest.ini" --init "$work/l3" \
   > /dev/null 2>&1 || fail "level 3 --init failed"
 if grep -q '^# seed = 7$' "$work/l3/inputs/traj-N80-points.csv" \
+   && grep -q '^# validate.steps = 0 1$' "$work/l3/inputs/traj-N80-points.csv" \
+   && grep -q '^# validate.candidate = traj-N80.csv$' "$work/l3/inputs/traj-N80-points.csv" \
+   && grep -q '^# validate.network = shell-N80.net$' "$work/l3/inputs/traj-N80-points.csv" \
    && [ "$(grep -v '^#' "$work/l3/inputs/traj-N80-points.csv")" = "step,bead" ] \
    && [ -s "$work/l3/inputs/shell-N80.net" ]; then
   pass
@@ -185,7 +211,8 @@ fi
 cp "$ladder/trajectory/t.csv" "$work/l3/traj-N80.csv"
 "$SHELLBD" validate --manifest "$ladder/manifest.ini" "$work/l3" > "$work/out" 2>&1
 status=$?
-check "level 3 stand-in" 0 "level 3: agree (1 of 1"
+check "level 3 stand-in" 0 "level 3: agree (1 of 1" \
+  "level 4: not run (0 of 1 checks run, 0 disagree); reference pending: not stored yet"
 awk -F, -v OFS=, '$1 == "1" && $2 == "5" { $3 = $3 + 1e-9 } { print }' \
   "$ladder/trajectory/t.csv" > "$work/l3/traj-N80.csv"
 "$SHELLBD" validate --manifest "$ladder/manifest.ini" "$work/l3" > "$work/out" 2>&1
