@@ -165,9 +165,10 @@ fingerprint() {  # SHELLBD TMPDIR NETS|- "SKIN..." GENERATOR...
     component "$prog" "$dir" "solve/$p" solve "in-shell-$p.net" --force 0,2,5 \
       --preset "$p" -o "solve-$p.csv" --final "solve-$p.net" \
       -- "solve-$p.csv" "solve-$p.net"
-    # One step after the stage, sampled before it: only the stage counts.
+    # The stage and one noiseless step after it (kT = 0), sampled there
+    # (a run shorter than its sampling interval is refused).
     component "$prog" "$dir" "zero-stage/$p" run "in-shell-$p.net" --force 5 \
-      --kT 1e-3 --time 0.0005 --zero-t-stage solver --tau-zero 1 \
+      --kT 0 --time 0.0005 --sample-every 0.0005 --zero-t-stage solver --tau-zero 1 \
       --preset "$p" -o "zero-$p.csv" -- "zero-$p.csv"
     for g in "$@"; do
       for sk in $skins; do
@@ -223,7 +224,8 @@ skin_text() {  # SKIN...
 # The generator shellbd run uses when given none: the rng its output records.
 default_generator() {  # SHELLBD TMPDIR
   (cd "$2" && "$1" build --beads 20 --radius 1 --tau-build 0.05 -o probe.net \
-     && "$1" run probe.net --force 0 --kT 1 --time 0.0005 -o probe.csv) \
+     && "$1" run probe.net --force 0 --kT 1 --time 0.0005 --sample-every 0.0005 \
+          -o probe.csv) \
     > "$2/out" 2> "$2/err" || die "$1: cannot run: $(head -n 1 "$2/err")"
   g=$(sed -n 's/^# rng = //p' "$2/probe.csv")
   generator_ok "$g" || die "$1: run records no generator ('# rng = ' in its output)"
