@@ -140,10 +140,15 @@ chmod +x "$tmp/other-taus2"
 restore "$tmp/other-taus2" "$tmp/archive" "$tmp/taus2"
 st=$?
 named=$(grep -c '^  the BD run.*generator taus2.* changed: cksum' "$tmp/msg")
-if [ $st -eq 0 ] && refused "$tmp/taus2" && [ "$named" -eq 6 ] \
+# 3 runs per preset and skin: the skins are 0.3 and those the plans name
+# (the default sweep's automatic skin among them)
+nskins=$(sed -n 's/^skins //p' "$tmp/archive/g/fingerprint.txt" 2>/dev/null | wc -w)
+[ "$nskins" -ge 1 ] || nskins=1
+want=$((6 * nskins))
+if [ $st -eq 0 ] && refused "$tmp/taus2" && [ "$named" -eq "$want" ] \
    && grep -q '^  the BD run under preset paper, generator taus2, kT = 1, skin 0.3 changed' "$tmp/msg" \
-   && [ "$(grep -c '^  ' "$tmp/msg")" -eq 6 ]; then
-  ok "another generator behind the name taus2: refused, naming its 6 BD runs only"
+   && [ "$(grep -c '^  ' "$tmp/msg")" -eq "$want" ]; then
+  ok "another generator behind the name taus2: refused, naming its $want BD runs only ($nskins skins)"
 else
   bad "another generator behind the name taus2: $(cat "$tmp/msg" "$tmp/err")"
 fi

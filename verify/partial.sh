@@ -165,10 +165,11 @@ fingerprint() {  # SHELLBD TMPDIR NETS|- "SKIN..." GENERATOR...
     component "$prog" "$dir" "solve/$p" solve "in-shell-$p.net" --force 0,2,5 \
       --preset "$p" -o "solve-$p.csv" --final "solve-$p.net" \
       -- "solve-$p.csv" "solve-$p.net"
-    # The stage and one noiseless step after it (kT = 0), sampled there
-    # (a run shorter than its sampling interval is refused).
+    # The stage and one step after it, sampled there (a run shorter than
+    # its sampling interval is refused; the step's noise is the default
+    # generator's, which the fingerprint covers anyway).
     component "$prog" "$dir" "zero-stage/$p" run "in-shell-$p.net" --force 5 \
-      --kT 0 --time 0.0005 --sample-every 0.0005 --zero-t-stage solver --tau-zero 1 \
+      --kT 1e-3 --time 0.0005 --sample-every 0.0005 --zero-t-stage solver --tau-zero 1 \
       --preset "$p" -o "zero-$p.csv" -- "zero-$p.csv"
     for g in "$@"; do
       for sk in $skins; do
@@ -211,9 +212,11 @@ plan_values() {  # DIR NAME KEY -> the values of KEY in the plans of group NAME 
 }
 
 # A skin as an argument and a key: the shortest of %.15g and %.17g that is
-# the same double (0.29999999999999999 is 0.3), or the word (auto).
+# the same double (0.29999999999999999 is 0.3), or the word (auto); a
+# plan.txt records the automatic skin as -1 (SHELLBD_SKIN_AUTO, bd.h).
 skin_text() {  # SKIN...
   for s in "$@"; do echo "$s"; done | awk '
+    /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ && $0 + 0 == -1 { print "auto"; next }
     /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ {
       t = sprintf("%.15g", $0 + 0)
       if (t + 0 != $0 + 0) t = sprintf("%.17g", $0 + 0)
