@@ -70,16 +70,20 @@ int shellbd_build_params_check(const shellbd_build_params *p,
                              "annulus: start and step must be > 0");
   if (p->mixing != SHELLBD_MIXING_CODE && p->mixing != SHELLBD_MIXING_PAPER)
     return shellbd_error_set(err, SHELLBD_EINVAL, "mixing: unknown rule");
-  /* The relaxation is explicit Euler at drag 1 under Eq. 1 alone (no bonds
-   * yet): the stability bound of stability.h with up to z_max contacts of
-   * k_exc per bead, the estimate `sweep` uses for its stages (docs/
-   * robustness.md), and at least one step. */
+  /* The relaxation is explicit Euler at the build's drag (1, or 1/kT under
+   * the authors' mobility) under Eq. 1 alone (no bonds yet): the stability
+   * bound of stability.h with up to z_max contacts of k_exc per bead, the
+   * estimate `sweep` uses for its stages (docs/robustness.md), and at least
+   * one step. */
   if (llround(p->tau_build / p->dt) < 1)
     return shellbd_error_set(err, SHELLBD_EINVAL,
                              "dt: %g is longer than twice tau-build %g: the "
                              "relaxation would take no step", p->dt,
                              p->tau_build);
-  const double relax_drag = 1.0, k_eff = (double) p->z_max * p->k_exc;
+  if (!(p->drag > 0) || !isfinite(p->drag))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "build drag: must be > 0, got %g", p->drag);
+  const double relax_drag = p->drag, k_eff = (double) p->z_max * p->k_exc;
   shellbd_stability bound = { .k_eff = k_eff, .bead = SIZE_MAX, .bonds = 0,
                               .contacts = (size_t) p->z_max,
                               .dt_max = 2.0 * relax_drag / k_eff };
