@@ -13,15 +13,15 @@ set xlabel 'R (a)'
 set key bottom right
 set title 'B: crossover lengths'
 set ylabel 'l1, l2 (a)'
-plot 'fig1bcd.dat' using 1:2:3 with yerrorbars pt 7 lc 1 title 'l1', 0.1984888467*x**(0.6649637653) with lines lw 2 title 'R^(0.665 +- 0.869)', \
-     'fig1bcd.dat' using 1:4:5 with yerrorbars pt 5 lc 2 title 'l2', 0.419102801*x**(0.791140091) with lines lw 2 title 'R^(0.791 +- 1.023)'
+plot 'fig1bcd.dat' using 1:2:3 with yerrorbars pt 7 lc 1 title 'l1', 0.1126043153*x**(1.691591988) with lines lw 2 title 'R^(1.692 +- 1.203)', \
+     'fig1bcd.dat' using 1:4:5 with yerrorbars pt 5 lc 2 title 'l2', 0.2441269566*x**(1.749820528) with lines lw 2 title 'R^(1.750 +- 0.856)'
 set key top right
 set title 'C: k1/(sigma sqrt(kbond)) (Eq. 6)'
 set ylabel 'k1/(sigma sqrt(kbond))'
-plot 'fig1bcd.dat' using 1:6:7 with yerrorbars pt 7 lc 3 title 'fits', 0.2745170473*x**(-1.254112439) with lines lw 2 title 'R^(-1.254 +- 0.412)'
+plot 'fig1bcd.dat' using 1:6:7 with yerrorbars pt 7 lc 3 title 'fits', 0.1701753315*x**(-0.5786169083) with lines lw 2 title 'R^(-0.579 +- 1.097)'
 set title 'D: k2/kbond (Eq. 7)'
 set ylabel 'k2/kbond'
-plot 'fig1bcd.dat' using 1:8:9 with yerrorbars pt 7 lc 4 title 'fits', 1.244435591*x**(-0.8678504854) with lines lw 2 title 'R^(-0.868 +- 0.093)'
+plot 'fig1bcd.dat' using 1:8:9 with yerrorbars pt 7 lc 4 title 'fits', 1.032672274*x**(-0.6079823283) with lines lw 2 title 'R^(-0.608 +- 0.293)'
 unset multiplot
 set output
 
@@ -37,14 +37,14 @@ set xlabel 'R (a)'
 set key bottom right
 set title 'B: crossover lengths'
 set ylabel 'l1, l2 (a)'
-plot 'fig1bcd.dat' using 1:2:3 with yerrorbars pt 7 lc 1 title 'l1', 0.1984888467*x**(0.6649637653) with lines lw 2 title 'R^(0.665 +- 0.869)', \
-     'fig1bcd.dat' using 1:4:5 with yerrorbars pt 5 lc 2 title 'l2', 0.419102801*x**(0.791140091) with lines lw 2 title 'R^(0.791 +- 1.023)'
+plot 'fig1bcd.dat' using 1:2:3 with yerrorbars pt 7 lc 1 title 'l1', 0.1126043153*x**(1.691591988) with lines lw 2 title 'R^(1.692 +- 1.203)', \
+     'fig1bcd.dat' using 1:4:5 with yerrorbars pt 5 lc 2 title 'l2', 0.2441269566*x**(1.749820528) with lines lw 2 title 'R^(1.750 +- 0.856)'
 set key top right
 set title 'C: k1/(sigma sqrt(kbond)) (Eq. 6)'
 set ylabel 'k1/(sigma sqrt(kbond))'
-plot 'fig1bcd.dat' using 1:6:7 with yerrorbars pt 7 lc 3 title 'fits', 0.2745170473*x**(-1.254112439) with lines lw 2 title 'R^(-1.254 +- 0.412)'
+plot 'fig1bcd.dat' using 1:6:7 with yerrorbars pt 7 lc 3 title 'fits', 0.1701753315*x**(-0.5786169083) with lines lw 2 title 'R^(-0.579 +- 1.097)'
 set title 'D: k2/kbond (Eq. 7)'
 set ylabel 'k2/kbond'
-plot 'fig1bcd.dat' using 1:8:9 with yerrorbars pt 7 lc 4 title 'fits', 1.244435591*x**(-0.8678504854) with lines lw 2 title 'R^(-0.868 +- 0.093)'
+plot 'fig1bcd.dat' using 1:8:9 with yerrorbars pt 7 lc 4 title 'fits', 1.032672274*x**(-0.6079823283) with lines lw 2 title 'R^(-0.608 +- 0.293)'
 unset multiplot
 set output

@@ -18,8 +18,7 @@ plot 'fig2c.dat' index 0 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 1 title 'N=3
      'fig2c-fit.dat' index 2 using 1:2 with lines lw 2 lc 3 notitle, \
      'fig2c.dat' index 3 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 4 title 'N=320 R=4 kbond=100 kT=0.1 paper up', \
      'fig2c-fit.dat' index 3 using 1:2 with lines lw 2 lc 4 notitle, \
-     'fig2c.dat' index 4 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 5 title 'N=320 R=4 kbond=100 kT=1 paper up', \
-     'fig2c-fit.dat' index 4 using 1:2 with lines lw 2 lc 5 notitle
+     'fig2c.dat' index 4 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 5 title 'N=320 R=4 kbond=100 kT=1 paper up'
 unset multiplot
 set output
 
@@ -40,7 +39,6 @@ plot 'fig2c.dat' index 0 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 1 title 'N=3
      'fig2c-fit.dat' index 2 using 1:2 with lines lw 2 lc 3 notitle, \
      'fig2c.dat' index 3 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 4 title 'N=320 R=4 kbond=100 kT=0.1 paper up', \
      'fig2c-fit.dat' index 3 using 1:2 with lines lw 2 lc 4 notitle, \
-     'fig2c.dat' index 4 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 5 title 'N=320 R=4 kbond=100 kT=1 paper up', \
-     'fig2c-fit.dat' index 4 using 1:2 with lines lw 2 lc 5 notitle
+     'fig2c.dat' index 4 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 5 title 'N=320 R=4 kbond=100 kT=1 paper up'
 unset multiplot
 set output

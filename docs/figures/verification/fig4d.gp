@@ -17,7 +17,7 @@ plot 'fig4d.dat' index 0 using 1:2:3 with yerrorlines pt 7 lc 1 title 'paper-fil
 set title 'D: normalised Fourier modes (Eq. 8), paper-filled'
 set ylabel 'F_n = f_n(F) / (L_perp(F) f_n(0))  (1/a)'
 set key outside right top
-set yrange [-0.1491491566:4.032609055]
+set yrange [-0.1197485511:3.289257794]
 plot 'fig4d-modes.dat' index 0 using 1:2:3 with yerrorlines pt 7 ps 0.6 lc rgb '#d62728' title 'n = 0', \
      'fig4d-modes.dat' index 0 using 1:6:7 with yerrorlines pt 7 ps 0.6 lc rgb '#ff7f0e' title 'n = 2', \
      'fig4d-modes.dat' index 0 using 1:8:9 with yerrorlines pt 7 ps 0.6 lc rgb '#e5c100' title 'n = 3', \
@@ -29,7 +29,7 @@ plot 'fig4d-modes.dat' index 0 using 1:2:3 with yerrorlines pt 7 ps 0.6 lc rgb '
 set title 'D: normalised Fourier modes (Eq. 8), paper-empty'
 set ylabel 'F_n = f_n(F) / (L_perp(F) f_n(0))  (1/a)'
 set key outside right top
-set yrange [-0.1491491566:4.032609055]
+set yrange [-0.1197485511:3.289257794]
 plot 'fig4d-modes.dat' index 1 using 1:2:3 with yerrorlines pt 7 ps 0.6 lc rgb '#d62728' title 'n = 0', \
      'fig4d-modes.dat' index 1 using 1:6:7 with yerrorlines pt 7 ps 0.6 lc rgb '#ff7f0e' title 'n = 2', \
      'fig4d-modes.dat' index 1 using 1:8:9 with yerrorlines pt 7 ps 0.6 lc rgb '#e5c100' title 'n = 3', \
@@ -57,7 +57,7 @@ plot 'fig4d.dat' index 0 using 1:2:3 with yerrorlines pt 7 lc 1 title 'paper-fil
 set title 'D: normalised Fourier modes (Eq. 8), paper-filled'
 set ylabel 'F_n = f_n(F) / (L_perp(F) f_n(0))  (1/a)'
 set key outside right top
-set yrange [-0.1491491566:4.032609055]
+set yrange [-0.1197485511:3.289257794]
 plot 'fig4d-modes.dat' index 0 using 1:2:3 with yerrorlines pt 7 ps 0.6 lc rgb '#d62728' title 'n = 0', \
      'fig4d-modes.dat' index 0 using 1:6:7 with yerrorlines pt 7 ps 0.6 lc rgb '#ff7f0e' title 'n = 2', \
      'fig4d-modes.dat' index 0 using 1:8:9 with yerrorlines pt 7 ps 0.6 lc rgb '#e5c100' title 'n = 3', \
@@ -69,7 +69,7 @@ plot 'fig4d-modes.dat' index 0 using 1:2:3 with yerrorlines pt 7 ps 0.6 lc rgb '
 set title 'D: normalised Fourier modes (Eq. 8), paper-empty'
 set ylabel 'F_n = f_n(F) / (L_perp(F) f_n(0))  (1/a)'
 set key outside right top
-set yrange [-0.1491491566:4.032609055]
+set yrange [-0.1197485511:3.289257794]
 plot 'fig4d-modes.dat' index 1 using 1:2:3 with yerrorlines pt 7 ps 0.6 lc rgb '#d62728' title 'n = 0', \
      'fig4d-modes.dat' index 1 using 1:6:7 with yerrorlines pt 7 ps 0.6 lc rgb '#ff7f0e' title 'n = 2', \
      'fig4d-modes.dat' index 1 using 1:8:9 with yerrorlines pt 7 ps 0.6 lc rgb '#e5c100' title 'n = 3', \
