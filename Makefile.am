@@ -384,6 +384,9 @@ verify_tzero_quench_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 VERIFY_TESTS += verify/paper_t0
 verify_paper_t0_SOURCES = verify/paper_t0.c $(VERIFY_COMMON)
 verify_paper_t0_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+# Its work directory: one result per task, resumed bit for bit, damaged
+# results and other studies' plans refused.
+SHELL_TESTS += tests/paper_t0_resume.sh
 # Fig. 4 B at T = 0 by the Euler flow, filled against empty (run by hand,
 # see its header; not yet a check group): built by make check so that it
 # keeps compiling.

@@ -56,11 +56,17 @@
  * shells, the paper preset (SHELLBD_VERIFY_PRESETS="paper authors-code"
  * adds the other), SHELLBD_VERIFY_SHELLS and SHELLBD_VERIFY_RADII override
  * the shells and the radii. */
+#include <errno.h>
+#include <fcntl.h>
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <gsl/gsl_rng.h>
 
@@ -88,7 +94,7 @@ typedef struct {
   double k1_hessian;
   int fit_ok;               /* the shell's own Eq. 3 fit constrained */
   double k1, k2, F1, l1, l2;
-  double cpu;
+  double cpu[3];            /* CPU seconds of the parts curve, k1, follow */
 } shell_result;
 
 typedef struct {
@@ -170,69 +176,553 @@ static int compare_doubles(const void *a, const void *b)
   return (x > y) - (x < y);
 }
 
-/* ---- one shell ---------------------------------------------------------- */
+/* ---- one shell, in three parts ----------------------------------------- */
 
-static int run_shell(const shellbd_network *net, shell_result *out,
-                     shellbd_error *err)
+/* The parts of a shell's computation, each a task of its own so that the
+ * claims (which need only the independent curve) can be had before the
+ * continuation, the most expensive part, has run. */
+enum { PART_CURVE, PART_K1, PART_FOLLOW, N_PARTS };
+static const char *const part_names[N_PARTS] = { "curve", "k1", "follow" };
+
+/* curve: the paper's protocol, every tension from the built shell, and
+ * f_n(0) at the F = 0 steady state. */
+static int run_curve(shellbd_zerot *z, const shellbd_network *net, double *r,
+                     shell_result *out, shellbd_error *err)
 {
-  double t0 = cpu_seconds();
-  shellbd_zerot_params zp;
-  shellbd_zerot_params_default(&zp);
-  shellbd_zerot *z = shellbd_zerot_alloc(net, &zp, err);
   size_t dim = 3 * net->n_beads;
-  double *r = malloc(dim * sizeof *r);
-  if (z == NULL || r == NULL) {
-    shellbd_zerot_free(z);
-    free(r);
-    return z == NULL ? err->status : SHELLBD_ENOMEM;
-  }
-  int status = SHELLBD_OK;
   shellbd_zerot_stats s;
   shellbd_observables o;
-  /* the paper's protocol: every tension from the built shell */
-  for (size_t k = 0; k < NF && status == SHELLBD_OK; k++) {
+  for (size_t k = 0; k < NF; k++) {
     memcpy(r, net->r, dim * sizeof *r);
-    status = shellbd_zerot_steady_state(z, net, r, tensions[k], &s, err);
+    int status = shellbd_zerot_steady_state(z, net, r, tensions[k], &s, err);
     if (status == SHELLBD_OK)
       status = shellbd_observe(net, r, &o);
     if (status != SHELLBD_OK)
-      break;
+      return status;
     out->L_ind[k] = o.extension;
     if (k == 0)
       memcpy(out->fn0, o.f, sizeof out->fn0);
   }
-  /* continuation up, then down */
+  return SHELLBD_OK;
+}
+
+/* follow: continuation up through the tensions, then back down. */
+static int run_follow(shellbd_zerot *z, const shellbd_network *net,
+                      double *r, shell_result *out, shellbd_error *err)
+{
+  size_t dim = 3 * net->n_beads;
+  shellbd_zerot_stats s;
+  shellbd_observables o;
   memcpy(r, net->r, dim * sizeof *r);
-  for (size_t k = 0; k < NF && status == SHELLBD_OK; k++) {
-    status = k == 0 ? shellbd_zerot_steady_state(z, net, r, 0.0, &s, err)
-                    : shellbd_zerot_follow(z, net, r, tensions[k - 1],
-                                           tensions[k], &s, err);
+  for (size_t k = 0; k < NF; k++) {
+    int status = k == 0
+        ? shellbd_zerot_steady_state(z, net, r, 0.0, &s, err)
+        : shellbd_zerot_follow(z, net, r, tensions[k - 1], tensions[k], &s,
+                               err);
     if (status == SHELLBD_OK)
       status = shellbd_observe(net, r, &o);
     if (status != SHELLBD_OK)
-      break;
+      return status;
     out->L_up[k] = o.extension;
     out->snap_up[k] = k > 0 && s.method != SHELLBD_ZEROT_KINSOL;
   }
   out->L_down[NF - 1] = out->L_up[NF - 1];
   out->snap_down[NF - 1] = 0;
-  for (size_t k = NF - 1; k-- > 0 && status == SHELLBD_OK;) {
-    status = shellbd_zerot_follow(z, net, r, tensions[k + 1], tensions[k],
-                                  &s, err);
+  for (size_t k = NF - 1; k-- > 0;) {
+    int status = shellbd_zerot_follow(z, net, r, tensions[k + 1],
+                                      tensions[k], &s, err);
     if (status == SHELLBD_OK)
       status = shellbd_observe(net, r, &o);
     if (status != SHELLBD_OK)
-      break;
+      return status;
     out->L_down[k] = o.extension;
     out->snap_down[k] = s.method != SHELLBD_ZEROT_KINSOL;
   }
-  if (status == SHELLBD_OK)
+  return SHELLBD_OK;
+}
+
+/* One part of one shell: its values in *out and its CPU time. */
+static int run_part(int part, const shellbd_network *net, shell_result *out,
+                    shellbd_error *err)
+{
+  double t0 = cpu_seconds();
+  shellbd_zerot_params zp;
+  shellbd_zerot_params_default(&zp);
+  shellbd_zerot *z = shellbd_zerot_alloc(net, &zp, err);
+  double *r = malloc(3 * net->n_beads * sizeof *r);
+  if (z == NULL || r == NULL) {
+    shellbd_zerot_free(z);
+    free(r);
+    return z == NULL ? err->status
+                     : shellbd_error_set(err, SHELLBD_ENOMEM, "out of memory");
+  }
+  int status;
+  switch (part) {
+  case PART_CURVE:
+    status = run_curve(z, net, r, out, err);
+    break;
+  case PART_K1:
     status = shellbd_zerot_k1(z, net, net->r, &out->k1_hessian, NULL, NULL,
                               err);
+    break;
+  default:
+    status = run_follow(z, net, r, out, err);
+    break;
+  }
   shellbd_zerot_free(z);
   free(r);
-  out->cpu = cpu_seconds() - t0;
+  out->cpu[part] = cpu_seconds() - t0;
   return status;
+}
+
+/* ---- the work directory: one task per (part, shell), resumable ---------
+ *
+ * Each radius of a preset has a directory WORK/paper_t0/PRESET-N<beads>
+ * holding plan.txt (what its tasks compute: the shells, the tensions, the
+ * solver's parameters) and result-<part>-s<shell>.csv, one per finished
+ * task, written whole (a temporary file renamed), "key,count,values" lines with
+ * every number in %.17g, so that a value read back is the value computed.  A run finds
+ * the finished tasks and computes only the others: stopped, it goes on
+ * where it was, and verify/partial.sh keeps and restores these directories
+ * (plan.txt and result-*) as it does a sweep's, keyed by the program's
+ * fingerprint.  A directory whose plan.txt is not this run's is another
+ * study and is refused.  Tasks are taken in the order curve, k1, follow and
+ * by radius from the smallest, by SHELLBD_VERIFY_JOBS processes (default
+ * 1) that claim a task by creating its claim file; a task's numbers do not
+ * depend on which process ran it or on how many there were. */
+
+typedef struct {
+  char dir[1024];
+  size_t beads;
+  double radius;
+  const char *point_key;
+} point_dir;
+
+static int write_plan_text(FILE *f, const char *pname, const point_dir *p,
+                           unsigned long master_seed)
+{
+  shellbd_zerot_params zp;
+  shellbd_zerot_params_default(&zp);
+  fprintf(f, "# paper_t0 work directory (verify/paper_t0.c): per shell the "
+          "tasks curve, k1, follow\nformat = 1\npreset = %s\nbeads = %zu\n"
+          "radius = %.17g\ndensity = 20\nmaster_seed = %lu\n"
+          "build_seed = derive(master_seed, \"build/%s/shell=<s>\")\n"
+          "tensions =", pname, p->beads, p->radius, master_seed,
+          p->point_key);
+  for (size_t k = 0; k < NF; k++)
+    fprintf(f, "%s%.17g", k ? "," : " ", tensions[k]);
+  return fprintf(f, "\nzerot.drag = %.17g\nzerot.force_tol = %.17g\n"
+                 "zerot.skin = %.17g\nzerot.rtol = %.17g\nzerot.atol = %.17g\n"
+                 "zerot.nonlin_coef = %.17g\nzerot.t_max = %.17g\n"
+                 "zerot.max_steps = %ld\nzerot.max_newton = %ld\n"
+                 "zerot.newton_from = %.17g\nzerot.max_tension_step = %.17g\n"
+                 "zerot.eigen_shift = %.17g\nzerot.eigen_tol = %.17g\n"
+                 "zerot.eigen_max_iter = %ld\nzerot.escape = %.17g\n"
+                 "zerot.descent = %d\nzerot.max_move = %.17g\n"
+                 "zerot.max_minimize = %ld\nzerot.linear = %d\n",
+                 zp.drag, zp.force_tol, zp.skin, zp.rtol, zp.atol,
+                 zp.nonlin_coef, zp.t_max, zp.max_steps, zp.max_newton,
+                 zp.newton_from, zp.max_tension_step, zp.eigen_shift,
+                 zp.eigen_tol, zp.eigen_max_iter, zp.escape, zp.descent,
+                 zp.max_move, zp.max_minimize, zp.linear) < 0 ? -1 : 0;
+}
+
+/* The whole of a small file in buf (NUL-terminated); -1 if absent, -2 if
+ * unreadable or larger than the buffer. */
+static int slurp(const char *path, char *buf, size_t size)
+{
+  FILE *f = fopen(path, "r");
+  if (f == NULL)
+    return errno == ENOENT ? -1 : -2;
+  size_t n = fread(buf, 1, size - 1, f);
+  int bad = ferror(f) || !feof(f);
+  if (!bad && n == size - 1) {
+    int c = fgetc(f);
+    bad = c != EOF;
+  }
+  buf[n] = '\0';
+  if (fclose(f) != 0)
+    bad = 1;
+  return bad ? -2 : 0;
+}
+
+/* Make the directory and its plan.txt, or check that the plan there is
+ * this run's.  0, or -1 with a message in msg. */
+static int open_point_dir(const char *pname, const point_dir *p,
+                          unsigned long master_seed, char *msg, size_t size)
+{
+  char path[1100], want[4096], have[4096];
+  FILE *m = fmemopen(want, sizeof want, "w");
+  if (m == NULL || write_plan_text(m, pname, p, master_seed) != 0
+      || fclose(m) != 0) {
+    snprintf(msg, size, "%s: cannot make the plan text", p->dir);
+    return -1;
+  }
+  if (mkdir(p->dir, 0777) != 0 && errno != EEXIST) {
+    snprintf(msg, size, "%s: cannot create: %s", p->dir, strerror(errno));
+    return -1;
+  }
+  snprintf(path, sizeof path, "%s/plan.txt", p->dir);
+  int got = slurp(path, have, sizeof have);
+  if (got == 0) {
+    if (strcmp(have, want) != 0) {
+      snprintf(msg, size, "%s: plan.txt is another study's (other shells, "
+               "tensions or solver parameters); remove the directory to "
+               "start afresh", p->dir);
+      return -1;
+    }
+    return 0;
+  }
+  if (got == -2) {
+    snprintf(msg, size, "%s: cannot read", path);
+    return -1;
+  }
+  char tmp[1200];
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  FILE *f = fopen(tmp, "w");
+  if (f == NULL || fputs(want, f) == EOF || fclose(f) != 0
+      || rename(tmp, path) != 0) {
+    snprintf(msg, size, "%s: cannot write", path);
+    remove(tmp);
+    return -1;
+  }
+  return 0;
+}
+
+static void result_path(char *path, size_t size, const point_dir *p,
+                        int part, size_t shell)
+{
+  snprintf(path, size, "%s/result-%s-s%zu.csv", p->dir, part_names[part],
+           shell);
+}
+
+static void write_values(FILE *f, const char *key, const double *v, size_t n)
+{
+  fprintf(f, "%s,%zu", key, n);
+  for (size_t i = 0; i < n; i++)
+    fprintf(f, ",%.17g", v[i]);
+  fputc('\n', f);
+}
+
+static void write_flags(FILE *f, const char *key, const int *v, size_t n)
+{
+  fprintf(f, "%s,%zu", key, n);
+  for (size_t i = 0; i < n; i++)
+    fprintf(f, ",%d", v[i]);
+  fputc('\n', f);
+}
+
+/* A finished task's result, written whole. */
+static int write_result(const point_dir *p, int part, size_t shell,
+                        const shell_result *s, char *msg, size_t size)
+{
+  char path[1100], tmp[1200];
+  result_path(path, sizeof path, p, part, shell);
+  snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long) getpid());
+  FILE *f = fopen(tmp, "w");
+  if (f == NULL) {
+    snprintf(msg, size, "%s: cannot write: %s", tmp, strerror(errno));
+    return -1;
+  }
+  fprintf(f, "# paper_t0 task result (verify/paper_t0.c)\nformat,1\n"
+          "part,%s\nshell,%zu\nseed,%lu\ncpu,%.17g\n", part_names[part],
+          shell, s->seed, s->cpu[part]);
+  switch (part) {
+  case PART_CURVE:
+    write_values(f, "L_ind", s->L_ind, NF);
+    write_values(f, "fn0", s->fn0, NM);
+    break;
+  case PART_K1:
+    write_values(f, "k1_hessian", &s->k1_hessian, 1);
+    break;
+  default:
+    write_values(f, "L_up", s->L_up, NF);
+    write_values(f, "L_down", s->L_down, NF);
+    write_flags(f, "snap_up", s->snap_up, NF);
+    write_flags(f, "snap_down", s->snap_down, NF);
+    break;
+  }
+  if (ferror(f) | (fclose(f) != 0) || rename(tmp, path) != 0) {
+    snprintf(msg, size, "%s: cannot write", path);
+    remove(tmp);
+    return -1;
+  }
+  return 0;
+}
+
+/* KEY,n,v1,..,vn on a line: n must be want; doubles or ints. */
+static int parse_values(char *rest, size_t want, double *d, int *iv)
+{
+  char *end;
+  errno = 0;
+  unsigned long n = strtoul(rest, &end, 10);
+  if (end == rest || errno != 0 || n != want)
+    return -1;
+  for (size_t i = 0; i < want; i++) {
+    if (*end != ',')
+      return -1;
+    rest = end + 1;
+    if (d != NULL)
+      d[i] = strtod(rest, &end);
+    else {
+      long v = strtol(rest, &end, 10);
+      if (v != 0 && v != 1)
+        return -1;
+      iv[i] = (int) v;
+    }
+    if (end == rest)
+      return -1;
+  }
+  return strcmp(end, "\n") == 0 ? 0 : -1;
+}
+
+/* Read a finished task's result into *s: 1 read, 0 absent, -1 bad (msg:
+ * the file, the line and the field). */
+static int read_result(const point_dir *p, int part, size_t shell,
+                       shell_result *s, char *msg, size_t size)
+{
+  char path[1100];
+  result_path(path, sizeof path, p, part, shell);
+  FILE *f = fopen(path, "r");
+  if (f == NULL) {
+    if (errno == ENOENT)
+      return 0;
+    snprintf(msg, size, "%s: cannot read: %s", path, strerror(errno));
+    return -1;
+  }
+  static const char *const keys[] = { "format", "part", "shell", "seed",
+                                      "cpu", "L_ind", "fn0", "k1_hessian",
+                                      "L_up", "L_down", "snap_up",
+                                      "snap_down" };
+  enum { NKEYS = sizeof keys / sizeof keys[0] };
+  int seen[NKEYS] = { 0 };
+  char line[2048];
+  int lineno = 0, bad = 0;
+  const char *field = "";
+  while (!bad && fgets(line, sizeof line, f) != NULL) {
+    lineno++;
+    if (strchr(line, '\n') == NULL && !feof(f)) {
+      bad = 1;
+      field = "line too long";
+      break;
+    }
+    if (line[0] == '#')
+      continue;
+    char *sp = strchr(line, ',');
+    if (sp == NULL) {
+      bad = 1;
+      field = "no value";
+      break;
+    }
+    *sp = '\0';
+    char *rest = sp + 1;
+    size_t k = 0;
+    while (k < NKEYS && strcmp(line, keys[k]) != 0)
+      k++;
+    field = line;
+    if (k == NKEYS || seen[k]) {
+      bad = 1;
+      break;
+    }
+    seen[k] = 1;
+    char *end;
+    switch (k) {
+    case 0:
+      bad = strcmp(rest, "1\n") != 0;
+      break;
+    case 1:
+      bad = strncmp(rest, part_names[part], strlen(part_names[part])) != 0
+            || strcmp(rest + strlen(part_names[part]), "\n") != 0;
+      break;
+    case 2:
+      bad = strtoul(rest, &end, 10) != shell || *end != '\n';
+      break;
+    case 3:
+      bad = strtoul(rest, &end, 10) != s->seed || *end != '\n';
+      break;
+    case 4:
+      s->cpu[part] = strtod(rest, &end);
+      bad = end == rest || *end != '\n';
+      break;
+    case 5: bad = parse_values(rest, NF, s->L_ind, NULL) != 0; break;
+    case 6: bad = parse_values(rest, NM, s->fn0, NULL) != 0; break;
+    case 7: bad = parse_values(rest, 1, &s->k1_hessian, NULL) != 0; break;
+    case 8: bad = parse_values(rest, NF, s->L_up, NULL) != 0; break;
+    case 9: bad = parse_values(rest, NF, s->L_down, NULL) != 0; break;
+    case 10: bad = parse_values(rest, NF, NULL, s->snap_up) != 0; break;
+    default: bad = parse_values(rest, NF, NULL, s->snap_down) != 0; break;
+    }
+  }
+  if (ferror(f)) {
+    bad = 1;
+    field = "read error";
+  }
+  fclose(f);
+  if (bad) {
+    snprintf(msg, size, "%s:%d: %.40s: not a result of this task (remove the file to "
+             "compute it again)", path,
+             lineno, field);
+    return -1;
+  }
+  static const int need[N_PARTS][NKEYS] = {
+    [PART_CURVE] = { 1, 1, 1, 1, 1, 1, 1 },
+    [PART_K1] = { 1, 1, 1, 1, 1, 0, 0, 1 },
+    [PART_FOLLOW] = { 1, 1, 1, 1, 1, 0, 0, 0, 1, 1, 1, 1 },
+  };
+  for (size_t k = 0; k < NKEYS; k++)
+    if (need[part][k] && !seen[k]) {
+      snprintf(msg, size, "%s:%d: %s: missing", path, lineno, keys[k]);
+      return -1;
+    }
+  return 1;
+}
+
+/* The build seed of a task's shell: sweep.c's derivation. */
+static unsigned long task_seed(const shellbd_sweep_plan *plan,
+                               const shellbd_sweep_task *task)
+{
+  char key[300];
+  snprintf(key, sizeof key, "build/%s/shell=%zu", task->point_key,
+           task->shell);
+  return shellbd_seed_for_gsl(shellbd_seed_derive(plan->master_seed, key));
+}
+
+static void claim_path(char *path, size_t size, const point_dir *p, int part,
+                       size_t shell)
+{
+  snprintf(path, size, "%s/claim-%s-s%zu", p->dir, part_names[part], shell);
+}
+
+/* sweep.c's build of a task's shell */
+static int build_task_shell(const shellbd_sweep_plan *plan, int preset,
+                            const shellbd_sweep_task *task,
+                            shellbd_network **net, shellbd_error *err)
+{
+  shellbd_build_params b = plan->build;
+  b.beads = task->beads;
+  b.radius = task->radius;
+  b.k_bond = task->kbond;
+  b.mixing = shellbd_preset_mixing(preset);
+  b.seed = task_seed(plan, task);
+  return shellbd_build_shell(&b, net, err);
+}
+
+/* One process's share: every task of the enabled parts that has no result
+ * and that no other process has claimed.  0, or 1 after a message. */
+static int work_tasks(const shellbd_sweep_plan *plan, int preset,
+                      const char *pname, const shellbd_sweep_task *items,
+                      const point_dir *pd, size_t nr, size_t shells,
+                      const int *parts_on)
+{
+  for (int part = 0; part < N_PARTS; part++) {
+    if (!parts_on[part])
+      continue;
+    for (size_t i = 0; i < nr; i++)
+      for (size_t j = 0; j < shells; j++) {
+        char path[1100], msg[1400];
+        result_path(path, sizeof path, &pd[i], part, j);
+        if (access(path, F_OK) == 0)
+          continue;
+        claim_path(path, sizeof path, &pd[i], part, j);
+        int fd = open(path, O_WRONLY | O_CREAT | O_EXCL, 0666);
+        if (fd < 0) {
+          if (errno == EEXIST)
+            continue;
+          fprintf(stderr, "paper_t0: %s: cannot create: %s\n", path,
+                  strerror(errno));
+          return 1;
+        }
+        close(fd);
+        const shellbd_sweep_task *task = &items[i * shells + j];
+        shell_result s = { .seed = task_seed(plan, task) };
+        shellbd_error err = { 0 };
+        shellbd_network *net = NULL;
+        int st = build_task_shell(plan, preset, task, &net, &err);
+        if (st == SHELLBD_OK)
+          st = run_part(part, net, &s, &err);
+        shellbd_network_free(net);
+        if (st != SHELLBD_OK) {
+          fprintf(stderr, "paper_t0: %s N = %zu shell %zu, %s: %s\n", pname,
+                  task->beads, j, part_names[part], err.message);
+          return 1;
+        }
+        if (write_result(&pd[i], part, j, &s, msg, sizeof msg) != 0) {
+          fprintf(stderr, "paper_t0: %s\n", msg);
+          return 1;
+        }
+        printf("INFO %s N = %zu shell %zu: %s done, %.1f CPU s\n", pname,
+               task->beads, j, part_names[part], s.cpu[part]);
+      }
+  }
+  return 0;
+}
+
+/* Run the pending tasks with `jobs` processes; 0, or 1. */
+static int run_tasks(const shellbd_sweep_plan *plan, int preset,
+                     const char *pname, const shellbd_sweep_task *items,
+                     const point_dir *pd, size_t nr, size_t shells,
+                     const int *parts_on, long jobs)
+{
+  char path[1100];
+  size_t pending = 0;
+  for (int part = 0; part < N_PARTS; part++)
+    for (size_t i = 0; parts_on[part] && i < nr; i++)
+      for (size_t j = 0; j < shells; j++) {
+        claim_path(path, sizeof path, &pd[i], part, j);
+        if (remove(path) != 0 && errno != ENOENT) {
+          fprintf(stderr, "paper_t0: %s: cannot remove: %s\n", path,
+                  strerror(errno));
+          return 1;
+        }
+        result_path(path, sizeof path, &pd[i], part, j);
+        pending += access(path, F_OK) != 0;
+      }
+  printf("INFO %s: %zu tasks to run (%zu radii x %zu shells x the parts), "
+         "by %ld processes\n", pname, pending, nr, shells,
+         jobs < (long) pending ? jobs : (long) pending);
+  int failed = 0;
+  if (jobs <= 1 || pending <= 1)
+    failed = work_tasks(plan, preset, pname, items, pd, nr, shells,
+                        parts_on);
+  else {
+    pid_t children[64];
+    long started = 0;
+    fflush(stdout);
+    fflush(stderr);
+    for (long w = 0; w < jobs && w < (long) pending && w < 64; w++) {
+      pid_t pid = fork();
+      if (pid < 0) {
+        fprintf(stderr, "paper_t0: fork: %s\n", strerror(errno));
+        failed = 1;
+        break;
+      }
+      if (pid == 0) {
+        int st = work_tasks(plan, preset, pname, items, pd, nr, shells,
+                            parts_on);
+        fflush(stdout);
+        fflush(stderr);
+        _exit(st);
+      }
+      children[started++] = pid;
+    }
+    for (long w = 0; w < started; w++) {
+      int ws;
+      while (waitpid(children[w], &ws, 0) < 0)
+        if (errno != EINTR) {
+          ws = -1;
+          break;
+        }
+      if (ws == -1 || !WIFEXITED(ws) || WEXITSTATUS(ws) != 0)
+        failed = 1;
+    }
+  }
+  for (int part = 0; part < N_PARTS; part++)
+    for (size_t i = 0; parts_on[part] && i < nr; i++)
+      for (size_t j = 0; j < shells; j++) {
+        claim_path(path, sizeof path, &pd[i], part, j);
+        remove(path);
+      }
+  return failed;
 }
 
 /* ---- the ensemble ------------------------------------------------------- */
@@ -323,7 +813,8 @@ static int parse_list(const char *text, double *v, size_t max)
 }
 
 static int run_preset(verify_run *run, int preset, const double *radii,
-                      size_t nr, size_t shells, FILE *table)
+                      size_t nr, size_t shells, FILE *table,
+                      const char *work, const int *parts_on, long jobs)
 {
   const char *pname = shellbd_preset_name(preset);
   shellbd_sweep_plan plan;
@@ -344,7 +835,9 @@ static int run_preset(verify_run *run, int preset, const double *radii,
   radius_result rr[MAX_RADII];
   memset(rr, 0, sizeof rr);
   shellbd_fit_workspace *w = shellbd_fit_alloc(NF - 1);
-  int failed = w == NULL;
+  shellbd_sweep_task *items = calloc(nr * shells, sizeof *items);
+  point_dir *pd = calloc(nr, sizeof *pd);
+  int failed = w == NULL || items == NULL || pd == NULL;
   size_t refused_total = 0, fitted_total = 0;
   /* tasks are (point, shell, force) in independent mode: the force-0 task
    * of each (point, shell) names its shell */
@@ -354,6 +847,7 @@ static int run_preset(verify_run *run, int preset, const double *radii,
     if (shellbd_sweep_task_describe(&plan, t, &task) != SHELLBD_OK
         || task.first_force != 0)
       continue;
+    items[task.point * shells + task.shell] = task;
     radius_result *x = &rr[task.point];
     if (x->s == NULL) {
       x->s = calloc(shells, sizeof *x->s);
@@ -363,32 +857,56 @@ static int run_preset(verify_run *run, int preset, const double *radii,
       }
       x->beads = task.beads;
       x->radius = task.radius;
+      x->shells = shells;
+      point_dir *p = &pd[task.point];
+      snprintf(p->dir, sizeof p->dir, "%s/%s-N%zu", work, pname, task.beads);
+      p->beads = task.beads;
+      p->radius = task.radius;
+      p->point_key = items[task.point * shells + task.shell].point_key;
+      char msg[1400];
+      if (open_point_dir(pname, p, plan.master_seed, msg, sizeof msg) != 0) {
+        verify_error(run, "paper-t0-work", "-", msg);
+        failed = 1;
+        break;
+      }
     }
-    /* sweep.c's build of a task's shell */
-    shellbd_build_params b = plan.build;
-    b.beads = task.beads;
-    b.radius = task.radius;
-    b.k_bond = task.kbond;
-    b.mixing = shellbd_preset_mixing(preset);
-    char key[300];
-    snprintf(key, sizeof key, "build/%s/shell=%zu", task.point_key,
-             task.shell);
-    b.seed = shellbd_seed_for_gsl(shellbd_seed_derive(plan.master_seed, key));
-    shellbd_network *net = NULL;
-    shell_result *s = &x->s[task.shell];
-    s->seed = b.seed;
-    int st = shellbd_build_shell(&b, &net, &err);
-    if (st == SHELLBD_OK)
-      st = run_shell(net, s, &err);
-    shellbd_network_free(net);
-    if (st != SHELLBD_OK) {
-      char id[80];
-      snprintf(id, sizeof id, "paper-t0-shell-%s", pname);
-      verify_error(run, id, "-", err.message);
-      failed = 1;
+  }
+  if (!failed && run_tasks(&plan, preset, pname, items, pd, nr, shells,
+                           parts_on, jobs) != 0) {
+    char id[80];
+    snprintf(id, sizeof id, "paper-t0-shell-%s", pname);
+    verify_error(run, id, "-", "a task failed (its message is above)");
+    failed = 1;
+  }
+  for (size_t i = 0; i < nr && !failed; i++)
+    for (size_t j = 0; j < shells && !failed; j++) {
+    const shellbd_sweep_task *task = &items[i * shells + j];
+    radius_result *x = &rr[i];
+    shell_result *s = &x->s[j];
+    s->seed = task_seed(&plan, task);
+    s->k1_hessian = NAN;
+    for (size_t k = 0; k < NF; k++) {
+      s->L_up[k] = s->L_down[k] = NAN;
+      s->snap_up[k] = s->snap_down[k] = 0;
+    }
+    for (int part = 0; part < N_PARTS && !failed; part++) {
+      char msg[1400];
+      s->cpu[part] = NAN;
+      if (!parts_on[part])
+        continue;
+      int got = read_result(&pd[i], part, j, s, msg, sizeof msg);
+      if (got != 1) {
+        if (got == 0) {
+          char path[1100];
+          result_path(path, sizeof path, &pd[i], part, j);
+          snprintf(msg, sizeof msg, "%s: no result after the run", path);
+        }
+        verify_error(run, "paper-t0-result", "-", msg);
+        failed = 1;
+      }
+    }
+    if (failed)
       break;
-    }
-    x->shells = task.shell + 1 > x->shells ? task.shell + 1 : x->shells;
     shellbd_fit_result f;
     int fr = fit_curve(w, s->L_ind, &f);
     s->fit_ok = fr == 0;
@@ -406,7 +924,7 @@ static int run_preset(verify_run *run, int preset, const double *radii,
     double at_ind, at_up;
     double j_ind = largest_jump(s->L_ind, &at_ind);
     double j_up = largest_jump(s->L_up, &at_up);
-    double hyst = 0, first_fold = NAN;
+    double hyst = parts_on[PART_FOLLOW] ? 0 : NAN, first_fold = NAN;
     int folds = 0;
     for (size_t k = 0; k < NF; k++) {
       double d = fabs(s->L_up[k] - s->L_down[k]);
@@ -419,9 +937,10 @@ static int run_preset(verify_run *run, int preset, const double *radii,
       }
     }
     if (table != NULL) {
-      fprintf(table, "%s,%zu,%.17g,%zu,%lu,%.4g,%d,%.10g,%.10g,%.10g,%.10g,"
-              "%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%d,%.8g,%.8g,%.8g",
-              pname, task.beads, task.radius, task.shell, s->seed, s->cpu,
+      fprintf(table, "%s,%zu,%.17g,%zu,%lu,%.4g,%.4g,%.4g,%d,%.10g,%.10g,"
+              "%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%d,%.8g,%.8g,%.8g",
+              pname, task->beads, task->radius, task->shell, s->seed,
+              s->cpu[PART_CURVE], s->cpu[PART_K1], s->cpu[PART_FOLLOW],
               s->fit_ok, s->k1, s->k2, s->F1, s->l1, s->l2, s->k1_hessian,
               j_ind, at_ind, j_up, at_up, folds, first_fold, hyst,
               s->L_ind[0]);
@@ -436,15 +955,20 @@ static int run_preset(verify_run *run, int preset, const double *radii,
       fprintf(table, "\n");
       fflush(table);
     }
-    verify_info(run, "%s N = %zu shell %zu (seed %lu): %.1f CPU s; own "
+    verify_info(run, "%s N = %zu shell %zu (seed %lu): CPU s %.1f (curve) "
+                "%.1f (k1) %.1f (follow); own "
                 "Eq. 3 fit %s; Hessian k1 = %.4g; %d folds on the way up "
                 "(first in the interval ending at F = %g); largest jump "
                 "%.4g (independent, at %g) %.4g (continued, at %g); "
-                "largest up/down gap %.4g a", pname, task.beads, task.shell,
-                s->seed, s->cpu, s->fit_ok ? "constrained" : "refused",
+                "largest up/down gap %.4g a (nan: the part was not run)",
+                pname, task->beads, task->shell, s->seed,
+                s->cpu[PART_CURVE], s->cpu[PART_K1], s->cpu[PART_FOLLOW],
+                s->fit_ok ? "constrained" : "refused",
                 s->k1_hessian, folds, first_fold, j_ind, at_ind, j_up, at_up,
                 hyst);
   }
+  free(items);
+  free(pd);
   if (failed) {
     for (size_t i = 0; i < nr; i++)
       free(rr[i].s);
@@ -618,6 +1142,31 @@ static int run_preset(verify_run *run, int preset, const double *radii,
   return 0;
 }
 
+/* Remove a directory and what it holds (the temporary work directory). */
+static int remove_tree(const char *path)
+{
+  struct stat st;
+  if (lstat(path, &st) != 0)
+    return -1;
+  if (S_ISDIR(st.st_mode)) {
+    DIR *d = opendir(path);
+    if (d == NULL)
+      return -1;
+    int bad = 0;
+    for (struct dirent *e; (e = readdir(d)) != NULL;) {
+      if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+        continue;
+      char child[1200];
+      snprintf(child, sizeof child, "%s/%s", path, e->d_name);
+      bad |= remove_tree(child) != 0;
+    }
+    bad |= closedir(d) != 0;
+    if (bad)
+      return -1;
+  }
+  return remove(path);
+}
+
 int main(void)
 {
   setvbuf(stdout, NULL, _IOLBF, 0); /* progress, shell by shell */
@@ -681,6 +1230,63 @@ int main(void)
         fprintf(table, ",L_%s_%g", curve_names[c], tensions[k]);
     fprintf(table, "\n");
   }
+  /* The work directory: SHELLBD_VERIFY_WORK/paper_t0 (make verify: kept,
+   * resumed, archived by verify/partial.sh), else a temporary one. */
+  char work[900];
+  int scratch = 0;
+  const char *wenv = getenv("SHELLBD_VERIFY_WORK");
+  if (wenv != NULL && *wenv) {
+    snprintf(work, sizeof work, "%s/paper_t0", wenv);
+    if (mkdir(work, 0777) != 0 && errno != EEXIST) {
+      verify_error(run, "paper-t0-work", "-", "SHELLBD_VERIFY_WORK: cannot "
+                   "create its paper_t0 directory");
+      return verify_end(run);
+    }
+  } else {
+    const char *tmp = getenv("TMPDIR");
+    snprintf(work, sizeof work, "%s/paper_t0.XXXXXX",
+             tmp != NULL && *tmp ? tmp : "/tmp");
+    if (mkdtemp(work) == NULL) {
+      verify_error(run, "paper-t0-work", "-", "cannot make a temporary "
+                   "work directory");
+      return verify_end(run);
+    }
+    scratch = 1;
+  }
+  /* SHELLBD_VERIFY_PAPER_T0_PARTS: the parts to run (default all); the
+   * claims need only curve. */
+  int parts_on[N_PARTS] = { 1, 1, 1 };
+  env = getenv("SHELLBD_VERIFY_PAPER_T0_PARTS");
+  if (env != NULL && *env) {
+    char list[128];
+    snprintf(list, sizeof list, "%s", env);
+    for (int part = 0; part < N_PARTS; part++)
+      parts_on[part] = 0;
+    for (char *t = strtok(list, ", "); t != NULL; t = strtok(NULL, ", ")) {
+      int part = 0;
+      while (part < N_PARTS && strcmp(t, part_names[part]) != 0)
+        part++;
+      if (part == N_PARTS) {
+        verify_error(run, "paper-t0-parts", "-", "SHELLBD_VERIFY_PAPER_T0_"
+                     "PARTS: not one of curve, k1, follow");
+        return verify_end(run);
+      }
+      parts_on[part] = 1;
+    }
+    if (!parts_on[PART_CURVE]) {
+      verify_error(run, "paper-t0-parts", "-", "SHELLBD_VERIFY_PAPER_T0_"
+                   "PARTS: the claims need the part curve");
+      return verify_end(run);
+    }
+  }
+  long jobs = 1;
+  env = getenv("SHELLBD_VERIFY_JOBS");
+  if (env != NULL && *env) {
+    char *end;
+    jobs = strtol(env, &end, 10);
+    if (*end != '\0' || jobs < 1 || jobs > 64)
+      jobs = 1;
+  }
   char buffer[128];
   snprintf(buffer, sizeof buffer, "%s", presets);
   int failed = 0;
@@ -692,8 +1298,11 @@ int main(void)
       failed = 1;
       continue;
     }
-    failed |= run_preset(run, preset, radii, nr, shells, table);
+    failed |= run_preset(run, preset, radii, nr, shells, table, work,
+                         parts_on, jobs);
   }
+  if (scratch && remove_tree(work) != 0)
+    verify_info(run, "cannot remove the temporary work directory");
   if (table != NULL && fclose(table) != 0)
     verify_info(run, "paper_t0-shells.csv: write failed");
   (void) failed;
