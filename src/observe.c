@@ -8,6 +8,44 @@
 
 #include "shellbd/observe.h"
 
+/* f_n, n = 0 .. count - 1 (Eq. 9), about (cy, cz), over `shell` shell beads:
+ * e^{i n phi} by repeated multiplication with e^{i phi} = (dy + i dz)/r. */
+static void modes(const shellbd_network *net, const double *r, double cy,
+                  double cz, size_t shell, size_t count, double *f)
+{
+  size_t n = net->n_beads;
+  const double *y = r + n, *z = r + 2 * n;
+  for (size_t m = 0; m < count; m++)
+    f[m] = 0;
+  /* re in f[], im accumulated beside it, in blocks of 64 modes */
+  for (size_t first = 0; first < count; first += 64) {
+    size_t k = count - first < 64 ? count - first : 64;
+    double re[64] = { 0 }, im[64] = { 0 };
+    for (size_t i = 0; i < n; i++) {
+      if (net->species[i] != SHELLBD_SPECIES_SHELL)
+        continue;
+      double dy = y[i] - cy, dz = z[i] - cz;
+      double r_perp = sqrt(dy * dy + dz * dz);
+      if (r_perp == 0)
+        continue; /* on the axis: contributes nothing to any mode */
+      double c1 = dy / r_perp, s1 = dz / r_perp;
+      double cn = 1, sn = 0;
+      for (size_t m = 0; m < first + k; m++) {
+        if (m >= first) {
+          re[m - first] += r_perp * cn;
+          im[m - first] += r_perp * sn;
+        }
+        double next_c = cn * c1 - sn * s1;
+        sn = sn * c1 + cn * s1;
+        cn = next_c;
+      }
+    }
+    double norm = 1.0 / (M_PI * (double) shell);
+    for (size_t m = 0; m < k; m++)
+      f[first + m] = norm * hypot(re[m], im[m]);
+  }
+}
+
 int shellbd_observe(const shellbd_network *net, const double *r,
                     shellbd_observables *obs)
 {
@@ -43,27 +81,28 @@ int shellbd_observe(const shellbd_network *net, const double *r,
                             + (y[b] - y[a]) * (y[b] - y[a])
                             + (z[b] - z[a]) * (z[b] - z[a]));
 
-  double re[SHELLBD_N_MODES] = { 0 }, im[SHELLBD_N_MODES] = { 0 };
+  modes(net, r, cy, cz, shell, SHELLBD_N_MODES, obs->f);
+  return SHELLBD_OK;
+}
+
+int shellbd_observe_modes(const shellbd_network *net, const double *r,
+                          size_t count, double *f)
+{
+  size_t n = net->n_beads;
+  const double *y = r + n, *z = r + 2 * n;
+  size_t shell = 0;
+  double cy = 0, cz = 0;
   for (size_t i = 0; i < n; i++) {
     if (net->species[i] != SHELLBD_SPECIES_SHELL)
       continue;
-    double dy = y[i] - cy, dz = z[i] - cz;
-    double r_perp = sqrt(dy * dy + dz * dz);
-    if (r_perp == 0)
-      continue; /* on the axis: contributes nothing to any mode */
-    /* e^{i n phi} by repeated multiplication with e^{i phi} = (dy + i dz)/r */
-    double c1 = dy / r_perp, s1 = dz / r_perp;
-    double cn = 1, sn = 0;
-    for (int m = 0; m < SHELLBD_N_MODES; m++) {
-      re[m] += r_perp * cn;
-      im[m] += r_perp * sn;
-      double next_c = cn * c1 - sn * s1;
-      sn = sn * c1 + cn * s1;
-      cn = next_c;
-    }
+    cy += y[i];
+    cz += z[i];
+    shell++;
   }
-  double norm = 1.0 / (M_PI * (double) shell);
-  for (int m = 0; m < SHELLBD_N_MODES; m++)
-    obs->f[m] = norm * hypot(re[m], im[m]);
+  if (shell == 0)
+    return SHELLBD_EINVAL;
+  cy /= (double) shell;
+  cz /= (double) shell;
+  modes(net, r, cy, cz, shell, count, f);
   return SHELLBD_OK;
 }

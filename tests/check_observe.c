@@ -151,6 +151,48 @@ START_TEST(test_ring) {
 }
 END_TEST
 
+/* shellbd_observe_modes beyond n = 8 and across its blocks of 64 modes:
+ * the ring above with its bump at n = 23, 130 modes.  The M = 360 points
+ * are equally spaced, so sum_j e^{i m phi_j} vanishes unless m = 0 mod 360:
+ * f_0 = R/pi, f_23 = R eps/(2 pi), every other f_m = 0 for m < 337.  The
+ * recurrence e^{i m phi} = e^{i phi}^m carries about m eps relative error,
+ * so the sums of M terms divided by pi M are off by < 130 eps R / pi ~
+ * 1e-14 R; tolerance 1e-12 R.  Its first nine values are shellbd_observe's
+ * f[] bit for bit (the same sums in the same order). */
+START_TEST(test_ring_spectrum) {
+  shellbd_network *net = shellbd_network_alloc(RING_M);
+  ck_assert_ptr_nonnull(net);
+  enum { COUNT = 130, BUMP = 23 };
+  for (size_t j = 0; j < RING_M; j++) {
+    double phi = 2 * M_PI * (double)j / RING_M;
+    double rr = RING_R * (1 + RING_EPS * cos(BUMP * phi));
+    net->r[j] = 0.2;
+    net->r[RING_M + j] = 0.3 + rr * cos(phi);
+    net->r[2 * RING_M + j] = -0.1 + rr * sin(phi);
+  }
+  shellbd_network_find_poles(net, net->r, &net->pole_min, &net->pole_max);
+  double f[COUNT];
+  ck_assert_int_eq(shellbd_observe_modes(net, net->r, COUNT, f), SHELLBD_OK);
+  for (int m = 0; m < COUNT; m++) {
+    double expect = m == 0 ? RING_R / M_PI
+                           : m == BUMP ? RING_R * RING_EPS / (2 * M_PI) : 0.0;
+    ck_assert_msg(tu_close(f[m], expect, 1e-12 * RING_R),
+                  "ring f_%d = %.17g, expected %.17g", m, f[m], expect);
+  }
+  shellbd_observables obs;
+  ck_assert_int_eq(shellbd_observe(net, net->r, &obs), SHELLBD_OK);
+  for (int m = 0; m < SHELLBD_N_MODES; m++)
+    ck_assert_msg(obs.f[m] == f[m], "f_%d: %.17g from observe, %.17g from "
+                  "observe_modes", m, obs.f[m], f[m]);
+  /* no shell bead: refused */
+  for (size_t j = 0; j < RING_M; j++)
+    net->species[j] = SHELLBD_SPECIES_POLYMER;
+  ck_assert_int_eq(shellbd_observe_modes(net, net->r, COUNT, f),
+                   SHELLBD_EINVAL);
+  shellbd_network_free(net);
+}
+END_TEST
+
 /* Species-1 beads far out, interleaved with the ring's beads, and two
  * species-1 beads on the x axis: nothing changes.  The shell beads and
  * their order are the same, so the same sums are formed; 1e-13 R as above
@@ -295,6 +337,7 @@ static Suite *observe_suite(void) {
   tcase_set_timeout(tc, 20);  /* 100000 spiral points: well under a second */
   tcase_add_test(tc, test_sphere);
   tcase_add_test(tc, test_ring);
+  tcase_add_test(tc, test_ring_spectrum);
   tcase_add_test(tc, test_species_excluded);
   tcase_add_loop_test(tc, test_box, 0, 2);
   tcase_add_test(tc, test_pole_distance);

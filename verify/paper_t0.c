@@ -84,6 +84,7 @@ static const double tensions[] = { 0, 1, 2, 3, 4, 6, 8, 10, 13, 16, 20, 25,
 #define MAX_SHELLS 64
 #define REPLICATES 2000
 #define NM SHELLBD_N_MODES
+#define NS 31               /* the spectrum part: f_n, n = 0..30 */
 
 typedef struct {
   unsigned long seed;
@@ -94,7 +95,9 @@ typedef struct {
   double k1_hessian;
   int fit_ok;               /* the shell's own Eq. 3 fit constrained */
   double k1, k2, F1, l1, l2;
-  double cpu[3];            /* CPU seconds of the parts curve, k1, follow */
+  double fn_built[NS], fn_relaxed[NS]; /* f_n, n = 0 .. NS - 1 */
+  double cpu[4];            /* CPU seconds of the parts curve, k1, follow,
+                               spectrum */
 } shell_result;
 
 typedef struct {
@@ -181,8 +184,12 @@ static int compare_doubles(const void *a, const void *b)
 /* The parts of a shell's computation, each a task of its own so that the
  * claims (which need only the independent curve) can be had before the
  * continuation, the most expensive part, has run. */
-enum { PART_CURVE, PART_K1, PART_FOLLOW, N_PARTS };
-static const char *const part_names[N_PARTS] = { "curve", "k1", "follow" };
+enum { PART_CURVE, PART_K1, PART_FOLLOW, PART_SPECTRUM, N_PARTS };
+static const char *const part_names[N_PARTS] = { "curve", "k1", "follow",
+                                                 "spectrum" };
+/* the order tasks are taken in: the claims' part, then the cheap spectrum */
+static const int part_order[N_PARTS] = { PART_CURVE, PART_SPECTRUM, PART_K1,
+                                         PART_FOLLOW };
 
 /* curve: the paper's protocol, every tension from the built shell, and
  * f_n(0) at the F = 0 steady state. */
@@ -241,6 +248,28 @@ static int run_follow(shellbd_zerot *z, const shellbd_network *net,
   return SHELLBD_OK;
 }
 
+/* spectrum: f_n, n = 0..30, of the built shell and of its F = 0 steady
+ * state, to tell what sets f_n(0): placement (Poisson placement gives
+ * <f_n> ~ 0.886 R sqrt(2/(3N))/pi for every n, constant in N at fixed
+ * sigma) or short-range shape disorder (a flat spectrum up to n ~ sqrt(N)
+ * whose level falls as N^-1/2 at fixed disorder per bead). */
+static int run_spectrum(shellbd_zerot *z, const shellbd_network *net,
+                        double *r, shell_result *out, shellbd_error *err)
+{
+  shellbd_zerot_stats s;
+  int status = shellbd_observe_modes(net, net->r, NS, out->fn_built);
+  if (status != SHELLBD_OK)
+    return shellbd_error_set(err, status, "no shell bead");
+  memcpy(r, net->r, 3 * net->n_beads * sizeof *r);
+  status = shellbd_zerot_steady_state(z, net, r, 0.0, &s, err);
+  if (status != SHELLBD_OK)
+    return status;
+  status = shellbd_observe_modes(net, r, NS, out->fn_relaxed);
+  return status == SHELLBD_OK
+             ? status
+             : shellbd_error_set(err, status, "no shell bead");
+}
+
 /* One part of one shell: its values in *out and its CPU time. */
 static int run_part(int part, const shellbd_network *net, shell_result *out,
                     shellbd_error *err)
@@ -264,6 +293,9 @@ static int run_part(int part, const shellbd_network *net, shell_result *out,
   case PART_K1:
     status = shellbd_zerot_k1(z, net, net->r, &out->k1_hessian, NULL, NULL,
                               err);
+    break;
+  case PART_SPECTRUM:
+    status = run_spectrum(z, net, r, out, err);
     break;
   default:
     status = run_follow(z, net, r, out, err);
@@ -303,8 +335,8 @@ static int write_plan_text(FILE *f, const char *pname, const point_dir *p,
 {
   shellbd_zerot_params zp;
   shellbd_zerot_params_default(&zp);
-  fprintf(f, "# paper_t0 work directory (verify/paper_t0.c): per shell the "
-          "tasks curve, k1, follow\nformat = 1\npreset = %s\nbeads = %zu\n"
+  fprintf(f, "# paper_t0 work directory (verify/paper_t0.c): one result file "
+          "per task, a part of a shell's work\nformat = 1\npreset = %s\nbeads = %zu\n"
           "radius = %.17g\ndensity = 20\nmaster_seed = %lu\n"
           "build_seed = derive(master_seed, \"build/%s/shell=<s>\")\n"
           "tensions =", pname, p->beads, p->radius, master_seed,
@@ -346,6 +378,27 @@ static int slurp(const char *path, char *buf, size_t size)
   return bad ? -2 : 0;
 }
 
+/* Two plans are the same study when their lines other than comments are
+ * the same: a comment is prose. */
+static int same_plan(const char *a, const char *b)
+{
+  for (;;) {
+    while (*a == '#')
+      a = strchr(a, '\n') ? strchr(a, '\n') + 1 : a + strlen(a);
+    while (*b == '#')
+      b = strchr(b, '\n') ? strchr(b, '\n') + 1 : b + strlen(b);
+    if (*a == '\0' || *b == '\0')
+      return *a == *b;
+    const char *ea = strchr(a, '\n'), *eb = strchr(b, '\n');
+    size_t la = ea ? (size_t) (ea - a) + 1 : strlen(a);
+    size_t lb = eb ? (size_t) (eb - b) + 1 : strlen(b);
+    if (la != lb || memcmp(a, b, la) != 0)
+      return 0;
+    a += la;
+    b += lb;
+  }
+}
+
 /* Make the directory and its plan.txt, or check that the plan there is
  * this run's.  0, or -1 with a message in msg. */
 static int open_point_dir(const char *pname, const point_dir *p,
@@ -365,7 +418,7 @@ static int open_point_dir(const char *pname, const point_dir *p,
   snprintf(path, sizeof path, "%s/plan.txt", p->dir);
   int got = slurp(path, have, sizeof have);
   if (got == 0) {
-    if (strcmp(have, want) != 0) {
+    if (!same_plan(have, want)) {
       snprintf(msg, size, "%s: plan.txt is another study's (other shells, "
                "tensions or solver parameters); remove the directory to "
                "start afresh", p->dir);
@@ -435,6 +488,10 @@ static int write_result(const point_dir *p, int part, size_t shell,
   case PART_K1:
     write_values(f, "k1_hessian", &s->k1_hessian, 1);
     break;
+  case PART_SPECTRUM:
+    write_values(f, "fn_built", s->fn_built, NS);
+    write_values(f, "fn_relaxed", s->fn_relaxed, NS);
+    break;
   default:
     write_values(f, "L_up", s->L_up, NF);
     write_values(f, "L_down", s->L_down, NF);
@@ -493,7 +550,8 @@ static int read_result(const point_dir *p, int part, size_t shell,
   static const char *const keys[] = { "format", "part", "shell", "seed",
                                       "cpu", "L_ind", "fn0", "k1_hessian",
                                       "L_up", "L_down", "snap_up",
-                                      "snap_down" };
+                                      "snap_down", "fn_built",
+                                      "fn_relaxed" };
   enum { NKEYS = sizeof keys / sizeof keys[0] };
   int seen[NKEYS] = { 0 };
   char line[2048];
@@ -550,7 +608,9 @@ static int read_result(const point_dir *p, int part, size_t shell,
     case 8: bad = parse_values(rest, NF, s->L_up, NULL) != 0; break;
     case 9: bad = parse_values(rest, NF, s->L_down, NULL) != 0; break;
     case 10: bad = parse_values(rest, NF, NULL, s->snap_up) != 0; break;
-    default: bad = parse_values(rest, NF, NULL, s->snap_down) != 0; break;
+    case 11: bad = parse_values(rest, NF, NULL, s->snap_down) != 0; break;
+    case 12: bad = parse_values(rest, NS, s->fn_built, NULL) != 0; break;
+    default: bad = parse_values(rest, NS, s->fn_relaxed, NULL) != 0; break;
     }
   }
   if (ferror(f)) {
@@ -568,6 +628,7 @@ static int read_result(const point_dir *p, int part, size_t shell,
     [PART_CURVE] = { 1, 1, 1, 1, 1, 1, 1 },
     [PART_K1] = { 1, 1, 1, 1, 1, 0, 0, 1 },
     [PART_FOLLOW] = { 1, 1, 1, 1, 1, 0, 0, 0, 1, 1, 1, 1 },
+    [PART_SPECTRUM] = { 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 1, 1 },
   };
   for (size_t k = 0; k < NKEYS; k++)
     if (need[part][k] && !seen[k]) {
@@ -614,7 +675,8 @@ static int work_tasks(const shellbd_sweep_plan *plan, int preset,
                       const point_dir *pd, size_t nr, size_t shells,
                       const int *parts_on)
 {
-  for (int part = 0; part < N_PARTS; part++) {
+  for (int o = 0; o < N_PARTS; o++) {
+    const int part = part_order[o];
     if (!parts_on[part])
       continue;
     for (size_t i = 0; i < nr; i++)
@@ -812,9 +874,182 @@ static int parse_list(const char *text, double *v, size_t max)
   return (int) n;
 }
 
+/* ---- the spectrum part: what sets f_n(0) -------------------------------- */
+
+/* The radius means of f_n (relaxed or built) of the shells pick[i][j]. */
+static void spectrum_means(const radius_result *rr, size_t nr, size_t **pick,
+                           int relaxed, double (*mean)[NS])
+{
+  for (size_t i = 0; i < nr; i++) {
+    for (size_t n = 0; n < NS; n++)
+      mean[i][n] = 0;
+    for (size_t j = 0; j < rr[i].shells; j++) {
+      const shell_result *s = &rr[i].s[pick ? pick[i][j] : j];
+      for (size_t n = 0; n < NS; n++)
+        mean[i][n] += (relaxed ? s->fn_relaxed[n] : s->fn_built[n])
+                      / (double) rr[i].shells;
+    }
+  }
+}
+
+/* The white level (the mean of f_n over n = 9..30), its exponent on N over
+ * the radii, the slope of ln f_n on ln n over 9..30 at the largest radius
+ * and the level over the Poisson one there. */
+enum { S_EXPONENT, S_SLOPE, S_POISSON, S_STATS };
+static const size_t white_first = 9;
+
+static double poisson_level(size_t beads, double radius)
+{
+  /* |sum_j r_perp e^{i n phi}| of N uniform points on the sphere: Rayleigh
+   * with <|.|^2> = N <r_perp^2> = 2 N R^2 / 3, mean sqrt(pi)/2 of its root */
+  return 0.886226925452758 * radius * sqrt(2.0 / (3.0 * (double) beads))
+         / M_PI;
+}
+
+static void spectrum_stats(const radius_result *rr, size_t nr,
+                           double (*mean)[NS], double *out)
+{
+  double lnN[MAX_RADII], lnW[MAX_RADII], lnn[NS], lf[NS];
+  for (size_t i = 0; i < nr; i++) {
+    double w = 0;
+    for (size_t n = white_first; n < NS; n++)
+      w += mean[i][n] / (double) (NS - white_first);
+    lnN[i] = log((double) rr[i].beads);
+    lnW[i] = log(w);
+    if (i + 1 == nr)
+      out[S_POISSON] = w / poisson_level(rr[i].beads, rr[i].radius);
+  }
+  out[S_EXPONENT] = nr >= 2 ? slope(lnN, lnW, nr) : NAN;
+  for (size_t n = white_first; n < NS; n++) {
+    lnn[n - white_first] = log((double) n);
+    lf[n - white_first] = log(mean[nr - 1][n]);
+  }
+  out[S_SLOPE] = slope(lnn, lf, NS - white_first);
+}
+
+static void spectrum_report(verify_run *run, const char *pname,
+                            const radius_result *rr, size_t nr, FILE *table)
+{
+  double (*mean)[NS] = malloc(MAX_RADII * sizeof *mean);
+  double (*built)[NS] = malloc(MAX_RADII * sizeof *built);
+  size_t *pick_store = malloc(MAX_RADII * MAX_SHELLS * sizeof *pick_store);
+  double *boot = malloc((size_t) REPLICATES * S_STATS * sizeof *boot);
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  if (mean == NULL || built == NULL || pick_store == NULL || boot == NULL
+      || rng == NULL) {
+    verify_error(run, "paper-t0-spectrum", "26", "out of memory");
+    goto done;
+  }
+  spectrum_means(rr, nr, NULL, 1, mean);
+  spectrum_means(rr, nr, NULL, 0, built);
+  for (size_t i = 0; i < nr; i++) {
+    double lnn[7], lf[7];
+    for (size_t n = 2; n <= 8; n++) {
+      lnn[n - 2] = log((double) n);
+      lf[n - 2] = log(mean[i][n]);
+    }
+    verify_info(run, "%s N = %zu spectrum, mean of %zu shells: F = 0 steady "
+                "state f_2 %.3g f_4 %.3g f_8 %.3g f_16 %.3g f_30 %.3g "
+                "(slope on n over 2..8: %.3g); as built f_2 %.3g f_8 %.3g "
+                "f_30 %.3g; Poisson placement %.3g", pname, rr[i].beads,
+                rr[i].shells, mean[i][2], mean[i][4], mean[i][8],
+                mean[i][16], mean[i][30], slope(lnn, lf, 7), built[i][2],
+                built[i][8], built[i][30],
+                poisson_level(rr[i].beads, rr[i].radius));
+    for (size_t j = 0; table != NULL && j < rr[i].shells; j++)
+      for (int relaxed = 0; relaxed < 2; relaxed++) {
+        const shell_result *s = &rr[i].s[j];
+        fprintf(table, "%s,%zu,%.17g,%zu,%s", pname, rr[i].beads,
+                rr[i].radius, j, relaxed ? "steady_state_F0" : "built");
+        for (size_t n = 0; n < NS; n++)
+          fprintf(table, ",%.8g",
+                  relaxed ? s->fn_relaxed[n] : s->fn_built[n]);
+        fputc('\n', table);
+      }
+  }
+  double est[S_STATS];
+  spectrum_stats(rr, nr, mean, est);
+  size_t *pick[MAX_RADII];
+  char key[64];
+  snprintf(key, sizeof key, "paper_t0/spectrum/%s", pname);
+  gsl_rng_set(rng, shellbd_seed_for_gsl(shellbd_seed_derive(1, key)));
+  for (size_t i = 0; i < nr; i++)
+    pick[i] = pick_store + i * MAX_SHELLS;
+  for (size_t b = 0; b < REPLICATES; b++) {
+    for (size_t i = 0; i < nr; i++)
+      for (size_t j = 0; j < rr[i].shells; j++)
+        pick[i][j] = gsl_rng_uniform_int(rng, rr[i].shells);
+    spectrum_means(rr, nr, pick, 1, mean);
+    spectrum_stats(rr, nr, mean, boot + b * S_STATS);
+  }
+  size_t fewest = SIZE_MAX;
+  for (size_t i = 0; i < nr; i++)
+    fewest = rr[i].shells < fewest ? rr[i].shells : fewest;
+  static const struct {
+    int stat;
+    const char *id, *claim, *source, *why;
+    double reference;
+  } notes[] = {
+    { S_EXPONENT, "t0-mode-level-N-exponent",
+      "the white level of f_n(0) (mean over n = 9..30) against N at sigma = "
+      "20: its exponent", "shape disorder of fixed size per bead: -1/2 "
+      "(Poisson placement: 0)",
+      "a hypothesis about what sets f_n(0) (the claim is mode-exponent), "
+      "not a claim of the paper", -0.5 },
+    { S_SLOPE, "t0-mode-high-n-slope",
+      "f_n(0) against n over n = 9..30 at the largest radius: the slope of "
+      "ln f_n on ln n", "a white spectrum: 0 (the paper's n^-1: -1)",
+      "a hypothesis about what sets f_n(0), not a claim of the paper", 0 },
+    { S_POISSON, "t0-mode-over-poisson",
+      "the white level of f_n(0) at the largest radius over that of "
+      "Poisson placement, 0.886 R sqrt(2/(3N))/pi",
+      "Poisson placement: 1",
+      "a hypothesis about what sets f_n(0), not a claim of the paper", 1 },
+  };
+  char radii_text[200] = "";
+  for (size_t i = 0; i < nr; i++) {
+    size_t len = strlen(radii_text);
+    snprintf(radii_text + len, sizeof radii_text - len, "%s%zu",
+             i ? "," : "", rr[i].beads);
+  }
+  for (size_t c = 0; c < sizeof notes / sizeof notes[0]; c++) {
+    double col[REPLICATES];
+    size_t count = 0;
+    for (size_t b = 0; b < REPLICATES; b++)
+      if (isfinite(boot[b * S_STATS + notes[c].stat]))
+        col[count++] = boot[b * S_STATS + notes[c].stat];
+    char ci[160] = "no interval (fewer than 5 shells at a radius)";
+    if (fewest >= 5 && count == REPLICATES) {
+      qsort(col, count, sizeof *col, compare_doubles);
+      snprintf(ci, sizeof ci, "95%% percentile bootstrap CI [%.4g, %.4g] "
+               "over shells (%d resamples)", col[49], col[REPLICATES - 50],
+               REPLICATES);
+    }
+    char id[80], why[400], method[400];
+    snprintf(id, sizeof id, "%s-%s", notes[c].id, pname);
+    snprintf(why, sizeof why, "%s; %s", notes[c].why, ci);
+    snprintf(method, sizeof method, "f_n, n = 0..30 (Eq. 9), of the F = 0 "
+             "T = 0 steady state of %zu shells per N = %s (sigma = 20, the "
+             "sweep's seeds, %s preset), means per N", fewest, radii_text,
+             pname);
+    verify_note(run, &(verify_note_row) {
+      .id = id, .item = "26", .claim = notes[c].claim, .method = method,
+      .source = notes[c].source, .why = why, .unit = "",
+      .reference = notes[c].reference, .measured = est[notes[c].stat],
+      .se = NAN });
+  }
+done:
+  gsl_rng_free(rng);
+  free(boot);
+  free(pick_store);
+  free(built);
+  free(mean);
+}
+
 static int run_preset(verify_run *run, int preset, const double *radii,
                       size_t nr, size_t shells, FILE *table,
-                      const char *work, const int *parts_on, long jobs)
+                      FILE *spectrum, const char *work, const int *parts_on,
+                      long jobs)
 {
   const char *pname = shellbd_preset_name(preset);
   shellbd_sweep_plan plan;
@@ -978,6 +1213,9 @@ static int run_preset(verify_run *run, int preset, const double *radii,
   verify_info(run, "%s: own Eq. 3 fits of the independent curves: %zu "
               "constrained, %zu refused (both regimes not constrained)",
               pname, fitted_total, refused_total);
+
+  if (parts_on[PART_SPECTRUM])
+    spectrum_report(run, pname, rr, nr, spectrum);
 
   /* the estimates, then the bootstrap */
   double est[C_CLAIMS], per_radius[MAX_RADII * 7];
@@ -1214,6 +1452,23 @@ int main(void)
       verify_info(run, "cannot write paper_t0-shells.csv: the shell table "
                   "is not kept");
   }
+  FILE *spectrum = NULL;
+  if (dir != NULL && *dir) {
+    snprintf(path, sizeof path, "%s/paper_t0-spectrum.csv", dir);
+    spectrum = fopen(path, "w");
+    if (spectrum == NULL)
+      verify_info(run, "cannot write paper_t0-spectrum.csv: the spectra "
+                  "are not kept");
+  }
+  if (spectrum != NULL) {
+    fprintf(spectrum, "# paper_t0 (verify/paper_t0.c), %s tier: f_n "
+            "(Eq. 9), n = 0..%d, per shell, as built and at the F = 0 T = 0 "
+            "steady state\npreset,beads,radius,shell,state",
+            verify_tier_name(verify_tier_get()), NS - 1);
+    for (size_t n = 0; n < NS; n++)
+      fprintf(spectrum, ",f%zu", n);
+    fputc('\n', spectrum);
+  }
   if (table != NULL) {
     fprintf(table, "# paper_t0 (verify/paper_t0.c), %s tier: per shell, "
             "T = 0, tensions", verify_tier_name(verify_tier_get()));
@@ -1255,7 +1510,7 @@ int main(void)
   }
   /* SHELLBD_VERIFY_PAPER_T0_PARTS: the parts to run (default all); the
    * claims need only curve. */
-  int parts_on[N_PARTS] = { 1, 1, 1 };
+  int parts_on[N_PARTS] = { 1, 1, 1, 1 };
   env = getenv("SHELLBD_VERIFY_PAPER_T0_PARTS");
   if (env != NULL && *env) {
     char list[128];
@@ -1268,7 +1523,7 @@ int main(void)
         part++;
       if (part == N_PARTS) {
         verify_error(run, "paper-t0-parts", "-", "SHELLBD_VERIFY_PAPER_T0_"
-                     "PARTS: not one of curve, k1, follow");
+                     "PARTS: not one of curve, k1, follow, spectrum");
         return verify_end(run);
       }
       parts_on[part] = 1;
@@ -1298,11 +1553,13 @@ int main(void)
       failed = 1;
       continue;
     }
-    failed |= run_preset(run, preset, radii, nr, shells, table, work,
-                         parts_on, jobs);
+    failed |= run_preset(run, preset, radii, nr, shells, table, spectrum,
+                         work, parts_on, jobs);
   }
   if (scratch && remove_tree(work) != 0)
     verify_info(run, "cannot remove the temporary work directory");
+  if (spectrum != NULL && (ferror(spectrum) | (fclose(spectrum) != 0)))
+    verify_info(run, "paper_t0-spectrum.csv: write failed");
   if (table != NULL && fclose(table) != 0)
     verify_info(run, "paper_t0-shells.csv: write failed");
   (void) failed;

@@ -243,6 +243,24 @@ verify_verdict verify_replicate(verify_run *run, const verify_claim *c)
   return v;
 }
 
+void verify_note(verify_run *run, const verify_note_row *n)
+{
+  char r[32], m[32], s[32];
+  number(r, sizeof r, n->reference);
+  number(m, sizeof m, n->measured);
+  number(s, sizeof s, n->se);
+  printf("INFO [%s] %s\n", n->id, n->claim);
+  printf("    method:    %s\n", n->method);
+  printf("    reference: %s %s (%s)\n", r, n->unit, n->source);
+  printf("    measured:  %s +- %s %s\n", m, s, n->unit);
+  printf("    why no verdict: %s\n", n->why);
+  const char *values[15] = {
+    n->item, "info", verify_tier_name(run->tier), "INFO", n->claim, r, m, s,
+    "-", n->unit, n->source, n->why, n->method, "-", "-"
+  };
+  add_fields(run, n->id, values);
+}
+
 void verify_info(verify_run *run, const char *format, ...)
 {
   (void) run;

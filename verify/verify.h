@@ -94,6 +94,20 @@ verify_verdict verify_claim_verdict(const verify_claim *claim);
  * FAIL of the program). */
 verify_verdict verify_replicate(verify_run *run, const verify_claim *claim);
 
+/* A number the report shows without a verdict (kind info), e.g. a
+ * diagnostic or a comparison with a hypothesis rather than with the paper;
+ * `why` says why it decides nothing.  The row of verify/lib.sh's
+ * verify_note.  reference, se: NAN for none. */
+typedef struct {
+  const char *id, *item, *claim, *method;
+  const char *source;      /* of the reference value */
+  const char *why;         /* why no verdict */
+  const char *unit;
+  double reference, measured, se;
+} verify_note_row;
+
+void verify_note(verify_run *run, const verify_note_row *note);
+
 /* A line of context ("INFO ...") printed but not recorded. */
 void verify_info(verify_run *run, const char *format, ...)
   __attribute__((format(printf, 2, 3)));

@@ -24,4 +24,10 @@ typedef struct {
 int shellbd_observe(const shellbd_network *net, const double *r,
                     shellbd_observables *obs);
 
+/* f_n for n = 0 .. count - 1 (Eq. 9, the same sums as shellbd_observe's
+ * f[]), into f[count]: the spectrum beyond n = 8.  SHELLBD_EINVAL when the
+ * network has no shell bead. */
+int shellbd_observe_modes(const shellbd_network *net, const double *r,
+                          size_t count, double *f);
+
 #endif
