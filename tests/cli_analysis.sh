@@ -333,6 +333,16 @@ expect_usage "plot buckling: --branch beyond a file's branches" "smooth.csv has 
 new_case_dir
 expect_usage "plot scaling: one file only" "unexpected argument" \
   "$SHELLBD" plot scaling "$work/fits.csv" "$work/fits.csv" -o "$dir/f"
+# the paper's exponents beside ours (it gives no prefactors: each line is
+# drawn through the geometric centre of our points); the script holds the
+# plots twice, once per terminal (PNG, SVG)
+new_case_dir
+expect_success "plot scaling, script only" "$SHELLBD" plot scaling "$work/fits.csv" \
+  --no-render -o "$dir/s"
+check "plot scaling: the paper's R^1, R^1, R^-1, R^-0.25 as dashed lines" \
+  test "$(grep -o 'x\*\*(1) with lines dt 2' "$dir/s.gp" | wc -l)" -eq 4 \
+  -a "$(grep -o 'x\*\*(-1) with lines dt 2' "$dir/s.gp" | wc -l)" -eq 2 \
+  -a "$(grep -o 'x\*\*(-0.25) with lines dt 2' "$dir/s.gp" | wc -l)" -eq 2
 new_case_dir
 expect_usage "plot curve: at most 8 files" "unexpected argument" \
   "$SHELLBD" plot curve "$work/smooth.csv" "$work/smooth.csv" "$work/smooth.csv" \

@@ -1046,10 +1046,68 @@ done:
   free(mean);
 }
 
+/* ---- the mean curves as a sweep's curve.csv ---------------------------- */
+
+/* One branch of the mean curve over the shells of one radius, in the
+ * columns of a sweep's curve.csv (docs/formats.md) that `shellbd fit`,
+ * `scaling` and `plot curve` read: the mean extension and its SE over
+ * shells; strain = <L(F)>/<L(0)> - 1 with the ratio estimator's SE,
+ * SD_s(L_s(F) - (1 + strain) L_s(0)) / (sqrt(m) <L(0)>).  kT = 0.
+ * which: 0 independent, 1 continued up, 2 continued down. */
+static void write_branch(FILE *f, const char *pname, const radius_result *x,
+                         double kbond, int which)
+{
+  const size_t m = x->shells;
+  double L0 = 0;
+  for (size_t j = 0; j < m; j++)
+    L0 += (which == 0 ? x->s[j].L_ind[0] : x->s[j].L_up[0]) / (double) m;
+  for (size_t kk = 0; kk < NF; kk++) {
+    size_t k = which == 2 ? NF - 1 - kk : kk;
+    double mean = 0;
+    for (size_t j = 0; j < m; j++) {
+      const shell_result *s = &x->s[j];
+      mean += (which == 0 ? s->L_ind[k] : which == 1 ? s->L_up[k]
+                                                     : s->L_down[k])
+              / (double) m;
+    }
+    const double strain = mean / L0 - 1;
+    double var = 0, var_ratio = 0;
+    for (size_t j = 0; j < m; j++) {
+      const shell_result *s = &x->s[j];
+      double L = which == 0 ? s->L_ind[k] : which == 1 ? s->L_up[k]
+                                                       : s->L_down[k];
+      double l0 = which == 0 ? s->L_ind[0] : s->L_up[0];
+      var += (L - mean) * (L - mean);
+      double d = L - (1 + strain) * l0;
+      var_ratio += d * d;
+    }
+    double se = m > 1 ? sqrt(var / (double) (m - 1) / (double) m) : NAN;
+    double se_strain = m > 1 ? sqrt(var_ratio / (double) (m - 1)
+                                    / (double) m) / L0 : NAN;
+    fprintf(f, "%zu,%.17g,%.17g,0,%s,%.17g,%s%zu,%.17g,%.17g,%.17g,%.17g\n",
+            x->beads, x->radius, kbond, pname, tensions[k],
+            which == 0 ? "" : which == 1 ? "up," : "down,", m, mean, se,
+            strain, se_strain);
+  }
+}
+
+static void write_curves(const char *pname, const radius_result *rr,
+                         size_t nr, double kbond, FILE *curve, FILE *follow)
+{
+  for (size_t i = 0; i < nr; i++) {
+    if (curve != NULL)
+      write_branch(curve, pname, &rr[i], kbond, 0);
+    if (follow != NULL && isfinite(rr[i].s[0].L_up[0])) {
+      write_branch(follow, pname, &rr[i], kbond, 1);
+      write_branch(follow, pname, &rr[i], kbond, 2);
+    }
+  }
+}
+
 static int run_preset(verify_run *run, int preset, const double *radii,
                       size_t nr, size_t shells, FILE *table,
-                      FILE *spectrum, const char *work, const int *parts_on,
-                      long jobs)
+                      FILE *spectrum, FILE *curve, FILE *follow,
+                      const char *work, const int *parts_on, long jobs)
 {
   const char *pname = shellbd_preset_name(preset);
   shellbd_sweep_plan plan;
@@ -1202,6 +1260,7 @@ static int run_preset(verify_run *run, int preset, const double *radii,
                 s->k1_hessian, folds, first_fold, j_ind, at_ind, j_up, at_up,
                 hyst);
   }
+  const double kbond = items != NULL ? items[0].kbond : NAN;
   free(items);
   free(pd);
   if (failed) {
@@ -1216,6 +1275,8 @@ static int run_preset(verify_run *run, int preset, const double *radii,
 
   if (parts_on[PART_SPECTRUM])
     spectrum_report(run, pname, rr, nr, spectrum);
+  write_curves(pname, rr, nr, kbond, curve,
+               parts_on[PART_FOLLOW] ? follow : NULL);
 
   /* the estimates, then the bootstrap */
   double est[C_CLAIMS], per_radius[MAX_RADII * 7];
@@ -1452,6 +1513,31 @@ int main(void)
       verify_info(run, "cannot write paper_t0-shells.csv: the shell table "
                   "is not kept");
   }
+  /* the mean curves, for shellbd fit / scaling / plot */
+  FILE *curve = NULL, *follow = NULL;
+  if (dir != NULL && *dir) {
+    snprintf(path, sizeof path, "%s/paper_t0-curve.csv", dir);
+    curve = fopen(path, "w");
+    snprintf(path, sizeof path, "%s/paper_t0-follow.csv", dir);
+    follow = fopen(path, "w");
+    if (curve == NULL || follow == NULL)
+      verify_info(run, "cannot write paper_t0-curve.csv or "
+                  "paper_t0-follow.csv: the mean curves are not kept");
+  }
+  if (curve != NULL)
+    fprintf(curve, "# paper_t0 (verify/paper_t0.c), %s tier: the mean T = 0 "
+            "curve over shells per radius, each tension from the built "
+            "shell (the paper's protocol)\n# kT = 0: zero temperature\n"
+            "beads,radius,kbond,kT,preset,force,shells,extension,"
+            "extension_se,strain,strain_se\n",
+            verify_tier_name(verify_tier_get()));
+  if (follow != NULL)
+    fprintf(follow, "# paper_t0 (verify/paper_t0.c), %s tier: the mean T = 0 "
+            "curve over shells per radius by continuation up, then down\n"
+            "# kT = 0: zero temperature\n"
+            "beads,radius,kbond,kT,preset,force,direction,shells,extension,"
+            "extension_se,strain,strain_se\n",
+            verify_tier_name(verify_tier_get()));
   FILE *spectrum = NULL;
   if (dir != NULL && *dir) {
     snprintf(path, sizeof path, "%s/paper_t0-spectrum.csv", dir);
@@ -1554,10 +1640,14 @@ int main(void)
       continue;
     }
     failed |= run_preset(run, preset, radii, nr, shells, table, spectrum,
-                         work, parts_on, jobs);
+                         curve, follow, work, parts_on, jobs);
   }
   if (scratch && remove_tree(work) != 0)
     verify_info(run, "cannot remove the temporary work directory");
+  if (curve != NULL && (ferror(curve) | (fclose(curve) != 0)))
+    verify_info(run, "paper_t0-curve.csv: write failed");
+  if (follow != NULL && (ferror(follow) | (fclose(follow) != 0)))
+    verify_info(run, "paper_t0-follow.csv: write failed");
   if (spectrum != NULL && (ferror(spectrum) | (fclose(spectrum) != 0)))
     verify_info(run, "paper_t0-spectrum.csv: write failed");
   if (table != NULL && fclose(table) != 0)

@@ -639,15 +639,24 @@ static int plot_curve(const plot_options *o, plot_files *files)
 typedef struct {
   const char *data;
   shellbd_fit_power_result res[CLI_LAWS];
+  /* the paper's law, A_p R^alpha_p: the paper gives the exponent only, so
+   * the line is drawn through the geometric centre of our points */
+  double paper_prefactor[CLI_LAWS];
 } scaling_context;
 
-static void law_line(FILE *f, const shellbd_fit_power_result *r)
+static void law_line(FILE *f, const scaling_context *c, int q)
 {
+  const shellbd_fit_power_result *r = &c->res[q];
   fprintf(f, "%.10g*x**(%.10g) with lines lw 2 title ", r->prefactor,
           r->exponent);
   char title[160];
   snprintf(title, sizeof title, "R^(%.3f +- %.3f)", r->exponent,
            r->exponent_se);
+  gp_string(f, title);
+  fprintf(f, ", %.10g*x**(%.10g) with lines dt 2 lw 1.5 lc rgb 'black' "
+          "title ", c->paper_prefactor[q], cli_laws[q].paper_exponent);
+  snprintf(title, sizeof title, "paper: R^(%g), drawn through ours",
+           cli_laws[q].paper_exponent);
   gp_string(f, title);
 }
 
@@ -655,24 +664,24 @@ static void scaling_body(FILE *f, const void *context)
 {
   const scaling_context *c = context;
   fputs("set multiplot layout 1,3\nset logscale xy\nset xlabel 'R (a)'\n"
-        "set key bottom right\n", f);
+        "set key top left\n", f);
   fputs("set title 'B: crossover lengths'\nset ylabel 'l1, l2 (a)'\nplot ", f);
   gp_string(f, c->data);
   fputs(" using 1:2:3 with yerrorbars pt 7 lc 1 title 'l1', ", f);
-  law_line(f, &c->res[CLI_LAW_L1]);
+  law_line(f, c, CLI_LAW_L1);
   fputs(", \\\n     ", f);
   gp_string(f, c->data);
   fputs(" using 1:4:5 with yerrorbars pt 5 lc 2 title 'l2', ", f);
-  law_line(f, &c->res[CLI_LAW_L2]);
+  law_line(f, c, CLI_LAW_L2);
   fputs("\nset key top right\nset title 'C: k1/(sigma sqrt(kbond)) (Eq. 6)'\n"
         "set ylabel 'k1/(sigma sqrt(kbond))'\nplot ", f);
   gp_string(f, c->data);
   fputs(" using 1:6:7 with yerrorbars pt 7 lc 3 title 'fits', ", f);
-  law_line(f, &c->res[CLI_LAW_K1]);
+  law_line(f, c, CLI_LAW_K1);
   fputs("\nset title 'D: k2/kbond (Eq. 7)'\nset ylabel 'k2/kbond'\nplot ", f);
   gp_string(f, c->data);
   fputs(" using 1:8:9 with yerrorbars pt 7 lc 4 title 'fits', ", f);
-  law_line(f, &c->res[CLI_LAW_K2]);
+  law_line(f, c, CLI_LAW_K2);
   fputc('\n', f);
 }
 
@@ -693,6 +702,13 @@ static int plot_scaling(const plot_options *o, plot_files *files)
     if (status != SHELLBD_OK)
       rc = cli_usage_error(cmd, "%s: %s: %s", o->input, cli_laws[q].name,
                            err.message);
+    double mean_lnR = 0, mean_lny = 0;
+    for (size_t i = 0; i < fits->n; i++) {
+      mean_lnR += log(fits->radius[i]) / (double) fits->n;
+      mean_lny += log(fits->y[q][i]) / (double) fits->n;
+    }
+    ctx.paper_prefactor[q] =
+        exp(mean_lny - cli_laws[q].paper_exponent * mean_lnR);
   }
   FILE *data = NULL, *script = NULL;
   if (rc == CLI_EXIT_OK) rc = open_file(files, ".dat", &data);
