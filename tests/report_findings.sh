@@ -5,7 +5,10 @@
 #   2. a note whose quoted number matches its row to the digits written is
 #      accepted, one whose quoted number does not is refused (exit 1, the
 #      line named), so that a rerun cannot leave a stale sentence;
-#   3. the headline counts claims per tier and reading, INCONCLUSIVE too.
+#   3. the headline counts claims per tier and reading, INCONCLUSIVE too;
+#   4. the table claim by claim (verify/headline.txt) shows each reading's
+#      row, the full tier's where both tiers have one, and "not measured"
+#      where none has.
 srcdir=${srcdir:-.}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/report_findings.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
@@ -19,7 +22,9 @@ row() {  # id tier verdict measured ci_low ci_high
 { row k1-exponent-paper fast INCONCLUSIVE -1.254 -2.5 0.2
   row k2-exponent-authors-code fast "NOT REPRODUCED" -0.868 -0.95 -0.78; } > "$tmp/results/fast/g.tsv"
 row k1-exponent-paper full REPRODUCED -0.9712 -1.05 -0.9 > "$tmp/results/full/h.tsv"
+printf '# a comment\nEq. 6\t-1\tt0-k1-exponent\tk2-exponent\tk1-exponent\n' > "$tmp/headline"
 report() {  # findings -> status; the report in $tmp/out
+  SHELLBD_VERIFY_HEADLINE="$tmp/headline" \
   SHELLBD_VERIFY_FINDINGS=$1 SHELLBD_VERIFY_ARCHIVE="$tmp/archive" srcdir=$srcdir \
     sh "$srcdir/verify/report.sh" "$tmp/results" "g h" > "$tmp/out" 2> "$tmp/err"
 }
@@ -31,6 +36,8 @@ if report "$tmp/good"; then
   grep -q '| fast | paper | 0 | 0 | 1 |' "$tmp/out" || fail "headline: fast/paper should count 1 INCONCLUSIVE"
   grep -q '| fast | authors-code | 0 | 1 | 0 |' "$tmp/out" || fail "headline: fast/authors-code should count 1 NOT REPRODUCED"
   grep -q '| full | paper | 1 | 0 | 0 |' "$tmp/out" || fail "headline: full/paper should count 1 REPRODUCED"
+  grep -q '^| Eq. 6 | -1 | not measured | -0.868, CI \[-0.95, -0.78\]: \*\*NOT REPRODUCED\*\* (fast) | -0.9712, CI \[-1.05, -0.9\]: \*\*REPRODUCED\*\* (full) |$' "$tmp/out" \
+    || fail "the table claim by claim: $(grep '^| Eq. 6' "$tmp/out")"
 else
   fail "matching quotes refused: $(cat "$tmp/err")"
 fi

@@ -47,9 +47,11 @@ if [ -n "$missing" ]; then
   exit 1
 fi
 [ -f "$findings" ] || findings=/dev/null
+headline=${SHELLBD_VERIFY_HEADLINE:-$srcdir/verify/headline.txt}
+[ -f "$headline" ] || headline=/dev/null
 
 awk -F'\t' -v tiers="$tiers" -v partial="$partial" -v date="$(date -u +%Y-%m-%d)" \
-    -v findings="$findings" '
+    -v findings="$findings" -v headline="$headline" '
 function cell(s) { gsub(/\|/, "\\|", s); return s }
 function num(m, se, u) { return (se == "-" || se == "" ? m : m " ± " se) (u == "" ? "" : " " u) }
 function numeric(x) { return x ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
@@ -113,6 +115,62 @@ function presets(    i, j, id, a, b, d, se, differs, only, pairs, ndiffer) {
     print ""
     print "Measured under the paper preset only, in the tier shown (`paper_claims` and"
     print "`buckling_kt` add `authors-code` in their full tier): " only "."
+  }
+}
+# The scale of a row, from its method: "N = ..." or the "--radius ..." of a sweep.
+function row_scale(i,    m) {
+  if (match(f[i, 15], /N = [0-9][0-9,]*[0-9]/)) return substr(f[i, 15], RSTART, RLENGTH)
+  if (match(f[i, 15], /--radius [0-9][0-9.,]*/)) return "R = " substr(f[i, 15], RSTART + 9, RLENGTH - 9)
+  return ""
+}
+# The cell of the headline for the row of id (with the preset appended
+# unless the id exists as it is): estimate, CI, verdict, tier and scale.
+function hcell(id, preset,    i, j, s, best) {
+  if (id == "-") return "–"
+  # the row of the id with its preset, else as it is; a full-tier row
+  # before a fast one
+  for (j = 0; j < 2; j++) {
+    best = 0
+    for (i = 1; i <= n; i++)
+      if (f[i, 4] == "replication" && f[i, 1] == (j ? id : id "-" preset) \
+          && (!best || f[i, 5] == "full" && f[best, 5] != "full")) best = i
+    if (best) break
+  }
+  if (!best) return "not measured"
+  i = best
+  s = row_scale(i)
+  return sprintf("%s, CI %s: **%s** (%s%s%s)", num(f[i, 9], f[i, 10], f[i, 12]), ci(i), \
+    f[i, 6], f[i, 5], s == "" ? "" : ", " s, j ? ", either reading" : "")
+}
+# The T = 0 cell: the row of the paper preset, and that of authors-code where
+# the presets differ at T = 0 (the nucleus build)
+function t0cell(id,    a, i) {
+  a = hcell(id, "paper")
+  if (id == "-") return a
+  for (i = 1; i <= n; i++) if (f[i, 4] == "replication" && f[i, 1] == id "-authors-code")
+    return "paper: " a "<br>authors-code: " hcell(id, "authors-code")
+  return a
+}
+function headline_table(    line, part, m) {
+  m = 0
+  while ((getline line < headline) > 0) {
+    if (line ~ /^#/ || line == "") continue
+    if (split(line, part, "\t") != 5) continue
+    if (!m++) {
+      print ""
+      print "## The answer, claim by claim"
+      print ""
+      print "Each claim of the paper under each reading: the T = 0 tier (the paper preset),"
+      print "the authors-code reading and the paper reading at their temperatures; in each cell"
+      print "our estimate, its 95 % CI, the verdict, the tier (fast: tiny shells, decides"
+      print "nothing about the paper'\''s systems; full: the paper'\''s scale) and the sizes."
+      print "The rows behind the cells, with margins and methods, follow."
+      print ""
+      print "| claim | paper | T = 0 | authors-code | paper, thermal |"
+      print "|---|---|---|---|---|"
+    }
+    printf "| %s | %s | %s | %s | %s |\n", cell(part[1]), part[2], t0cell(part[3]), \
+      hcell(part[4], "authors-code"), hcell(part[5], "paper")
   }
 }
 BEGIN {
@@ -187,6 +245,7 @@ END {
     printf "| %s | %s | %d | %d | %d |\n", t, r == "either" ? "no preset named" : r, \
       count[t, r, "REPRODUCED"], count[t, r, "NOT REPRODUCED"], count[t, r, "INCONCLUSIVE"]
   }
+  headline_table()
   print ""
   print "## The paper'\''s claims"
   print ""
@@ -256,10 +315,16 @@ newest() {
     if [ -f "$results/$t/$1" ]; then echo $t; return; fi
   done
 }
+# paper_t0 keeps its tables beside its TSV: the build's full tier, else
+# the committed archive, else the fast tier
+t0_data=""
+for d in "$results/full" "$archive" "$results/fast"; do
+  if [ -f "$d/paper_t0-curve.csv" ] && [ -f "$d/paper_t0.tsv" ]; then t0_data=$d; break; fi
+done
 claims_tier=$(newest paper_claims.data/curve-paper.csv)
 nucleus_tier=$(newest nucleus_fig4.data/paper-filled.csv)
 kt_tier=$(newest buckling_kt.data/kT-paper.csv)
-[ -n "$claims_tier$nucleus_tier$kt_tier" ] || exit 0
+[ -n "$claims_tier$nucleus_tier$kt_tier$t0_data" ] || exit 0
 mkdir -p "$figures" || exit 1
 # the data go beside the figures, and plot runs there, so that the scripts
 # and data files name each other by relative paths only; each copy is
@@ -286,6 +351,40 @@ draw() {  # name title kind input...
   fi
   rm -f "$figures/$name.log"
 }
+if [ -n "$t0_data" ]; then
+  t0_tier=$(awk -F'\t' 'NR == 1 { print $5 }' "$t0_data/paper_t0.tsv")
+  keep "$t0_data" paper_t0-curve.csv paper_t0-shells.csv
+  links="[mean curves]($rel/paper_t0-curve.csv), [per shell]($rel/paper_t0-shells.csv)"
+  for table in paper_t0-follow.csv paper_t0-spectrum.csv; do
+    if [ -f "$t0_data/$table" ] && [ "$(grep -vc '^#' "$t0_data/$table")" -gt 1 ]; then
+      keep "$t0_data" "$table"
+      links="$links, [${table#paper_t0-}]($rel/$table)"
+    fi
+  done
+  radii=$(awk -F, '!/^#/ && $1 != "beads" { n[$1] = 1 } END { for (k in n) c++; print c + 0 }' "$t0_data/paper_t0-curve.csv")
+  echo "From the $t0_tier tier of \`paper_t0\` (T = 0, paper preset): the mean"
+  echo "curve over the shells of each of $radii radii, each tension's steady state from"
+  echo "the built shell; the Eq. 3 fits by \`shellbd fit --unweighted\` of the mean"
+  echo "curves (the fits the verdicts use), drawn by \`shellbd plot\`."
+  echo ""
+  echo "The data: $links."
+  echo ""
+  draw fig1a-t0 "Fig. 1A at T = 0, mean tension-strain curves with Eq. 3 fits" curve paper_t0-curve.csv \
+    --title "T = 0 tension-strain relations with Eq. 3 fits (Fig. 1A)"
+  if (cd "$figures" && "$SHELLBD" fit paper_t0-curve.csv --unweighted --skip-refused \
+        -o paper_t0-fits.csv > fit.log 2>&1); then
+    draw fig1bcd-t0 "Fig. 1B-D at T = 0, l1, l2, k1, k2 against R (dashed: the paper's exponents)" \
+      scaling paper_t0-fits.csv
+  else
+    echo "- Fig. 1B-D at T = 0: not drawn ($(tail -n 1 "$figures/fit.log"))"
+  fi
+  rm -f "$figures/fit.log"
+  if [ -f "$figures/paper_t0-follow.csv" ]; then
+    draw fig2c-t0 "Fig. 2C at T = 0, continuation up then down (hysteresis)" curve paper_t0-follow.csv \
+      --title "T = 0 tension-strain relations, continued up and down"
+  fi
+  echo ""
+fi
 if [ -n "$claims_tier" ]; then
   keep "$results/$claims_tier/paper_claims.data" curve-paper.csv \
     curve-paper-shells.csv fits-paper.csv
