@@ -251,8 +251,10 @@ static int run_follow(shellbd_zerot *z, const shellbd_network *net,
 /* spectrum: f_n, n = 0..30, of the built shell and of its F = 0 steady
  * state, to tell what sets f_n(0): placement (Poisson placement gives
  * <f_n> ~ 0.886 R sqrt(2/(3N))/pi for every n, constant in N at fixed
- * sigma) or short-range shape disorder (a flat spectrum up to n ~ sqrt(N)
- * whose level falls as N^-1/2 at fixed disorder per bead). */
+ * sigma; the built shell is the placement), short-range shape disorder (a
+ * flat spectrum below the bead granularity whose level falls as N^-1/2 at
+ * fixed disorder per bead), or the relaxation of the built shell's
+ * prestress (the relaxed level above the built one). */
 static int run_spectrum(shellbd_zerot *z, const shellbd_network *net,
                         double *r, shell_result *out, shellbd_error *err)
 {
@@ -892,11 +894,13 @@ static void spectrum_means(const radius_result *rr, size_t nr, size_t **pick,
   }
 }
 
-/* The white level (the mean of f_n over n = 9..30), its exponent on N over
- * the radii, the slope of ln f_n on ln n over 9..30 at the largest radius
- * and the level over the Poisson one there. */
-enum { S_EXPONENT, S_SLOPE, S_POISSON, S_STATS };
-static const size_t white_first = 9;
+/* The level of f_n(0) (its mean over the paper's n = 2..8), its exponent
+ * on N over the radii; at the largest radius the slope of ln f_n on ln n
+ * over n = 2..floor(pi R) (the spectrum below the bead granularity: about
+ * 2 pi R / 0.8 beads go round the equator, and f_n rises towards the
+ * Poisson level as n approaches that count), the level over the Poisson
+ * one, and the level of the built shells over that of the relaxed. */
+enum { S_EXPONENT, S_SLOPE, S_POISSON, S_BUILT, S_STATS };
 
 static double poisson_level(size_t beads, double radius)
 {
@@ -906,25 +910,40 @@ static double poisson_level(size_t beads, double radius)
          / M_PI;
 }
 
+static size_t granularity_band(double radius)
+{
+  size_t top = (size_t) floor(M_PI * radius);
+  return top > NS - 1 ? NS - 1 : top < 3 ? 3 : top;
+}
+
+static double band_level(const double *f)
+{
+  double w = 0;
+  for (size_t n = 2; n <= 8; n++)
+    w += f[n] / 7.0;
+  return w;
+}
+
 static void spectrum_stats(const radius_result *rr, size_t nr,
-                           double (*mean)[NS], double *out)
+                           double (*mean)[NS], double (*built)[NS],
+                           double *out)
 {
   double lnN[MAX_RADII], lnW[MAX_RADII], lnn[NS], lf[NS];
   for (size_t i = 0; i < nr; i++) {
-    double w = 0;
-    for (size_t n = white_first; n < NS; n++)
-      w += mean[i][n] / (double) (NS - white_first);
     lnN[i] = log((double) rr[i].beads);
-    lnW[i] = log(w);
-    if (i + 1 == nr)
-      out[S_POISSON] = w / poisson_level(rr[i].beads, rr[i].radius);
+    lnW[i] = log(band_level(mean[i]));
   }
+  const size_t last = nr - 1;
   out[S_EXPONENT] = nr >= 2 ? slope(lnN, lnW, nr) : NAN;
-  for (size_t n = white_first; n < NS; n++) {
-    lnn[n - white_first] = log((double) n);
-    lf[n - white_first] = log(mean[nr - 1][n]);
+  out[S_POISSON] = band_level(mean[last])
+                   / poisson_level(rr[last].beads, rr[last].radius);
+  out[S_BUILT] = band_level(built[last]) / band_level(mean[last]);
+  const size_t top = granularity_band(rr[last].radius);
+  for (size_t n = 2; n <= top; n++) {
+    lnn[n - 2] = log((double) n);
+    lf[n - 2] = log(mean[last][n]);
   }
-  out[S_SLOPE] = slope(lnn, lf, NS - white_first);
+  out[S_SLOPE] = slope(lnn, lf, top - 1);
 }
 
 static void spectrum_report(verify_run *run, const char *pname,
@@ -968,7 +987,7 @@ static void spectrum_report(verify_run *run, const char *pname,
       }
   }
   double est[S_STATS];
-  spectrum_stats(rr, nr, mean, est);
+  spectrum_stats(rr, nr, mean, built, est);
   size_t *pick[MAX_RADII];
   char key[64];
   snprintf(key, sizeof key, "paper_t0/spectrum/%s", pname);
@@ -980,7 +999,8 @@ static void spectrum_report(verify_run *run, const char *pname,
       for (size_t j = 0; j < rr[i].shells; j++)
         pick[i][j] = gsl_rng_uniform_int(rng, rr[i].shells);
     spectrum_means(rr, nr, pick, 1, mean);
-    spectrum_stats(rr, nr, mean, boot + b * S_STATS);
+    spectrum_means(rr, nr, pick, 0, built);
+    spectrum_stats(rr, nr, mean, built, boot + b * S_STATS);
   }
   size_t fewest = SIZE_MAX;
   for (size_t i = 0; i < nr; i++)
@@ -991,19 +1011,25 @@ static void spectrum_report(verify_run *run, const char *pname,
     double reference;
   } notes[] = {
     { S_EXPONENT, "t0-mode-level-N-exponent",
-      "the white level of f_n(0) (mean over n = 9..30) against N at sigma = "
-      "20: its exponent", "shape disorder of fixed size per bead: -1/2 "
+      "the level of f_n(0) (its mean over n = 2..8) against N at sigma = 20: "
+      "its exponent", "shape disorder of fixed size per bead: -1/2 "
       "(Poisson placement: 0)",
       "a hypothesis about what sets f_n(0) (the claim is mode-exponent), "
       "not a claim of the paper", -0.5 },
-    { S_SLOPE, "t0-mode-high-n-slope",
-      "f_n(0) against n over n = 9..30 at the largest radius: the slope of "
-      "ln f_n on ln n", "a white spectrum: 0 (the paper's n^-1: -1)",
+    { S_SLOPE, "t0-mode-band-slope",
+      "f_n(0) against n over n = 2..floor(pi R) (below the bead "
+      "granularity) at the largest radius: the slope of ln f_n on ln n",
+      "a white spectrum: 0 (the paper's n^-1: -1)",
       "a hypothesis about what sets f_n(0), not a claim of the paper", 0 },
     { S_POISSON, "t0-mode-over-poisson",
-      "the white level of f_n(0) at the largest radius over that of "
+      "the level of f_n(0) (n = 2..8) at the largest radius over that of "
       "Poisson placement, 0.886 R sqrt(2/(3N))/pi",
       "Poisson placement: 1",
+      "a hypothesis about what sets f_n(0), not a claim of the paper", 1 },
+    { S_BUILT, "t0-mode-built-over-relaxed",
+      "the level of f_n (n = 2..8) of the built shells over that of their "
+      "F = 0 steady states, at the largest radius",
+      "placement alone sets f_n(0): 1",
       "a hypothesis about what sets f_n(0), not a claim of the paper", 1 },
   };
   char radii_text[200] = "";
