@@ -3,14 +3,16 @@
 # work directory and goes on from there (issue 26: a full tier of tens of
 # CPU hours runs across sessions).  The claims and the per-shell table are
 # the same bits however the tasks were run: two processes into a work
-# directory, one process in a temporary one, and resumed after a result was
-# lost; a result that is not the task's and a plan that is another study's
-# are refused with a message naming the file.  Only the CPU-time columns of
+# directory, one process in a temporary one, resumed after a result was
+# lost, and two runs at once on one work directory (each task computed
+# once; a claim left by a process that has gone is taken over); a result
+# that is not the task's and a plan that is another study's are refused
+# with a message naming the file.  Only the CPU-time columns of
 # the per-shell table may differ.  Last line: "N passed, M failed".
 set -u
 PAPER_T0=${PAPER_T0:-${abs_top_builddir:-.}/verify/paper_t0}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/shellbd-paper-t0.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT
+trap '[ -n "${KEEP:-}" ] || rm -rf "$tmp"' EXIT
 passed=0 failed=0
 ok() { echo "PASS: $1"; passed=$((passed + 1)); }
 bad() { echo "FAIL: $1"; failed=$((failed + 1)); }
@@ -51,6 +53,21 @@ if [ $? -eq 0 ] && grep -q '^INFO paper: 1 tasks to run' "$tmp/resumed.log" && s
   ok "resumed after losing one result: that task alone is run again, the same bits"
 else
   bad "resumed: $(grep 'tasks to run' "$tmp/resumed.log") $(tail -n 3 "$tmp/resumed.log")"
+fi
+# two runs at once on a fresh work directory, and a stale claim: a file
+# naming a process that has exited
+mkdir -p "$tmp/work2/paper_t0/paper-N97" || exit 1
+sh -c 'echo $$' > "$tmp/work2/paper_t0/paper-N97/claim-k1-s0"
+run a "$tmp/work2" 1 & pa=$!
+run b "$tmp/work2" 1 & pb=$!
+wait $pa; sa=$?
+wait $pb; sb=$?
+done_lines=$(cat "$tmp/a.log" "$tmp/b.log" | grep -c ': \(curve\|k1\) done,')
+if [ $sa -eq 0 ] && [ $sb -eq 0 ] && same two a && same two b && [ "$done_lines" -eq 8 ] \
+   && [ -z "$(ls "$tmp/work2/paper_t0/paper-N97" | grep '^claim-')" ]; then
+  ok "two runs at once: the same bits, each of the 8 tasks computed once, the stale claim taken over"
+else
+  bad "two runs at once: status $sa $sb, $done_lines tasks computed (8 expected): $(tail -n 2 "$tmp/a.log" "$tmp/b.log")"
 fi
 f="$tmp/work/paper_t0/paper-N80/result-curve-s0.csv"
 sed 's/^L_ind,18,/L_ind,17,/' "$f" > "$tmp/bad.csv" && cp "$tmp/bad.csv" "$f" || exit 1

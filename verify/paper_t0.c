@@ -60,6 +60,7 @@
 #include <fcntl.h>
 #include <dirent.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -320,10 +321,13 @@ static int run_part(int part, const shellbd_network *net, shell_result *out,
  * where it was, and verify/partial.sh keeps and restores these directories
  * (plan.txt and result-*) as it does a sweep's, keyed by the program's
  * fingerprint.  A directory whose plan.txt is not this run's is another
- * study and is refused.  Tasks are taken in the order curve, k1, follow and
- * by radius from the smallest, by SHELLBD_VERIFY_JOBS processes (default
- * 1) that claim a task by creating its claim file; a task's numbers do not
- * depend on which process ran it or on how many there were. */
+ * study and is refused.  Tasks are taken in the order curve, spectrum, k1,
+ * follow and by radius from the smallest, by SHELLBD_VERIFY_JOBS processes
+ * (default 1) that claim a task by creating its claim file with their
+ * process id; several runs may share a work directory (a task claimed by a
+ * running process is waited for, one whose claimer has gone is taken
+ * over), and a task's numbers do not depend on which process ran it or on
+ * how many there were. */
 
 typedef struct {
   char dir[1024];
@@ -696,7 +700,20 @@ static int work_tasks(const shellbd_sweep_plan *plan, int preset,
                   strerror(errno));
           return 1;
         }
-        close(fd);
+        /* the claimer's process id: a claim whose process has gone is
+         * stale (claim_alive) */
+        char pid_text[32];
+        int len = snprintf(pid_text, sizeof pid_text, "%ld\n",
+                           (long) getpid());
+        if (write(fd, pid_text, (size_t) len) != len) {
+          fprintf(stderr, "paper_t0: %s: cannot write\n", path);
+          close(fd);
+          return 1;
+        }
+        if (close(fd) != 0) {
+          fprintf(stderr, "paper_t0: %s: cannot write\n", path);
+          return 1;
+        }
         const shellbd_sweep_task *task = &items[i * shells + j];
         shell_result s = { .seed = task_seed(plan, task) };
         shellbd_error err = { 0 };
@@ -721,26 +738,75 @@ static int work_tasks(const shellbd_sweep_plan *plan, int preset,
   return 0;
 }
 
-/* Run the pending tasks with `jobs` processes; 0, or 1. */
-static int run_tasks(const shellbd_sweep_plan *plan, int preset,
-                     const char *pname, const shellbd_sweep_task *items,
-                     const point_dir *pd, size_t nr, size_t shells,
-                     const int *parts_on, long jobs)
+/* Is the claim at path held by a running process?  A claim names its
+ * process (work_tasks); one whose process has gone (killed, a session
+ * ended) or that names none is stale. */
+static int claim_alive(const char *path)
+{
+  char text[32];
+  if (slurp(path, text, sizeof text) != 0)
+    return 0;
+  char *end;
+  errno = 0;
+  long pid = strtol(text, &end, 10);
+  if (end == text || *end != '\n' || errno != 0 || pid <= 0)
+    return 0;
+  if ((pid_t) pid == getpid())
+    return 0; /* our own, of a task we have finished */
+  return kill((pid_t) pid, 0) == 0 || errno == EPERM;
+}
+
+/* Count the enabled tasks without a result, removing stale claims; those
+ * claimed by another running process (another run on the same work
+ * directory) in *elsewhere; a claim beside a finished task's result is
+ * removed unless its process runs.  0, or 1 after a message. */
+static int scan_tasks(const point_dir *pd, size_t nr, size_t shells,
+                      const int *parts_on, size_t *pending,
+                      size_t *elsewhere)
 {
   char path[1100];
-  size_t pending = 0;
+  *pending = *elsewhere = 0;
   for (int part = 0; part < N_PARTS; part++)
     for (size_t i = 0; parts_on[part] && i < nr; i++)
       for (size_t j = 0; j < shells; j++) {
+        result_path(path, sizeof path, &pd[i], part, j);
+        int finished = access(path, F_OK) == 0;
         claim_path(path, sizeof path, &pd[i], part, j);
+        if (finished) {  /* a claim left beside a result is spent */
+          if (!claim_alive(path) && remove(path) != 0 && errno != ENOENT) {
+            fprintf(stderr, "paper_t0: %s: cannot remove: %s\n", path,
+                    strerror(errno));
+            return 1;
+          }
+          continue;
+        }
+        if (claim_alive(path)) {
+          (*elsewhere)++;
+          continue;
+        }
         if (remove(path) != 0 && errno != ENOENT) {
           fprintf(stderr, "paper_t0: %s: cannot remove: %s\n", path,
                   strerror(errno));
           return 1;
         }
-        result_path(path, sizeof path, &pd[i], part, j);
-        pending += access(path, F_OK) != 0;
+        (*pending)++;
       }
+  return 0;
+}
+
+/* Run the pending tasks with `jobs` processes, then wait for those that
+ * another run is computing; 0, or 1. */
+static int run_tasks(const shellbd_sweep_plan *plan, int preset,
+                     const char *pname, const shellbd_sweep_task *items,
+                     const point_dir *pd, size_t nr, size_t shells,
+                     const int *parts_on, long jobs)
+{
+  size_t pending, elsewhere;
+  if (scan_tasks(pd, nr, shells, parts_on, &pending, &elsewhere) != 0)
+    return 1;
+  if (elsewhere > 0)
+    printf("INFO %s: %zu tasks are being computed by another run on this "
+           "work directory\n", pname, elsewhere);
   printf("INFO %s: %zu tasks to run (%zu radii x %zu shells x the parts), "
          "by %ld processes\n", pname, pending, nr, shells,
          jobs < (long) pending ? jobs : (long) pending);
@@ -780,12 +846,19 @@ static int run_tasks(const shellbd_sweep_plan *plan, int preset,
         failed = 1;
     }
   }
-  for (int part = 0; part < N_PARTS; part++)
-    for (size_t i = 0; parts_on[part] && i < nr; i++)
-      for (size_t j = 0; j < shells; j++) {
-        claim_path(path, sizeof path, &pd[i], part, j);
-        remove(path);
-      }
+  /* our claims are stale now; wait for tasks another run holds, and
+   * compute those whose claimer has gone */
+  while (!failed) {
+    if (scan_tasks(pd, nr, shells, parts_on, &pending, &elsewhere) != 0)
+      return 1;
+    if (pending > 0)
+      failed = work_tasks(plan, preset, pname, items, pd, nr, shells,
+                          parts_on);
+    else if (elsewhere > 0)
+      sleep(10);
+    else
+      break;
+  }
   return failed;
 }
 
