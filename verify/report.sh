@@ -361,28 +361,42 @@ if [ -n "$t0_data" ]; then
       links="$links, [${table#paper_t0-}]($rel/$table)"
     fi
   done
-  radii=$(awk -F, '!/^#/ && $1 != "beads" { n[$1] = 1 } END { for (k in n) c++; print c + 0 }' "$t0_data/paper_t0-curve.csv")
-  echo "From the $t0_tier tier of \`paper_t0\` (T = 0, paper preset): the mean"
-  echo "curve over the shells of each of $radii radii, each tension's steady state from"
-  echo "the built shell; the Eq. 3 fits by \`shellbd fit --unweighted\` of the mean"
-  echo "curves (the fits the verdicts use), drawn by \`shellbd plot\`."
+  presets=$(awk -F, '!/^#/ && $1 != "beads" && !seen[$5]++ { print $5 }' "$t0_data/paper_t0-curve.csv")
+  echo "From the $t0_tier tier of \`paper_t0\` (T = 0): per preset, the mean curve"
+  echo "over the shells of each radius, each tension's steady state from the built"
+  echo "shell; the Eq. 3 fits by \`shellbd fit --unweighted\` of the mean curves (the"
+  echo "fits the verdicts use), drawn by \`shellbd plot\`."
   echo ""
   echo "The data: $links."
   echo ""
-  draw fig1a-t0 "Fig. 1A at T = 0, mean tension-strain curves with Eq. 3 fits" curve paper_t0-curve.csv \
-    --title "T = 0 tension-strain relations with Eq. 3 fits (Fig. 1A)"
-  if (cd "$figures" && "$SHELLBD" fit paper_t0-curve.csv --unweighted --skip-refused \
-        -o paper_t0-fits.csv > fit.log 2>&1); then
-    draw fig1bcd-t0 "Fig. 1B-D at T = 0, l1, l2, k1, k2 against R (dashed: the paper's exponents)" \
-      scaling paper_t0-fits.csv
-  else
-    echo "- Fig. 1B-D at T = 0: not drawn ($(tail -n 1 "$figures/fit.log"))"
-  fi
-  rm -f "$figures/fit.log"
-  if [ -f "$figures/paper_t0-follow.csv" ]; then
-    draw fig2c-t0 "Fig. 2C at T = 0, continuation up then down (hysteresis)" curve paper_t0-follow.csv \
-      --title "T = 0 tension-strain relations, continued up and down"
-  fi
+  for preset in $presets; do
+    case $preset in *[!a-z-]*) continue ;; esac
+    suffix=""
+    [ "$preset" = paper ] || suffix=-$preset
+    for table in curve follow; do
+      [ -f "$figures/paper_t0-$table.csv" ] || continue
+      awk -F, -v p="$preset" '/^#/ || $1 == "beads" || $5 == p' "$figures/paper_t0-$table.csv" \
+        > "$figures/paper_t0-$table-$preset.csv" || exit 1
+    done
+    radii=$(awk -F, '!/^#/ && $1 != "beads" { n[$1] = 1 } END { for (k in n) c++; print c + 0 }' \
+      "$figures/paper_t0-curve-$preset.csv")
+    shells=$(awk -F, '!/^#/ && $1 != "beads" { print $7; exit }' "$figures/paper_t0-curve-$preset.csv")
+    draw "fig1a-t0$suffix" "Fig. 1A at T = 0 ($preset preset, $radii radii, $shells shells each), mean tension-strain curves with Eq. 3 fits" \
+      curve "paper_t0-curve-$preset.csv" --title "T = 0 tension-strain relations with Eq. 3 fits (Fig. 1A), $preset preset"
+    if (cd "$figures" && "$SHELLBD" fit "paper_t0-curve-$preset.csv" --unweighted --skip-refused \
+          -o "paper_t0-fits-$preset.csv" > fit.log 2>&1); then
+      draw "fig1bcd-t0$suffix" "Fig. 1B-D at T = 0 ($preset preset, $radii radii, $shells shells each), l1, l2, k1, k2 against R (dashed: the paper's exponents)" \
+        scaling "paper_t0-fits-$preset.csv"
+    else
+      echo "- Fig. 1B-D at T = 0 ($preset preset): not drawn ($(tail -n 1 "$figures/fit.log"))"
+    fi
+    rm -f "$figures/fit.log"
+    if [ -f "$figures/paper_t0-follow-$preset.csv" ] \
+       && [ "$(grep -vc '^#' "$figures/paper_t0-follow-$preset.csv")" -gt 1 ]; then
+      draw "fig2c-t0$suffix" "Fig. 2C at T = 0 ($preset preset), continuation up then down (hysteresis)" \
+        curve "paper_t0-follow-$preset.csv" --title "T = 0 tension-strain relations, continued up and down, $preset preset"
+    fi
+  done
   echo ""
 fi
 if [ -n "$claims_tier" ]; then
