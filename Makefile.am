@@ -23,6 +23,7 @@ LIB_SOURCES = \
 	src/network_io.c \
 	src/neighbours.c \
 	src/forces.c \
+	src/forces_merged.c \
 	src/preset.c \
 	src/build.c \
 	src/bd.c \
@@ -44,7 +45,10 @@ LIB_SOURCES = \
 # Headers of the library's sources that are not installed.
 LIB_PRIVATE_HEADER_FILES = \
 	src/sundials_compat.h \
-	src/cholesky.h
+	src/cholesky.h \
+	src/pair.h \
+	src/forces_internal.h \
+	src/forces_merged.h
 
 # Installed as $(includedir)/shellbd/NAME.h.
 PUBLIC_HEADER_FILES = \
@@ -125,6 +129,7 @@ CHECK_TESTS = \
 	tests/check_util \
 	tests/check_network \
 	tests/check_forces \
+	tests/check_forces_merged \
 	tests/check_build \
 	tests/check_observe \
 	tests/check_fit \

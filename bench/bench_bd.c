@@ -15,12 +15,13 @@
  *   speedup  the first configuration's step time over this one's, the
  *            median of per-block ratios of step blocks interleaved across
  *            the configurations (the same run, the same load);
- *   forces   shellbd_forces_compute alone on a valid neighbour list, as
- *            the step calls it (bonds, pairs and the O(N) rebuild check;
- *            no energy; bonded pairs merged into the bond pass,
- *            shellbd_forces_merge_bonds);
- *   all      the same on a list that holds every pair (the repulsion of
- *            bonded pairs in the pair pass, as before the merge);
+ *   forces   the step's force evaluation alone on a valid neighbour list
+ *            (shellbd_forces_merged_compute: bonds with their pairs'
+ *            repulsion, the other pairs and the O(N) rebuild check; no
+ *            energy);
+ *   all      shellbd_forces_compute, the reference, on the same list (the
+ *            repulsion of bonded pairs in the pair pass, as before the
+ *            merge);
  *   check    shellbd_neighbours_update on a valid list (the rebuild check);
  *   rebuild  one full rebuild of the list (invalidate + update);
  * each as ns per bead (per bead-step), the median over --repeats timed
@@ -67,6 +68,7 @@
 #include "shellbd/neighbours.h"
 #include "shellbd/noise.h"
 #include "shellbd/rng.h"
+#include "forces_merged.h"
 
 #define MAX_SIZES 16
 #define MAX_RNGS 8
@@ -212,19 +214,33 @@ static size_t contacts(const shellbd_network *net, const double *r,
   return in;
 }
 
-/* CPU seconds of block force evaluations at r on nl into *seconds (the
- * list, built at an earlier r, is rebuilt first, untimed).  Returns 0, or
- * -1 if an evaluation failed. */
-static int time_forces(const shellbd_network *net, const double *r,
-                       shellbd_neighbours *nl, double *f, long block,
-                       double *seconds)
+/* One force evaluation at r: by the step's fast path when merged is not
+ * NULL, else by the reference on nl. */
+static int evaluate(const shellbd_network *net, const double *r,
+                    shellbd_forces_merged *merged, shellbd_neighbours *nl,
+                    double *f)
 {
-  shellbd_neighbours_invalidate(nl);
-  if (shellbd_neighbours_update(nl, r) != SHELLBD_OK)
+  return merged != NULL
+             ? shellbd_forces_merged_compute(merged, net, r, 0.0, f, NULL)
+             : shellbd_forces_compute(net, r, 0.0, nl, f, NULL);
+}
+
+/* CPU seconds of block force evaluations at r into *seconds, by the fast
+ * path (merged) or the reference on nl (merged NULL); the list, built at an
+ * earlier r, is rebuilt first, untimed.  Returns 0, or -1 if an evaluation
+ * failed. */
+static int time_forces(const shellbd_network *net, const double *r,
+                       shellbd_forces_merged *merged, shellbd_neighbours *nl,
+                       double *f, long block, double *seconds)
+{
+  shellbd_neighbours_invalidate(merged != NULL
+                                    ? shellbd_forces_merged_neighbours(merged)
+                                    : nl);
+  if (evaluate(net, r, merged, nl, f) != SHELLBD_OK)
     return -1;
   double t = cpu_seconds();
   for (long s = 0; s < block; s++)
-    if (shellbd_forces_compute(net, r, 0.0, nl, f, NULL) != SHELLBD_OK)
+    if (evaluate(net, r, merged, nl, f) != SHELLBD_OK)
       return -1;
   *seconds = cpu_seconds() - t;
   return 0;
@@ -269,13 +285,14 @@ static int measure_rng(const shellbd_network *net, const char *config,
   shellbd_bd *bd = shellbd_bd_alloc(net, rng_name, 1, skin, &err);
   shellbd_noise *floor_rng = shellbd_noise_alloc(rng_name, 2, &err);
   shellbd_neighbours *twin = shellbd_forces_neighbours_alloc(net, skin);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, skin);
+  shellbd_forces_merged *merged = shellbd_forces_merged_alloc(net, skin, &err);
   shellbd_neighbours *all = shellbd_forces_neighbours_alloc(net, skin);
   double *r = malloc(3 * n * sizeof *r), *buf = malloc(3 * n * sizeof *buf);
   int status = 1;
-  if (bd == NULL || floor_rng == NULL || twin == NULL || nl == NULL
-      || all == NULL || r == NULL || buf == NULL
-      || shellbd_forces_merge_bonds(nl, net) != SHELLBD_OK) {
+  shellbd_neighbours *nl =
+      merged != NULL ? shellbd_forces_merged_neighbours(merged) : NULL;
+  if (bd == NULL || floor_rng == NULL || twin == NULL || merged == NULL
+      || all == NULL || r == NULL || buf == NULL) {
     fprintf(stderr, "bench_bd: %s: %s\n", rng_name,
             err.message[0] ? err.message : "out of memory");
     goto done;
@@ -331,8 +348,8 @@ static int measure_rng(const shellbd_network *net, const char *config,
     sink += buf[3 * n - 1];
     ratio[rep] = step[rep] / fl[rep];
 
-    if (time_forces(net, r, nl, f, block, &forces[rep])
-        || time_forces(net, r, all, f, block, &forces_all[rep]))
+    if (time_forces(net, r, merged, NULL, f, block, &forces[rep])
+        || time_forces(net, r, NULL, all, f, block, &forces_all[rep]))
       goto done;
     forces[rep] *= per;
     forces_all[rep] *= per;
@@ -365,7 +382,7 @@ static int measure_rng(const shellbd_network *net, const char *config,
 done:
   free(r);
   free(buf);
-  shellbd_neighbours_free(nl);
+  shellbd_forces_merged_free(merged);
   shellbd_neighbours_free(all);
   shellbd_neighbours_free(twin);
   shellbd_noise_free(floor_rng);

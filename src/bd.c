@@ -8,22 +8,23 @@
  * with a non-finite coordinate or a bead moved farther than
  * SHELLBD_BD_MAX_DISPLACEMENT copies start back, so a failed step leaves r
  * as it was.  The step computes forces only; the energy at start is
- * computed when shellbd_bd_energy asks for it.  The workspace's neighbour
- * list merges bonds (shellbd_forces_merge_bonds): the forces are those of
- * forces.h to round-off. */
+ * computed when shellbd_bd_energy asks for it.  The forces are computed by
+ * the fast path of forces_merged.h (bonded pairs' repulsion in the bond
+ * pass): those of forces.h to round-off. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "shellbd/bd.h"
 #include "shellbd/noise.h"
+#include "forces_merged.h"
 #include "shellbd/streams.h"
 
 struct shellbd_bd {
   size_t n;
   shellbd_noise *noise;
   uint64_t stage, step; /* the counter of the next step's noise */
-  shellbd_neighbours *nl;
+  shellbd_forces_merged *eval; /* the force evaluation, with its neighbour list */
   double *force;   /* 3n, at start */
   double *start;   /* 3n: r at the start of the last step */
   double *xi;      /* 3n: the last step's standard Gaussians */
@@ -56,21 +57,18 @@ shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
     free(bd);
     return NULL;
   }
-  bd->nl = shellbd_forces_neighbours_alloc(net, skin);
+  bd->eval = shellbd_forces_merged_alloc(net, skin, err);
+  if (bd->eval == NULL) {
+    shellbd_bd_free(bd);
+    return NULL;
+  }
   bd->force = malloc(3 * bd->n * sizeof *bd->force);
   bd->start = malloc(3 * bd->n * sizeof *bd->start);
   bd->xi = malloc(3 * bd->n * sizeof *bd->xi);
-  if (bd->nl == NULL || bd->force == NULL || bd->start == NULL
+  if (bd->force == NULL || bd->start == NULL
       || bd->xi == NULL) {
     shellbd_bd_free(bd);
     shellbd_error_set(err, SHELLBD_ENOMEM, "BD workspace: out of memory");
-    return NULL;
-  }
-  int status = shellbd_forces_merge_bonds(bd->nl, net);
-  if (status != SHELLBD_OK) {
-    shellbd_bd_free(bd);
-    shellbd_error_set(err, status, "BD workspace: bonded pairs: %s",
-                      shellbd_strerror(status));
     return NULL;
   }
   return bd;
@@ -81,7 +79,7 @@ void shellbd_bd_free(shellbd_bd *bd)
   if (bd == NULL)
     return;
   shellbd_noise_free(bd->noise);
-  shellbd_neighbours_free(bd->nl);
+  shellbd_forces_merged_free(bd->eval);
   free(bd->force);
   free(bd->start);
   free(bd->xi);
@@ -124,8 +122,8 @@ int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
   bd->net = net;
   bd->tension = p->tension;
   bd->energy_known = 0;
-  int status = shellbd_forces_compute(net, start, p->tension, bd->nl,
-                                      bd->force, NULL);
+  int status = shellbd_forces_merged_compute(bd->eval, net, start,
+                                             p->tension, bd->force, NULL);
   if (status != SHELLBD_OK)
     return shellbd_error_set(err, status, "step %llu: %s", bd->steps + 1,
                              status == SHELLBD_EBLOWUP
@@ -196,8 +194,9 @@ const shellbd_energy *shellbd_bd_energy(shellbd_bd *bd)
   if (bd->net == NULL)
     return NULL;
   if (!bd->energy_known) {
-    if (shellbd_forces_compute(bd->net, bd->start, bd->tension, bd->nl, NULL,
-                               &bd->energy) != SHELLBD_OK)
+    if (shellbd_forces_merged_compute(bd->eval, bd->net, bd->start,
+                                      bd->tension, NULL, &bd->energy)
+        != SHELLBD_OK)
       return NULL;
     bd->energy_known = 1;
   }

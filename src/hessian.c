@@ -1,8 +1,8 @@
 /* hessian.c: the analytic Hessian of the shell energy (shellbd/hessian.h).
  *
  * For each pair term phi(d) = k (d - l)^2 / 2 (a bond, l = rest length; or
- * Eq. 1, l = c_ij, for d < c_ij) the block
- *   K = (k - t) u u^T + t I,   t = phi'(d) / d = k (d - l) / d,
+ * Eq. 1, l = c_ij, for d < c_ij, from the kernel of pair.h) the block
+ *   K = (phi'' - t) u u^T + t I,   t = phi'(d) / d = k (d - l) / d,
  * enters H_ii, H_jj with + and H_ij, H_ji with -.  Assembly: collect the
  * blocks of the terms that act (the conditions of forces.c, line for line),
  * sort them by bead pair with a counting sort over the first bead and merge
@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "shellbd/hessian.h"
+#include "pair.h"
 
 /* Symmetric 3x3 block: xx, yy, zz, xy, xz, yz. */
 typedef struct {
@@ -164,47 +165,43 @@ static int collect_bonds(shellbd_hessian *h, const shellbd_network *net,
   return SHELLBD_OK;
 }
 
-/* Eq. 1 for one pair: the conditions of repulsion_pair() in forces.c; and
- * with margin > 0 a pair with c <= d < c + margin adds the normal
- * stiffness k u u^T it will have once it touches (the model of
- * shellbd_hessian_compute_model). */
+/* Eq. 1 for one pair (pair.h): U'' and U'/d where forces.c adds its force
+ * (in contact, d > 0); and with margin > 0 a pair with c <= d < c + margin
+ * adds the normal stiffness k u u^T it will have once it touches (the
+ * model of shellbd_hessian_compute_model). */
 static int collect_pair(shellbd_hessian *h, const shellbd_network *net,
-                        const double (*kt)[SHELLBD_MAX_SPECIES],
-                        const double (*ct)[SHELLBD_MAX_SPECIES],
-                        const double *r, size_t i, size_t j, double margin)
+                        const shellbd_pair_table *t, const double *r,
+                        size_t i, size_t j, double margin)
 {
   size_t n = net->n_beads;
   int si = net->species[i], sj = net->species[j];
-  double c = ct[si][sj], reach = c + margin;
+  double c = t->contact[si][sj], reach = c + margin;
   double dx = r[i] - r[j], dy = r[n + i] - r[n + j],
          dz = r[2 * n + i] - r[2 * n + j];
   double d2 = dx * dx + dy * dy + dz * dz;
-  if (d2 >= reach * reach || d2 == 0)
+  if (!shellbd_pair_in_contact(d2, reach) || d2 == 0)
     return SHELLBD_OK;
-  double k = kt[si][sj];
+  double k = t->k[si][sj];
   if (k == 0)
     return SHELLBD_OK;
   double d = sqrt(d2);
-  if (d >= c)
-    return add_block(h, i, j, k, 0.0, dx, dy, dz, d);
-  return add_block(h, i, j, k, k * (d - c) / d, dx, dy, dz, d);
+  double curvature = shellbd_pair_curvature(k);
+  if (d >= c) /* within the margin, not yet in contact */
+    return add_block(h, i, j, curvature, 0.0, dx, dy, dz, d);
+  return add_block(h, i, j, curvature, shellbd_pair_slope(k, c, d) / d, dx,
+                   dy, dz, d);
 }
 
 static int collect_repulsion(shellbd_hessian *h, const shellbd_network *net,
                              const double *r, shellbd_neighbours *nl,
                              double margin)
 {
-  double kt[SHELLBD_MAX_SPECIES][SHELLBD_MAX_SPECIES];
-  double ct[SHELLBD_MAX_SPECIES][SHELLBD_MAX_SPECIES];
-  for (size_t a = 0; a < net->n_species; a++)
-    for (size_t b = 0; b < net->n_species; b++)
-      shellbd_network_pair(net, (int) a, (int) b, &kt[a][b], &ct[a][b]);
+  shellbd_pair_table table;
+  shellbd_pair_table_fill(net, &table);
   if (nl == NULL) {
     for (size_t i = 0; i < net->n_beads; i++)
       for (size_t j = i + 1; j < net->n_beads; j++)
-        if (collect_pair(h, net, (const double (*)[SHELLBD_MAX_SPECIES]) kt,
-                         (const double (*)[SHELLBD_MAX_SPECIES]) ct, r, i, j,
-                         margin))
+        if (collect_pair(h, net, &table, r, i, j, margin))
           return SHELLBD_ENOMEM;
     return SHELLBD_OK;
   }
@@ -212,9 +209,7 @@ static int collect_repulsion(shellbd_hessian *h, const shellbd_network *net,
   const size_t *first = shellbd_neighbours_first(nl);
   const size_t *second = shellbd_neighbours_second(nl);
   for (size_t p = 0; p < count; p++)
-    if (collect_pair(h, net, (const double (*)[SHELLBD_MAX_SPECIES]) kt,
-                     (const double (*)[SHELLBD_MAX_SPECIES]) ct, r, first[p],
-                     second[p], margin))
+    if (collect_pair(h, net, &table, r, first[p], second[p], margin))
       return SHELLBD_ENOMEM;
   return SHELLBD_OK;
 }
@@ -352,11 +347,6 @@ static int assemble(shellbd_hessian *h, const shellbd_network *net,
     return shellbd_error_set(err, SHELLBD_EINVAL,
                              "hessian: allocated for %zu beads, network has "
                              "%zu", h->n, net->n_beads);
-  if (nl != NULL && shellbd_neighbours_excluding(nl))
-    return shellbd_error_set(err, SHELLBD_EINVAL,
-                             "hessian: the neighbour list leaves pairs out "
-                             "(shellbd_forces_merge_bonds); give it one that "
-                             "holds every pair");
   if (nl != NULL) {
     int status = shellbd_neighbours_update(nl, r);
     if (status != SHELLBD_OK)

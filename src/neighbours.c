@@ -22,10 +22,7 @@
  * Update: the list is kept while every bead is within skin/2 of where it was
  * at the last rebuild (one pass over the positions, stopping at the first
  * bead that is not).
- *
- * Exclusions: for each bead i, its excluded partners j > i, sorted and
- * unique (compressed rows); pass 2 drops them from i's run by a merge of the
- * two sorted sequences. */
+ */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -47,11 +44,6 @@ struct shellbd_neighbours {
   size_t *first, *second;  /* capacity */
   size_t *scratch;         /* capacity: partners in cell order */
   size_t rebuilds;
-  int excluding;
-  unsigned long long exclusion_stamp;
-  size_t excluded;         /* distinct excluded pairs */
-  size_t *excluded_start;  /* n + 1, or NULL before the first exclusion */
-  size_t *excluded_j;      /* excluded partners j > i of each bead i */
 };
 
 shellbd_neighbours *shellbd_neighbours_alloc(size_t n_beads, double cutoff,
@@ -99,8 +91,6 @@ void shellbd_neighbours_free(shellbd_neighbours *nl)
   free(nl->first);
   free(nl->second);
   free(nl->scratch);
-  free(nl->excluded_start);
-  free(nl->excluded_j);
   free(nl);
 }
 
@@ -277,25 +267,13 @@ static int rebuild(shellbd_neighbours *nl, const double *r)
       run_length[i] = used - begin;
     }
   }
-  /* pass 2: the runs in bead order, which sorts the list by (i, j), less
-   * the excluded pairs */
+  /* pass 2: the runs in bead order, which sorts the list by (i, j) */
   size_t *first = nl->first, *second = nl->second, count = 0;
-  const size_t *ex_start = nl->excluded_start, *ex_j = nl->excluded_j;
   for (size_t i = 0; i < n; i++) {
     const size_t *run = scratch + run_start[i], length = run_length[i];
-    size_t e = 0, e_end = 0;
-    if (ex_start != NULL) {
-      e = ex_start[i];
-      e_end = ex_start[i + 1];
-    }
     for (size_t u = 0; u < length; u++) {
-      const size_t j = run[u];
-      while (e < e_end && ex_j[e] < j)
-        e++;
-      if (e < e_end && ex_j[e] == j)
-        continue;
       first[count] = i;
-      second[count] = j;
+      second[count] = run[u];
       count++;
     }
   }
@@ -355,81 +333,4 @@ double shellbd_neighbours_skin(const shellbd_neighbours *nl)
 size_t shellbd_neighbours_rebuilds(const shellbd_neighbours *nl)
 {
   return nl->rebuilds;
-}
-
-static int compare_index(const void *a, const void *b)
-{
-  size_t x = *(const size_t *) a, y = *(const size_t *) b;
-  return (x > y) - (x < y);
-}
-
-int shellbd_neighbours_exclude(shellbd_neighbours *nl, size_t n_pairs,
-                               const size_t *pair_i, const size_t *pair_j,
-                               unsigned long long stamp, size_t *distinct)
-{
-  const size_t n = nl->n;
-  for (size_t p = 0; p < n_pairs; p++)
-    if (pair_i[p] >= n || pair_j[p] >= n || pair_i[p] == pair_j[p])
-      return SHELLBD_EINVAL;
-  size_t *start = calloc(n + 1, sizeof *start);
-  size_t *partner = malloc((n_pairs > 0 ? n_pairs : 1) * sizeof *partner);
-  if (start == NULL || partner == NULL) {
-    free(start);
-    free(partner);
-    return SHELLBD_ENOMEM;
-  }
-  /* counting sort by the lower index; start[i + 1] counts bead i's pairs,
-   * then start[i] is where its partners go */
-  for (size_t p = 0; p < n_pairs; p++) {
-    size_t lo = pair_i[p] < pair_j[p] ? pair_i[p] : pair_j[p];
-    start[lo + 1]++;
-  }
-  for (size_t i = 0; i < n; i++)
-    start[i + 1] += start[i];
-  for (size_t p = 0; p < n_pairs; p++) {
-    size_t lo = pair_i[p] < pair_j[p] ? pair_i[p] : pair_j[p];
-    size_t hi = pair_i[p] < pair_j[p] ? pair_j[p] : pair_i[p];
-    partner[start[lo]++] = hi;
-  }
-  for (size_t i = n; i > 0; i--)
-    start[i] = start[i - 1];
-  start[0] = 0;
-  /* sort each bead's partners and drop repeats, compacting in place */
-  size_t kept = 0;
-  for (size_t i = 0; i < n; i++) {
-    size_t begin = start[i], end = start[i + 1];
-    qsort(partner + begin, end - begin, sizeof *partner, compare_index);
-    start[i] = kept;
-    for (size_t u = begin; u < end; u++)
-      if (u == begin || partner[u] != partner[u - 1])
-        partner[kept++] = partner[u];
-  }
-  start[n] = kept;
-  free(nl->excluded_start);
-  free(nl->excluded_j);
-  nl->excluded_start = start;
-  nl->excluded_j = partner;
-  nl->excluded = kept;
-  nl->excluding = 1;
-  nl->exclusion_stamp = stamp;
-  nl->valid = 0;
-  if (distinct != NULL)
-    *distinct = kept;
-  return SHELLBD_OK;
-}
-
-int shellbd_neighbours_excluding(const shellbd_neighbours *nl)
-{
-  return nl->excluding;
-}
-
-unsigned long long shellbd_neighbours_exclusion_stamp(
-    const shellbd_neighbours *nl)
-{
-  return nl->exclusion_stamp;
-}
-
-size_t shellbd_neighbours_excluded(const shellbd_neighbours *nl)
-{
-  return nl->excluded;
 }

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "shellbd/network.h"
+#include "pair.h"
 
 shellbd_network *shellbd_network_alloc(size_t n_beads)
 {
@@ -201,18 +202,7 @@ size_t shellbd_network_components(const shellbd_network *net,
 void shellbd_network_pair(const shellbd_network *net, int si, int sj,
                           double *k_exc, double *contact)
 {
-  double ki = net->species_table[si].k_exc;
-  double kj = net->species_table[sj].k_exc;
-  double k;
-  if (ki + kj <= 0)
-    k = 0;
-  else if (net->mixing == SHELLBD_MIXING_PAPER)
-    k = si == sj ? ki : ki * kj / (ki + kj);
-  else
-    k = 2 * ki * kj / (ki + kj);
-  *k_exc = k;
-  *contact = 0.5 * (net->species_table[si].diameter
-                    + net->species_table[sj].diameter);
+  shellbd_pair_coefficients(net, si, sj, k_exc, contact); /* pair.h */
 }
 
 double shellbd_network_max_contact(const shellbd_network *net)

@@ -10,7 +10,9 @@
  *   (neighbours.c)        + 2 cell_start entries (2N + 64 cells) per bead,
  *                         and 8 pairs of 2 size_t per bead to start with;
  *   BD workspace (bd.c)   forces and trial state, 3 doubles each per bead,
- *                         and one neighbour list;
+ *                         one neighbour list, and the fast path's bonded
+ *                         pairs and copy of the list less them
+ *                         (forces_merged.c);
  *   build (build.c)       the network with up to z_max/2 bonds per bead and
  *                         the relaxation's BD-like workspace.
  * The sums are rounded up to whole factors (noted) rather than tracked to
@@ -32,10 +34,12 @@ static const double network_bond_bytes =
     3.0 * (2 * sizeof(size_t) + 2 * sizeof(double) + 2 * sizeof(int));
 
 /* Bytes per bead of one neighbour list (pair storage at its initial 8 pairs
- * per bead; it grows when beads crowd, hence the factor 2 on the pairs). */
+ * per bead; it grows when beads crowd, hence the factor 2 on the pairs),
+ * and of its pair storage alone. */
+#define NEIGHBOUR_PAIR_BYTES (2.0 * 8 * 2 * sizeof(size_t))
 static const double neighbour_bead_bytes =
     3 * sizeof(double) + 2 * sizeof(size_t) + 2 * sizeof(size_t)
-    + 2.0 * 8 * 2 * sizeof(size_t);
+    + NEIGHBOUR_PAIR_BYTES;
 
 /* Fixed overhead (metadata, the generator, small structures). */
 static const double fixed_bytes = 1 << 20;
@@ -87,9 +91,11 @@ double shellbd_resources_network_bytes(double n_beads, double n_bonds)
 
 double shellbd_resources_run_bytes(double n_beads, double n_bonds)
 {
-  /* the BD list also holds the bonded pairs it leaves out (forces.h) */
+  /* the BD step's fast path holds the bonded pairs and a copy of the list
+   * less them (2 size_t per pair, at most the list's pairs) */
   double bd = n_beads * (6 * sizeof(double)) + n_beads * neighbour_bead_bytes
-              + (n_beads + 1 + n_bonds) * sizeof(size_t);
+              + (n_beads + 1 + n_bonds) * sizeof(size_t)
+              + n_beads * NEIGHBOUR_PAIR_BYTES;
   double samples_list = n_beads * neighbour_bead_bytes;
   double positions = 2 * n_beads * 3 * sizeof(double);
   return shellbd_resources_network_bytes(n_beads, n_bonds) + bd + samples_list

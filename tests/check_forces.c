@@ -420,9 +420,7 @@ static void assert_same_as_all_pairs(const shellbd_network *net,
     ck_assert_msg(fabs(f[k] - g[k]) <= tol,
                   "%s step %d, N = %zu, component %zu: cell list %.17g, all "
                   "pairs %.17g", what, step, net->n_beads, k, f[k], g[k]);
-  /* with merged bonds (shellbd_forces_merge_bonds) each bond also carries
-   * a repulsion term: count it twice */
-  double m = (double)(shellbd_neighbours_count(nl) + 2 * net->n_bonds);
+  double m = (double)(shellbd_neighbours_count(nl) + net->n_bonds);
   double etol = 2 * m * DBL_EPSILON *
                 (fabs(eref.bond) + fabs(eref.repulsion) + fabs(eref.load));
   ck_assert_close(e.repulsion, eref.repulsion, etol);
@@ -458,22 +456,16 @@ START_TEST(test_cells_two_species) {
   /* (1.37 + 1.37) / 2 is exact; 4 eps allows another evaluation */
   ck_assert_close(shellbd_network_max_contact(net), 1.37, 4 * DBL_EPSILON);
   shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.2);
-  shellbd_neighbours *merged = shellbd_forces_neighbours_alloc(net, 0.2);
   ck_assert_ptr_nonnull(nl);
-  ck_assert_ptr_nonnull(merged);
-  ck_assert_int_eq(shellbd_forces_merge_bonds(merged, net), SHELLBD_OK);
   double *r = malloc(3 * n * sizeof *r);
   memcpy(r, net->r, 3 * n * sizeof *r);
   for (int s = 0; s < 30; s++) {
     assert_same_as_all_pairs(net, r, 1.3, nl, "two species", s);
-    assert_same_as_all_pairs(net, r, 1.3, merged, "two species, merged", s);
     for (size_t k = 0; k < 3 * n; k++) r[k] += 0.03 * (gsl_rng_uniform(rng) - 0.5);
   }
-  ck_assert_uint_eq(shellbd_neighbours_excluded(merged), net->n_bonds);
   free(r);
   gsl_rng_free(rng);
   shellbd_neighbours_free(nl);
-  shellbd_neighbours_free(merged);
   shellbd_network_free(net);
 }
 END_TEST
@@ -490,10 +482,7 @@ START_TEST(test_cells_match_all_pairs) {
                    SHELLBD_OK);
   ck_assert_double_gt(e.repulsion, 0.0);
   shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, skin);
-  shellbd_neighbours *merged = shellbd_forces_neighbours_alloc(net, skin);
   ck_assert_ptr_nonnull(nl);
-  ck_assert_ptr_nonnull(merged);
-  ck_assert_int_eq(shellbd_forces_merge_bonds(merged, net), SHELLBD_OK);
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 1000 + (unsigned long)_i);
   double *r = malloc(3 * n * sizeof *r);
@@ -503,12 +492,6 @@ START_TEST(test_cells_match_all_pairs) {
   for (int s = 0; s < steps; s++) {
     assert_same_as_all_pairs(net, r, tension, nl, skin > 0 ? "skin 0.3" : "skin 0",
                              s);
-    assert_same_as_all_pairs(net, r, tension, merged,
-                             skin > 0 ? "skin 0.3, merged" : "skin 0, merged",
-                             s);
-    /* the merge has content: bonded contacts left the list */
-    ck_assert_uint_lt(shellbd_neighbours_count(merged),
-                      shellbd_neighbours_count(nl));
     /* small random moves, uniform in [-0.02, 0.02]^3 per bead */
     for (size_t k = 0; k < 3 * n; k++) r[k] += 0.04 * (gsl_rng_uniform(rng) - 0.5);
   }
@@ -524,84 +507,6 @@ START_TEST(test_cells_match_all_pairs) {
   free(r);
   gsl_rng_free(rng);
   shellbd_neighbours_free(nl);
-  shellbd_neighbours_free(merged);
-  shellbd_network_free(net);
-}
-END_TEST
-
-/* A merging list follows the bonds.  A bond added between two beads in
- * contact, or a bond moved in place to such a pair, would have its pair's
- * repulsion counted twice (bond pass and pair pass) by stale exclusions: an
- * error of a whole repulsion term, far beyond the round-off tolerance of
- * assert_same_as_all_pairs.  Two bonds on one pair: the list excludes
- * nothing, and the forces are those of a plain list bit for bit. */
-START_TEST(test_merge_follows_bonds) {
-  shellbd_network *net = short_shell(250, 77);
-  const size_t n = net->n_beads;
-  shellbd_neighbours *merged = shellbd_forces_neighbours_alloc(net, 0.3);
-  shellbd_neighbours *plain = shellbd_forces_neighbours_alloc(net, 0.3);
-  ck_assert_ptr_nonnull(merged);
-  ck_assert_ptr_nonnull(plain);
-  ck_assert_int_eq(shellbd_forces_merge_bonds(merged, net), SHELLBD_OK);
-  assert_same_as_all_pairs(net, net->r, 0.0, merged, "merged, as built", 0);
-  /* two non-bonded pairs in contact */
-  ck_assert_int_eq(shellbd_neighbours_update(merged, net->r), SHELLBD_OK);
-  const size_t *a = shellbd_neighbours_first(merged);
-  const size_t *b = shellbd_neighbours_second(merged);
-  size_t found = 0, pair_i[2] = {0, 0}, pair_j[2] = {0, 0};
-  for (size_t k = 0; k < shellbd_neighbours_count(merged) && found < 2; k++) {
-    double d2 = 0;
-    for (int c = 0; c < 3; c++) {
-      double dc = net->r[c * n + a[k]] - net->r[c * n + b[k]];
-      d2 += dc * dc;
-    }
-    if (d2 < 1.0 && (found == 0 || a[k] != pair_i[0])) {
-      pair_i[found] = a[k];
-      pair_j[found] = b[k];
-      found++;
-    }
-  }
-  ck_assert_uint_eq(found, 2);
-  ck_assert_int_eq(shellbd_network_add_bond(net, pair_i[0], pair_j[0], 1.0,
-                                            10.0, SHELLBD_BOND_HARMONIC,
-                                            SHELLBD_ORIGIN_SHELL), SHELLBD_OK);
-  assert_same_as_all_pairs(net, net->r, 0.0, merged, "merged, bond added", 1);
-  ck_assert_uint_eq(shellbd_neighbours_excluded(merged), net->n_bonds);
-  /* its second bead replaced in place by a bead it is not bonded to, out
-   * of contact: stale exclusions would leave out the first pair's
-   * repulsion */
-  size_t other = 0;
-  for (int bonded = 1; bonded;) {
-    other = (other + 1) % n;
-    bonded = other == pair_i[0];
-    for (size_t q = 0; q < net->n_bonds && !bonded; q++)
-      bonded = (net->bond_i[q] == pair_i[0] && net->bond_j[q] == other)
-               || (net->bond_j[q] == pair_i[0] && net->bond_i[q] == other);
-  }
-  net->bond_j[net->n_bonds - 1] = other;
-  assert_same_as_all_pairs(net, net->r, 0.0, merged, "merged, bead replaced", 2);
-  /* the new bond moved in place to the second pair */
-  net->bond_i[net->n_bonds - 1] = pair_j[1];
-  net->bond_j[net->n_bonds - 1] = pair_i[1];
-  assert_same_as_all_pairs(net, net->r, 0.0, merged, "merged, bond moved", 3);
-  /* a second bond on that pair: no merging, the plain list's bits */
-  ck_assert_int_eq(shellbd_network_add_bond(net, pair_i[1], pair_j[1], 0.8,
-                                            5.0, SHELLBD_BOND_PULL,
-                                            SHELLBD_ORIGIN_CHAIN), SHELLBD_OK);
-  double *f = malloc(3 * n * sizeof *f), *g = malloc(3 * n * sizeof *g);
-  ck_assert(f != NULL && g != NULL);
-  shellbd_energy e, eplain;
-  ck_assert_int_eq(shellbd_forces_compute(net, net->r, 0.0, merged, f, &e),
-                   SHELLBD_OK);
-  ck_assert_uint_eq(shellbd_neighbours_excluded(merged), 0);
-  ck_assert_int_eq(shellbd_forces_compute(net, net->r, 0.0, plain, g, &eplain),
-                   SHELLBD_OK);
-  ck_assert_mem_eq(f, g, 3 * n * sizeof *f);
-  ck_assert_mem_eq(&e, &eplain, sizeof e);
-  free(f);
-  free(g);
-  shellbd_neighbours_free(merged);
-  shellbd_neighbours_free(plain);
   shellbd_network_free(net);
 }
 END_TEST
@@ -790,72 +695,6 @@ START_TEST(test_neighbours_rebuilds) {
 }
 END_TEST
 
-/* An excluding list is the full list less the excluded pairs, given in
- * either order and with repeats; bad pairs leave the list as it was. */
-START_TEST(test_neighbours_exclude) {
-  enum { n = 200, n_pairs = 7 };
-  static double r[3 * n];
-  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(rng, 4711);
-  for (size_t k = 0; k < 3 * n; k++) r[k] = 5.0 * gsl_rng_uniform(rng);
-  gsl_rng_free(rng);
-  shellbd_neighbours *full = shellbd_neighbours_alloc(n, 1.0, 0.2);
-  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, 1.0, 0.2);
-  ck_assert_ptr_nonnull(full);
-  ck_assert_ptr_nonnull(nl);
-  ck_assert_int_eq(shellbd_neighbours_update(full, r), SHELLBD_OK);
-  const size_t count = shellbd_neighbours_count(full);
-  const size_t *a = shellbd_neighbours_first(full);
-  const size_t *b = shellbd_neighbours_second(full);
-  ck_assert_uint_gt(count, 3 * n_pairs);
-  /* pairs 0, 3, 6 and 9 of the list, 3 reversed and 6 repeated, and one
-   * pair beyond the list's reach (excluding it changes nothing) */
-  size_t pi[n_pairs] = {a[0], b[3], a[6], a[9], a[6], 0, 0};
-  size_t pj[n_pairs] = {b[0], a[3], b[6], b[9], b[6], 0, 0};
-  size_t far_i = 0, far_j = 1;
-  while (fabs(r[far_i] - r[far_j]) < 1.3) far_j++;
-  pi[5] = far_i;
-  pj[5] = far_j;
-  pi[6] = b[9];
-  pj[6] = a[9];
-  ck_assert(!shellbd_neighbours_excluding(nl));
-  size_t distinct = 0;
-  ck_assert_int_eq(shellbd_neighbours_exclude(nl, n_pairs, pi, pj, 42,
-                                              &distinct), SHELLBD_OK);
-  ck_assert_uint_eq(distinct, 5);
-  ck_assert(shellbd_neighbours_excluding(nl));
-  ck_assert_uint_eq(shellbd_neighbours_exclusion_stamp(nl), 42);
-  ck_assert_uint_eq(shellbd_neighbours_excluded(nl), 5);
-  ck_assert_int_eq(shellbd_neighbours_update(nl, r), SHELLBD_OK);
-  const size_t *c = shellbd_neighbours_first(nl);
-  const size_t *d = shellbd_neighbours_second(nl);
-  ck_assert_uint_eq(shellbd_neighbours_count(nl), count - 4);
-  for (size_t k = 0, m = 0; k < count; k++) {
-    if (k == 0 || k == 3 || k == 6 || k == 9) continue;
-    ck_assert_uint_eq(c[m], a[k]);
-    ck_assert_uint_eq(d[m], b[k]);
-    m++;
-  }
-  /* bad pairs: refused, the exclusions unchanged */
-  size_t bad_i[2] = {1, 5}, bad_j[2] = {2, 5};
-  ck_assert_int_eq(shellbd_neighbours_exclude(nl, 2, bad_i, bad_j, 7, NULL),
-                   SHELLBD_EINVAL);
-  bad_j[1] = n;
-  ck_assert_int_eq(shellbd_neighbours_exclude(nl, 2, bad_i, bad_j, 7, NULL),
-                   SHELLBD_EINVAL);
-  ck_assert_uint_eq(shellbd_neighbours_exclusion_stamp(nl), 42);
-  ck_assert_uint_eq(shellbd_neighbours_excluded(nl), 5);
-  /* none excluded: the full list again */
-  ck_assert_int_eq(shellbd_neighbours_exclude(nl, 0, NULL, NULL, 9, NULL),
-                   SHELLBD_OK);
-  ck_assert_int_eq(shellbd_neighbours_update(nl, r), SHELLBD_OK);
-  ck_assert_uint_eq(shellbd_neighbours_count(nl), count);
-  ck_assert_mem_eq(shellbd_neighbours_second(nl), b, count * sizeof *b);
-  shellbd_neighbours_free(full);
-  shellbd_neighbours_free(nl);
-}
-END_TEST
-
 START_TEST(test_neighbours_bad_args) {
   ck_assert_ptr_null(shellbd_neighbours_alloc(10, 0.0, 0.3));
   ck_assert_ptr_null(shellbd_neighbours_alloc(10, -1.0, 0.3));
@@ -902,7 +741,6 @@ static Suite *forces_suite(void) {
   tcase_add_loop_test(tc, test_cells_match_all_pairs, 0,
                       2 * (int)(sizeof cell_sizes / sizeof cell_sizes[0]));
   tcase_add_loop_test(tc, test_cells_two_species, 0, 2);
-  tcase_add_test(tc, test_merge_follows_bonds);
   tcase_add_test(tc, test_skin_keeps_list);
   tcase_add_test(tc, test_skin_adversarial);
   suite_add_tcase(s, tc);
@@ -911,7 +749,6 @@ static Suite *forces_suite(void) {
   tcase_set_timeout(tc, 20);
   tcase_add_test(tc, test_neighbours_brute_force);
   tcase_add_test(tc, test_neighbours_rebuilds);
-  tcase_add_test(tc, test_neighbours_exclude);
   tcase_add_test(tc, test_neighbours_bad_args);
   suite_add_tcase(s, tc);
   return s;

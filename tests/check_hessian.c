@@ -677,12 +677,6 @@ START_TEST(test_errors)
   ck_assert_int_eq(shellbd_hessian_compute(h, net, net->r, nl, &err),
                    SHELLBD_EBLOWUP);
   net->r[5] = 0.5;
-  /* A list that leaves bonded pairs out (the BD step's): refused, since
-   * the Hessian takes every contact from the list. */
-  ck_assert_int_eq(shellbd_forces_merge_bonds(nl, net), SHELLBD_OK);
-  ck_assert_int_eq(shellbd_hessian_compute(h, net, net->r, nl, &err),
-                   SHELLBD_EINVAL);
-  ck_assert(strstr(err.message, "merge_bonds") != NULL);
   shellbd_neighbours_free(nl);
   double modes[6 * 36], lambda[4];
   size_t m = shellbd_hessian_rigid_modes(net, net->r, SHELLBD_ROTATE_ALL,

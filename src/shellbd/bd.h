@@ -2,10 +2,11 @@
  *   zeta dr/dt = -grad U + eta(t),   <eta eta> = 2 zeta kT delta(t - t'),
  * in textbook form, one step of dt:
  *   r <- r + (f(r) / zeta) dt + sqrt(2 kT dt / zeta) xi,   xi ~ N(0, 1)^3N.
- * The workspace owns the generator, the force array, the neighbour list and
- * the step's starting positions; shellbd_bd_step does no I/O and allocates
- * nothing, unless the network's bonds changed since the last step (its
- * list's exclusions of bonded pairs are then made again; forces.h). */
+ * The workspace owns the generator, the force array, the force evaluation
+ * with its neighbour list, and the step's starting positions;
+ * shellbd_bd_step does no I/O and allocates nothing, unless the network's
+ * bonds changed since the last step (its bonded pairs are then made again)
+ * or the neighbour list outgrows its storage. */
 #ifndef SHELLBD_BD_H
 #define SHELLBD_BD_H
 

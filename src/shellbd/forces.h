@@ -25,12 +25,9 @@ typedef struct {
  * pole tension F.  nl: a neighbour list with cutoff >= the network's largest
  * contact distance, updated here; NULL selects the O(N^2) all-pairs sum (the
  * reference the cell list is tested against).  f may be NULL to get only the
- * energy; with e NULL the energy is not computed (about 10 % faster).  A
- * list that leaves pairs out (shellbd_neighbours_exclude) is taken as one
- * made to merge bonds: its exclusions are made the network's bonded pairs
- * (shellbd_forces_merge_bonds, below).  Returns SHELLBD_OK, the status of
- * the neighbour update, or SHELLBD_ENOMEM if the exclusions cannot be made
- * again. */
+ * energy; with e NULL the energy is not computed (about 10 % faster).
+ * Returns SHELLBD_OK or the status of the neighbour update.  (The BD step
+ * computes the same energy by a fast path, src/forces_merged.h.) */
 int shellbd_forces_compute(const shellbd_network *net, const double *r,
                            double tension, shellbd_neighbours *nl, double *f,
                            shellbd_energy *e);
@@ -38,23 +35,6 @@ int shellbd_forces_compute(const shellbd_network *net, const double *r,
 /* A neighbour list suited to net (cutoff = largest contact, given skin). */
 shellbd_neighbours *shellbd_forces_neighbours_alloc(const shellbd_network *net,
                                                     double skin);
-
-/* Makes shellbd_forces_compute with nl carry the repulsion of each bonded
- * pair in the bond pass, from the bond's own distance, and leave bonded
- * pairs out of the list (shellbd_neighbours_exclude), which at the paper's
- * densities takes nearly every contact out of the pair pass.  The forces
- * are those of the all-pairs sum to round-off, but not bit for bit: the two
- * terms of a bonded pair in contact are added as one.  Results stay
- * bit-identical whatever the skin and rebuild schedule.  The exclusions
- * follow the bonds: shellbd_forces_compute makes them again when the bonds
- * of the network it is given differ from those they were made from (a
- * record of the bonds' bead pairs, O(bonds) per call).  A network with two
- * bonds on one pair is computed without merging.  Only the force
- * evaluation reads such a list: the Hessian refuses one (the stability
- * estimate makes its own).  SHELLBD_ENOMEM, or SHELLBD_EINVAL for a bond beyond the
- * list's beads. */
-int shellbd_forces_merge_bonds(shellbd_neighbours *nl,
-                               const shellbd_network *net);
 
 /* Largest |f_i| over beads (f0). */
 double shellbd_forces_max_norm(size_t n_beads, const double *f);

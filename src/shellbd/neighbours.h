@@ -2,7 +2,7 @@
  *
  * Beads are binned into cubic cells of side >= cutoff + skin over their
  * bounding box; the pair list holds every pair (i < j) closer than
- * cutoff + skin, less any pairs excluded (shellbd_neighbours_exclude).
+ * cutoff + skin.
  * With skin > 0 the list is kept until some bead has moved more than skin/2
  * since the last build (then no pair can have come closer than cutoff
  * unseen: each of the two beads moved at most skin/2), which is the
@@ -43,22 +43,6 @@ const size_t *shellbd_neighbours_second(const shellbd_neighbours *nl);
 /* The cutoff and skin the list was allocated with (a). */
 double shellbd_neighbours_cutoff(const shellbd_neighbours *nl);
 double shellbd_neighbours_skin(const shellbd_neighbours *nl);
-/* Excluded pairs: from the next update on, the list omits the pairs
- * (pair_i[p], pair_j[p]) in either order, repeats counted once, replacing
- * any earlier exclusions (n_pairs = 0 excludes none, but the list is then
- * "excluding").  stamp is the caller's record of what the pairs were made
- * from, returned by shellbd_neighbours_exclusion_stamp; *distinct (may be
- * NULL) receives the number of distinct pairs.  SHELLBD_EINVAL for an index
- * >= n_beads or i == j, SHELLBD_ENOMEM; on error the list is unchanged. */
-int shellbd_neighbours_exclude(shellbd_neighbours *nl, size_t n_pairs,
-                               const size_t *pair_i, const size_t *pair_j,
-                               unsigned long long stamp, size_t *distinct);
-/* Whether shellbd_neighbours_exclude was called, its stamp (0 before), and
- * the number of distinct pairs it excludes. */
-int shellbd_neighbours_excluding(const shellbd_neighbours *nl);
-unsigned long long shellbd_neighbours_exclusion_stamp(
-    const shellbd_neighbours *nl);
-size_t shellbd_neighbours_excluded(const shellbd_neighbours *nl);
 /* Number of rebuilds since allocation (for benchmarks and tests). */
 size_t shellbd_neighbours_rebuilds(const shellbd_neighbours *nl);
 
