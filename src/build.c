@@ -126,9 +126,11 @@ void shellbd_build_place(size_t n_beads, double radius, gsl_rng *rng,
   }
 }
 
-static void project(size_t n, double *r, double radius)
+/* Projects beads 0 .. count - 1 (stride n) radially onto the sphere of the
+ * given radius. */
+static void project(size_t n, double *r, size_t count, double radius)
 {
-  for (size_t i = 0; i < n; i++) {
+  for (size_t i = 0; i < count; i++) {
     double d = sqrt(r[i] * r[i] + r[n + i] * r[n + i]
                     + r[2 * n + i] * r[2 * n + i]);
     if (d > 0) {
@@ -235,6 +237,19 @@ int shellbd_build_relax_at(shellbd_network *net, double radius, double tau,
                            unsigned long recentre_every,
                            shellbd_build_box *box, shellbd_error *err)
 {
+  return shellbd_build_relax_confined(net, net->n_beads, radius, tau, dt,
+                                      drag, recentre_every, box, err);
+}
+
+int shellbd_build_relax_confined(shellbd_network *net, size_t confined,
+                                 double radius, double tau, double dt,
+                                 double drag, unsigned long recentre_every,
+                                 shellbd_build_box *box, shellbd_error *err)
+{
+  if (confined > net->n_beads)
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "relaxation: %zu beads to confine, network has "
+                             "%zu", confined, net->n_beads);
   if (!(drag > 0) || !isfinite(drag))
     return shellbd_error_set(err, SHELLBD_EINVAL,
                              "relaxation: drag must be > 0, got %g", drag);
@@ -270,7 +285,7 @@ int shellbd_build_relax_at(shellbd_network *net, double radius, double tau,
       centre_of_mass(n, net->r, cm);
     double t = (double) s * dt;
     double target = t < half ? radius * (2.0 - t / half) : radius;
-    project(n, net->r, target);
+    project(n, net->r, confined, target);
     if (check) {
       double width[3];
       extents(n, net->r, width);

@@ -230,17 +230,14 @@ static double norm(const double *r, size_t n, size_t i)
   return sqrt(r[i] * r[i] + r[n + i] * r[n + i] + r[2 * n + i] * r[2 * n + i]);
 }
 
-/* Projects beads first..first+count-1 (stride n) radially onto radius, the
- * arithmetic of build.c's projection (so that a nucleus without polymer
- * reproduces shellbd_build_shell bit for bit).  Only beads farther than
- * radius when outside_only. */
-static void project(size_t n, double *r, size_t first, size_t count,
-                    double radius, int outside_only)
+/* Projects every bead farther than radius from the origin radially back
+ * onto that sphere (stride n). */
+static void project_outside(size_t n, double *r, double radius)
 {
-  for (size_t i = first; i < first + count; i++) {
+  for (size_t i = 0; i < n; i++) {
     double d = sqrt(r[i] * r[i] + r[n + i] * r[n + i]
                     + r[2 * n + i] * r[2 * n + i]);
-    if (d > 0 && (!outside_only || d > radius)) {
+    if (d > radius) { /* radius > 0 */
       double s = radius / d;
       r[i] *= s;
       r[n + i] *= s;
@@ -481,43 +478,7 @@ static int relax_ramp(shellbd_network *net, int origin, double k_full,
     for (size_t q = 0; q < 3 * n; q++)
       net->r[q] += f[q] * dt; /* zero temperature, drag 1 */
     if (radius > 0)
-      project(n, net->r, 0, n, radius, 1);
-  }
-  free(f);
-  shellbd_neighbours_free(nl);
-  return status;
-}
-
-/* Step 5 on the whole network: every bead moves, the shell beads (indices
- * below shell_beads) are projected onto the shrinking sphere.  The
- * arithmetic is shellbd_build_relax's. */
-static int relax_shell(shellbd_network *net, size_t shell_beads,
-                       double radius, double tau, double dt,
-                       shellbd_error *err)
-{
-  size_t n = net->n_beads;
-  double *f = malloc(3 * n * sizeof *f);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, RELAX_SKIN);
-  if (f == NULL || nl == NULL) {
-    free(f);
-    shellbd_neighbours_free(nl);
-    return shellbd_error_set(err, SHELLBD_ENOMEM, "relaxation: out of memory");
-  }
-  unsigned long steps = (unsigned long) llround(tau / dt);
-  double half = 0.5 * tau;
-  int status = SHELLBD_OK;
-  for (unsigned long s = 1; s <= steps; s++) {
-    status = shellbd_forces_compute(net, net->r, 0.0, nl, f, NULL);
-    if (status != SHELLBD_OK) {
-      shellbd_error_set(err, status, "relaxation step %lu: %s", s,
-                        shellbd_strerror(status));
-      break;
-    }
-    for (size_t k = 0; k < 3 * n; k++)
-      net->r[k] += f[k] * dt; /* zero temperature, drag 1 */
-    double t = (double) s * dt;
-    double target = t < half ? radius * (2.0 - t / half) : radius;
-    project(n, net->r, 0, shell_beads, target, 0);
+      project_outside(n, net->r, radius);
   }
   free(f);
   shellbd_neighbours_free(nl);
@@ -848,7 +809,10 @@ int shellbd_build_nucleus(const shellbd_polymer_params *p,
       goto done;
     }
   }
-  status = relax_shell(work, ns, b->radius, b->tau_build, b->dt, err);
+  /* step 5 on the whole network: every bead moves, the shell beads (the
+   * first ns) are projected onto the shrinking sphere, at drag 1 */
+  status = shellbd_build_relax_confined(work, ns, b->radius, b->tau_build,
+                                        b->dt, 1.0, 0, NULL, err);
   if (status != SHELLBD_OK)
     goto done;
   /* step 6 on the shell alone */

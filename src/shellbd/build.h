@@ -99,6 +99,14 @@ int shellbd_build_relax_at(shellbd_network *net, double radius, double tau,
                            double dt, double drag,
                            unsigned long recentre_every,
                            shellbd_build_box *box, shellbd_error *err);
+/* shellbd_build_relax_at with only beads 0 .. confined - 1 projected onto
+ * the shrinking sphere (confined <= N); the others move freely.  Step 5 of
+ * the nucleus (polymer.h), whose shell beads come first; confined = N is
+ * shellbd_build_relax_at, bit for bit. */
+int shellbd_build_relax_confined(shellbd_network *net, size_t confined,
+                                 double radius, double tau, double dt,
+                                 double drag, unsigned long recentre_every,
+                                 shellbd_build_box *box, shellbd_error *err);
 /* steps Euler steps of every force at drag (zero tension, no noise), then
  * the shell's centre of mass moved to the origin (with the code's shift
  * back into box when a bead falls outside it; box may be NULL). */
