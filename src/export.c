@@ -27,19 +27,6 @@
 #include "shellbd/parse.h"
 #include "shellbd/version.h"
 
-static const char *const kind_names[] = { "harmonic", "pull" };
-static const char *const origin_names[] = { "shell", "connect", "chain",
-                                            "crosslink", "tether" };
-static const char *const mixing_names[] = { "code", "paper" };
-
-static int lookup(const char *const *names, int count, const char *word)
-{
-  for (int k = 0; k < count; k++)
-    if (strcmp(names[k], word) == 0)
-      return k;
-  return -1;
-}
-
 static const double *positions(const shellbd_network *net, const double *r)
 {
   return r != NULL ? r : net->r;
@@ -567,7 +554,8 @@ int shellbd_export_bonds(FILE *stream, const shellbd_network *net)
   int failed = 0;
   failed |= fprintf(stream, "# format = %s\n# beads = %zu\n# bonds = %zu\n"
                     "# mixing = %s\n# species = %zu\n", BONDS_FORMAT,
-                    net->n_beads, net->n_bonds, mixing_names[net->mixing],
+                    net->n_beads, net->n_bonds,
+                    shellbd_network_mixing_name(net->mixing),
                     net->n_species) < 0;
   for (size_t s = 0; s < net->n_species; s++)
     failed |= fprintf(stream, "# species.%zu = %s %.17g %.17g\n", s,
@@ -583,8 +571,8 @@ int shellbd_export_bonds(FILE *stream, const shellbd_network *net)
   for (size_t b = 0; b < net->n_bonds && !failed; b++)
     failed |= fprintf(stream, "%zu %zu %.17g %.17g %s %s\n", net->bond_i[b],
                       net->bond_j[b], net->rest_length[b], net->stiffness[b],
-                      kind_names[net->bond_kind[b]],
-                      origin_names[net->bond_origin[b]]) < 0;
+                      shellbd_network_kind_name(net->bond_kind[b]),
+                      shellbd_network_origin_name(net->bond_origin[b])) < 0;
   return failed || ferror(stream) ? SHELLBD_EIO : SHELLBD_OK;
 }
 
@@ -1074,7 +1062,7 @@ static int header_entry(bonds_header *h, const char *name, size_t line,
       h->have_bonds = 1;
     }
   } else if (strcmp(key, "mixing") == 0) {
-    int m = lookup(mixing_names, 2, value);
+    int m = shellbd_network_mixing_value(value);
     if (m < 0)
       return shellbd_error_set(err, SHELLBD_EFORMAT,
                                "%s:%zu: mixing: '%s', expected code or paper",
@@ -1245,7 +1233,7 @@ static int read_bond_list(const char *path, size_t n, const double *r,
                                  "number, got '%s'", path, number, fields[3]);
       break;
     }
-    int kind = count >= 5 ? lookup(kind_names, 2, fields[4])
+    int kind = count >= 5 ? shellbd_network_kind_value(fields[4])
                           : SHELLBD_BOND_HARMONIC;
     if (kind < 0) {
       status = shellbd_error_set(err, SHELLBD_EFORMAT,
@@ -1253,7 +1241,7 @@ static int read_bond_list(const char *path, size_t n, const double *r,
                                  "pull", path, number, fields[4]);
       break;
     }
-    int origin = count >= 6 ? lookup(origin_names, 5, fields[5])
+    int origin = count >= 6 ? shellbd_network_origin_value(fields[5])
                             : SHELLBD_ORIGIN_SHELL;
     if (origin < 0) {
       status = shellbd_error_set(err, SHELLBD_EFORMAT,

@@ -199,6 +199,56 @@ size_t shellbd_network_components(const shellbd_network *net,
   return count;
 }
 
+/* The enums' names, indexed by value (network.h). */
+static const char *const kind_names[] = { "harmonic", "pull" };
+static const char *const origin_names[] = { "shell", "connect", "chain",
+                                            "crosslink", "tether" };
+static const char *const mixing_names[] = { "code", "paper" };
+#define COUNT(names) ((int) (sizeof names / sizeof names[0]))
+
+static const char *name_of(const char *const *names, int count, int value)
+{
+  return value >= 0 && value < count ? names[value] : NULL;
+}
+
+static int value_of(const char *const *names, int count, const char *word)
+{
+  for (int k = 0; k < count; k++)
+    if (strcmp(names[k], word) == 0)
+      return k;
+  return -1;
+}
+
+const char *shellbd_network_kind_name(int kind)
+{
+  return name_of(kind_names, COUNT(kind_names), kind);
+}
+
+const char *shellbd_network_origin_name(int origin)
+{
+  return name_of(origin_names, COUNT(origin_names), origin);
+}
+
+const char *shellbd_network_mixing_name(int mixing)
+{
+  return name_of(mixing_names, COUNT(mixing_names), mixing);
+}
+
+int shellbd_network_kind_value(const char *name)
+{
+  return value_of(kind_names, COUNT(kind_names), name);
+}
+
+int shellbd_network_origin_value(const char *name)
+{
+  return value_of(origin_names, COUNT(origin_names), name);
+}
+
+int shellbd_network_mixing_value(const char *name)
+{
+  return value_of(mixing_names, COUNT(mixing_names), name);
+}
+
 void shellbd_network_pair(const shellbd_network *net, int si, int sj,
                           double *k_exc, double *contact)
 {

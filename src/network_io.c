@@ -29,19 +29,6 @@
 #include "shellbd/parse.h"
 #include "shellbd/resources.h"
 
-static const char *const kind_names[] = { "harmonic", "pull" };
-static const char *const origin_names[] = { "shell", "connect", "chain",
-                                            "crosslink", "tether" };
-static const char *const mixing_names[] = { "code", "paper" };
-
-static int lookup(const char *const *names, int count, const char *word)
-{
-  for (int k = 0; k < count; k++)
-    if (strcmp(names[k], word) == 0)
-      return k;
-  return -1;
-}
-
 static int reserved_key(const char *key)
 {
   static const char *const reserved[] = { "format", "beads", "bonds", "mixing",
@@ -60,7 +47,8 @@ int shellbd_network_write(FILE *stream, const shellbd_network *net)
   failed |= fprintf(stream, "# shellbd network\nformat = shellbd-network %d\n",
                     SHELLBD_NETWORK_FORMAT_VERSION) < 0;
   failed |= fprintf(stream, "beads = %zu\nbonds = %zu\nmixing = %s\nspecies = %zu\n",
-                    n, net->n_bonds, mixing_names[net->mixing],
+                    n, net->n_bonds,
+                    shellbd_network_mixing_name(net->mixing),
                     net->n_species) < 0;
   for (size_t s = 0; s < net->n_species; s++)
     failed |= fprintf(stream, "species.%zu = %s %.17g %.17g\n", s,
@@ -83,8 +71,8 @@ int shellbd_network_write(FILE *stream, const shellbd_network *net)
   for (size_t b = 0; b < net->n_bonds && !failed; b++)
     failed |= fprintf(stream, "%zu %zu %.17g %.17g %s %s\n", net->bond_i[b],
                       net->bond_j[b], net->rest_length[b], net->stiffness[b],
-                      kind_names[net->bond_kind[b]],
-                      origin_names[net->bond_origin[b]]) < 0;
+                      shellbd_network_kind_name(net->bond_kind[b]),
+                      shellbd_network_origin_name(net->bond_origin[b])) < 0;
   failed |= fputs("[end]\n", stream) < 0;
   return failed || ferror(stream) ? SHELLBD_EIO : SHELLBD_OK;
 }
@@ -220,7 +208,7 @@ static int check_entry(reader *rd, const char *key, const char *value)
       return fail(rd, "%s: expected '<name> <diameter > 0> <k_exc >= 0>', got '%s'",
                   key, value);
   } else if (strcmp(key, "mixing") == 0) {
-    if (lookup(mixing_names, 2, value) < 0)
+    if (shellbd_network_mixing_value(value) < 0)
       return fail(rd, "mixing: expected 'code' or 'paper', got '%s'%s", value,
                   "");
   }
@@ -309,7 +297,7 @@ static int parse_header(reader *rd, const shellbd_meta *header,
                              "would pull one bead both ways (poles must be "
                              "two beads)", rd->name, rd->number, pole_min);
   const char *mixing = shellbd_meta_get(header, "mixing");
-  int mixing_rule = mixing ? lookup(mixing_names, 2, mixing) : -1;
+  int mixing_rule = mixing ? shellbd_network_mixing_value(mixing) : -1;
   if (mixing_rule < 0)
     return shellbd_error_set(rd->err, SHELLBD_EFORMAT,
                              "%s:%zu: mixing: expected 'code' or 'paper', got '%s'",
@@ -467,11 +455,11 @@ static int read_bonds(reader *rd, shellbd_network *net, size_t bonds)
         || stiffness < 0)
       return fail(rd, "bonds: stiffness: expected a finite number >= 0, got '%s'%s",
                   words[3], "");
-    int kind = lookup(kind_names, 2, words[4]);
+    int kind = shellbd_network_kind_value(words[4]);
     if (kind < 0)
       return fail(rd, "bonds: kind: expected 'harmonic' or 'pull', got '%s'%s",
                   words[4], "");
-    int origin = lookup(origin_names, 5, words[5]);
+    int origin = shellbd_network_origin_value(words[5]);
     if (origin < 0)
       return fail(rd, "bonds: origin: expected shell, connect, chain, crosslink or tether, got '%s'%s",
                   words[5], "");
@@ -495,7 +483,8 @@ static int read_bonds(reader *rd, shellbd_network *net, size_t bonds)
                              rd->name, first_line + later, net->bond_i[later],
                              net->bond_j[later], first_line + earlier,
                              net->bond_i[earlier], net->bond_j[earlier],
-                             origin_names[net->bond_origin[earlier]]);
+                             shellbd_network_origin_name(
+                                 net->bond_origin[earlier]));
   int got = next_line(rd);
   if (got == 0)
     return fail_eof(rd, "expected '[end]'");

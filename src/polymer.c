@@ -585,18 +585,14 @@ done:
   return SHELLBD_OK;
 }
 
-static const char *kind_name(int kind)
-{
-  return kind == SHELLBD_BOND_PULL ? "pull" : "harmonic";
-}
-
 static int record_link(shellbd_meta *m, const char *name,
                        const shellbd_link_params *l)
 {
   char key[64];
   int status = SHELLBD_OK;
   snprintf(key, sizeof key, "nucleus.%s.kind", name);
-  status |= shellbd_meta_set(m, key, kind_name(l->kind));
+  const char *kind = shellbd_network_kind_name(l->kind);
+  status |= shellbd_meta_set(m, key, kind != NULL ? kind : "harmonic");
   snprintf(key, sizeof key, "nucleus.%s.stiffness", name);
   status |= shellbd_meta_set_double(m, key, l->stiffness);
   snprintf(key, sizeof key, "nucleus.%s.rest", name);
@@ -670,12 +666,10 @@ static int read_link(const shellbd_meta *m, const char *link,
   char key[64];
   snprintf(key, sizeof key, "nucleus.%s.kind", link);
   const char *kind = shellbd_meta_get(m, key);
-  if (kind != NULL && strcmp(kind, "pull") == 0)
-    l->kind = SHELLBD_BOND_PULL;
-  else if (kind != NULL && strcmp(kind, "harmonic") == 0)
-    l->kind = SHELLBD_BOND_HARMONIC;
-  else
+  int value = kind != NULL ? shellbd_network_kind_value(kind) : -1;
+  if (value < 0)
     return read_missing(name, key, err);
+  l->kind = value;
   snprintf(key, sizeof key, "nucleus.%s.stiffness", link);
   int status = read_double(m, key, &l->stiffness, name, err);
   if (status != SHELLBD_OK)

@@ -311,6 +311,41 @@ START_TEST(test_pair_mixing) {
 }
 END_TEST
 
+/* The enums' names: every value to its name and back; a value out of range
+ * has no name, a word that is no name has no value. */
+START_TEST(test_names) {
+  static const struct {
+    const char *(*name)(int);
+    int (*value)(const char *);
+    int count;
+    const char *expected[5];
+  } table[] = {
+      {shellbd_network_kind_name, shellbd_network_kind_value, 2,
+       {"harmonic", "pull"}},
+      {shellbd_network_origin_name, shellbd_network_origin_value, 5,
+       {"shell", "connect", "chain", "crosslink", "tether"}},
+      {shellbd_network_mixing_name, shellbd_network_mixing_value, 2,
+       {"code", "paper"}},
+  };
+  for (size_t t = 0; t < sizeof table / sizeof table[0]; t++) {
+    for (int v = 0; v < table[t].count; v++) {
+      ck_assert_str_eq(table[t].name(v), table[t].expected[v]);
+      ck_assert_int_eq(table[t].value(table[t].expected[v]), v);
+    }
+    ck_assert_ptr_null(table[t].name(-1));
+    ck_assert_ptr_null(table[t].name(table[t].count));
+    ck_assert_int_eq(table[t].value("Harmonic"), -1);
+    ck_assert_int_eq(table[t].value(""), -1);
+  }
+  /* the enums' values are the tables' indices */
+  ck_assert_str_eq(shellbd_network_kind_name(SHELLBD_BOND_PULL), "pull");
+  ck_assert_int_eq(shellbd_network_origin_value("tether"),
+                   SHELLBD_ORIGIN_TETHER);
+  ck_assert_int_eq(shellbd_network_mixing_value("paper"),
+                   SHELLBD_MIXING_PAPER);
+}
+END_TEST
+
 START_TEST(test_max_contact) {
   shellbd_network *net = shellbd_network_alloc(4);
   ck_assert_ptr_nonnull(net);
@@ -1012,6 +1047,7 @@ static Suite *network_suite(void) {
   tcase_add_test(tc, test_components);
   tcase_add_test(tc, test_degrees);
   tcase_add_test(tc, test_pair_mixing);
+  tcase_add_test(tc, test_names);
   tcase_add_test(tc, test_max_contact);
   tcase_add_test(tc, test_find_poles);
   tcase_add_test(tc, test_validate);

@@ -117,7 +117,7 @@ static void print_species(const shellbd_network *net)
     printf("%s %s (%zu beads, diameter %.17g, k_exc %.17g)",
            s == 0 ? "" : ",", sp->name, count, sp->diameter, sp->k_exc);
   }
-  printf("\nmixing: %s\n", cli_mixing_name(net->mixing));
+  printf("\nmixing: %s\n", shellbd_network_mixing_name(net->mixing));
 }
 
 /* The nucleus's interior (all zero for an empty shell). */

@@ -458,15 +458,6 @@ int cli_auto_descent(const shellbd_network *net)
   return SHELLBD_ZEROT_DESCENT_FLOW;
 }
 
-const char *cli_mixing_name(int mixing)
-{
-  switch (mixing) {
-  case SHELLBD_MIXING_CODE: return "code";
-  case SHELLBD_MIXING_PAPER: return "paper";
-  default: return "unknown";
-  }
-}
-
 unsigned long long cli_sample_count(const cli_trajectory_params *p)
 {
   return p->steps / p->sample_steps + 1;
@@ -685,8 +676,7 @@ int cli_nucleus_option(const char *cmd, int c, const char *text, int nucleus,
     return cli_nonnegative_double(cmd, "--tether-margin", text,
                                   &p->tether_margin);
   case CLI_OPT_LINK_KIND: {
-    int kind = strcmp(text, "harmonic") == 0 ? SHELLBD_BOND_HARMONIC
-               : strcmp(text, "pull") == 0   ? SHELLBD_BOND_PULL : -1;
+    int kind = shellbd_network_kind_value(text);
     if (kind < 0)
       return cli_usage_error(cmd, "--link-kind: expected harmonic or pull, "
                              "got '%s'", text);

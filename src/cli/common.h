@@ -165,9 +165,6 @@ int cli_build_network(const char *cmd, const shellbd_build_params *p,
                       int preset, const char *command,
                       shellbd_network **out);
 
-/* The library's name for a mixing rule ("code", "paper"). */
-const char *cli_mixing_name(int mixing);
-
 /* The zero-temperature descent for net (SHELLBD_ZEROT_DESCENT_*): the
  * minimiser when it holds beads of any species but the shell's (a
  * nucleus, whose polymer makes the gradient flow crawl: docs/nucleus.md),

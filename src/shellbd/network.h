@@ -44,6 +44,17 @@ enum {
  * Contact distance of a pair: (d_i + d_j) / 2 under both rules. */
 enum { SHELLBD_MIXING_CODE = 0, SHELLBD_MIXING_PAPER = 1 };
 
+/* The names of the three enums above, as network files, exports, options
+ * and messages spell them: harmonic, pull; shell, connect, chain,
+ * crosslink, tether; code, paper.  _name: NULL for a value out of range;
+ * _value: the value of a name, -1 for any other word. */
+const char *shellbd_network_kind_name(int kind);
+const char *shellbd_network_origin_name(int origin);
+const char *shellbd_network_mixing_name(int mixing);
+int shellbd_network_kind_value(const char *name);
+int shellbd_network_origin_value(const char *name);
+int shellbd_network_mixing_value(const char *name);
+
 typedef struct {
   char name[32];    /* "shell", "polymer": letters, digits, '_' or '-' */
   double diameter;  /* a */
