@@ -105,28 +105,33 @@ static int make_bonded(shellbd_forces_merged *m, const shellbd_network *net,
   return SHELLBD_OK;
 }
 
-/* The list less the bonded pairs, in the list's (i, j) order. */
+/* Doubles the storage of the filtered list (at least 64 pairs). */
+static int grow(shellbd_forces_merged *m)
+{
+  size_t capacity = m->capacity > 0 ? 2 * m->capacity : 64;
+  size_t *a = realloc(m->first, capacity * sizeof *a);
+  if (a == NULL)
+    return SHELLBD_ENOMEM;
+  m->first = a;
+  size_t *b = realloc(m->second, capacity * sizeof *b);
+  if (b == NULL)
+    return SHELLBD_ENOMEM;
+  m->second = b;
+  m->capacity = capacity;
+  return SHELLBD_OK;
+}
+
+/* The list less the bonded pairs, in the list's (i, j) order; its storage
+ * grows with the pairs kept (at sigma = 20, few: nearly every listed pair
+ * is bonded). */
 static int filter(shellbd_forces_merged *m)
 {
   const shellbd_neighbours *nl = m->nl;
   const size_t count = shellbd_neighbours_count(nl);
   const size_t *first = shellbd_neighbours_first(nl);
   const size_t *second = shellbd_neighbours_second(nl);
-  if (count > m->capacity) {
-    size_t capacity = m->capacity > 0 ? m->capacity : 1;
-    while (capacity < count)
-      capacity *= 2;
-    size_t *a = realloc(m->first, capacity * sizeof *a);
-    if (a == NULL)
-      return SHELLBD_ENOMEM;
-    m->first = a;
-    size_t *b = realloc(m->second, capacity * sizeof *b);
-    if (b == NULL)
-      return SHELLBD_ENOMEM;
-    m->second = b;
-    m->capacity = capacity;
-  }
   const size_t *start = m->bonded_start, *bonded = m->bonded_j;
+  m->filtered = 0; /* until this filter completes */
   size_t kept = 0, e = 0, e_end = 0, bead = SIZE_MAX;
   for (size_t k = 0; k < count; k++) {
     const size_t i = first[k], j = second[k];
@@ -139,6 +144,8 @@ static int filter(shellbd_forces_merged *m)
       e++;
     if (e < e_end && bonded[e] == j)
       continue;
+    if (kept == m->capacity && grow(m) != SHELLBD_OK)
+      return SHELLBD_ENOMEM;
     m->first[kept] = i;
     m->second[kept] = j;
     kept++;
