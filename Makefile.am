@@ -150,7 +150,7 @@ SHELL_TESTS = \
 # sourced by cli_errors.sh and cli_analysis.sh
 SHELL_TEST_SOURCED = tests/lib.sh
 
-TEST_HEADER_FILES = tests/testutil.h
+TEST_HEADER_FILES = tests/testutil.h tests/shellutil.h
 
 check_PROGRAMS = $(CHECK_TESTS)
 noinst_HEADERS = $(TEST_HEADER_FILES)

@@ -19,6 +19,7 @@
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_rng.h>
 #include "shellbd.h"
+#include "shellutil.h"
 #include "testutil.h"
 
 #define X(net, r, i) ((r)[(i)])
@@ -173,24 +174,6 @@ START_TEST(test_max_norm) {
   ck_assert_close(shellbd_forces_max_norm(1, g), 2.385, 4 * DBL_EPSILON * 2.385);
 }
 END_TEST
-
-/* The largest single force term G (repulsion k c at d -> 0, or a bond's
- * k |d - l|) plus the load, to scale the round-off tolerances. */
-static double largest_term(const shellbd_network *net, const double *r,
-                           double tension) {
-  double g = 0;
-  for (size_t a = 0; a < net->n_species; a++)
-    for (size_t b = 0; b < net->n_species; b++) {
-      double k, c;
-      shellbd_network_pair(net, (int)a, (int)b, &k, &c);
-      g = fmax(g, k * c);
-    }
-  for (size_t b = 0; b < net->n_bonds; b++)
-    g = fmax(g, net->stiffness[b] *
-                    fabs(dist(net, r, net->bond_i[b], net->bond_j[b]) -
-                         net->rest_length[b]));
-  return g + tension;
-}
 
 /* -------------------------------------------------------------- gradient */
 
@@ -370,32 +353,13 @@ START_TEST(test_total_force_torque) {
        * reorders a sum of <= ~40 terms of size <= G: 256 eps G as in
        * assert_same_as_all_pairs below */
       ck_assert_close(fl[c * n + i] - f[c * n + i], expect,
-                      256 * DBL_EPSILON * largest_term(net, net->r, F));
+                      256 * DBL_EPSILON * tu_largest_term(net, net->r, F));
     }
   shellbd_network_free(net);
 }
 END_TEST
 
 /* ----------------------------------------------------------------- cells */
-
-/* A built shell for the neighbour-search tests.  The construction is
- * shortened to tau_build = 10 (instead of 100): the tests are about the
- * neighbour search on a realistic compressed shell, not about construction
- * (check_build.c tests that), and the full builds of the 8 cases would
- * multiply this file's run time by ten (N = 2000: 0.8 s instead of 7 s). */
-static shellbd_network *short_shell(size_t n, unsigned long seed) {
-  shellbd_build_params p;
-  shellbd_build_params_default(&p);
-  p.beads = n;
-  p.radius = sqrt((double)n / 20.0);  /* sigma = N / R^2 = 20, as the paper */
-  p.tau_build = 10.0;
-  p.seed = seed;
-  shellbd_network *net = NULL;
-  shellbd_error err = {0};
-  ck_assert_msg(shellbd_build_shell(&p, &net, &err) == SHELLBD_OK, "%s",
-                err.message);
-  return net;
-}
 
 /* Cell-list forces (from nl) and all-pairs forces at r agree.  The two sum
  * the same terms in different orders: a component has at most ~40 terms
@@ -415,7 +379,7 @@ static void assert_same_as_all_pairs(const shellbd_network *net,
                    SHELLBD_OK);
   ck_assert_int_eq(shellbd_forces_compute(net, r, tension, NULL, g, &eref),
                    SHELLBD_OK);
-  const double tol = 256 * DBL_EPSILON * largest_term(net, r, tension);
+  const double tol = 256 * DBL_EPSILON * tu_largest_term(net, r, tension);
   for (size_t k = 0; k < n3; k++)
     ck_assert_msg(fabs(f[k] - g[k]) <= tol,
                   "%s step %d, N = %zu, component %zu: cell list %.17g, all "
@@ -474,7 +438,7 @@ END_TEST
 START_TEST(test_cells_match_all_pairs) {
   const size_t n = cell_sizes[_i / 2];
   const double skin = (_i % 2) ? 0.3 : 0.0;
-  shellbd_network *net = short_shell(n, 57 + (unsigned long)_i);
+  shellbd_network *net = tu_short_shell(n, 57 + (unsigned long)_i);
   /* the shell is compressed: many overlapping pairs, so the comparison has
    * content */
   shellbd_energy e;
@@ -513,7 +477,7 @@ END_TEST
 
 /* Moves below skin/2 keep the list, and the kept list is still complete. */
 START_TEST(test_skin_keeps_list) {
-  shellbd_network *net = short_shell(250, 91);
+  shellbd_network *net = tu_short_shell(250, 91);
   const size_t n = net->n_beads;
   shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
   ck_assert_ptr_nonnull(nl);

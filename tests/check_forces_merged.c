@@ -16,6 +16,7 @@
 #include <gsl/gsl_rng.h>
 #include "shellbd.h"
 #include "forces_merged.h"
+#include "shellutil.h"
 #include "testutil.h"
 
 static double dist(const shellbd_network *net, const double *r, size_t i,
@@ -24,40 +25,6 @@ static double dist(const shellbd_network *net, const double *r, size_t i,
   double dx = r[i] - r[j], dy = r[n + i] - r[n + j],
          dz = r[2 * n + i] - r[2 * n + j];
   return sqrt(dx * dx + dy * dy + dz * dz);
-}
-
-/* The largest single force term G (repulsion k c at d -> 0, or a bond's
- * k |d - l|) plus the load, to scale the round-off tolerances. */
-static double largest_term(const shellbd_network *net, const double *r,
-                           double tension) {
-  double g = 0;
-  for (size_t a = 0; a < net->n_species; a++)
-    for (size_t b = 0; b < net->n_species; b++) {
-      double k, c;
-      shellbd_network_pair(net, (int)a, (int)b, &k, &c);
-      g = fmax(g, k * c);
-    }
-  for (size_t b = 0; b < net->n_bonds; b++)
-    g = fmax(g, net->stiffness[b] *
-                    fabs(dist(net, r, net->bond_i[b], net->bond_j[b]) -
-                         net->rest_length[b]));
-  return g + tension;
-}
-
-/* A built shell, construction shortened to tau_build = 10 (check_forces.c
- * says why). */
-static shellbd_network *short_shell(size_t n, unsigned long seed) {
-  shellbd_build_params p;
-  shellbd_build_params_default(&p);
-  p.beads = n;
-  p.radius = sqrt((double)n / 20.0);  /* sigma = N / R^2 = 20, as the paper */
-  p.tau_build = 10.0;
-  p.seed = seed;
-  shellbd_network *net = NULL;
-  shellbd_error err = {0};
-  ck_assert_msg(shellbd_build_shell(&p, &net, &err) == SHELLBD_OK, "%s",
-                err.message);
-  return net;
 }
 
 static shellbd_forces_merged *merged_alloc(const shellbd_network *net,
@@ -89,7 +56,7 @@ static void assert_same_as_all_pairs(const shellbd_network *net,
                    SHELLBD_OK);
   ck_assert_int_eq(shellbd_forces_compute(net, r, tension, NULL, g, &eref),
                    SHELLBD_OK);
-  const double tol = 256 * DBL_EPSILON * largest_term(net, r, tension);
+  const double tol = 256 * DBL_EPSILON * tu_largest_term(net, r, tension);
   for (size_t k = 0; k < n3; k++)
     ck_assert_msg(fabs(f[k] - g[k]) <= tol,
                   "%s step %d, N = %zu, component %zu: fast path %.17g, all "
@@ -143,7 +110,7 @@ static const size_t shell_sizes[] = {250, 1000};
 START_TEST(test_shell_matches_all_pairs) {
   const size_t n = shell_sizes[_i / 2];
   const double skin = (_i % 2) ? 0.3 : 0.0;
-  shellbd_network *net = short_shell(n, 157 + (unsigned long)_i);
+  shellbd_network *net = tu_short_shell(n, 157 + (unsigned long)_i);
   shellbd_forces_merged *m = merged_alloc(net, skin);
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 2000 + (unsigned long)_i);
@@ -208,7 +175,7 @@ END_TEST
 /* Skins 0, 0.1, 0.3 and 1 rebuild their lists at different steps; the
  * forces and energies of the fast path are the same bits at every step. */
 START_TEST(test_skin_independent_bits) {
-  shellbd_network *net = short_shell(250, 201);
+  shellbd_network *net = tu_short_shell(250, 201);
   const size_t n = net->n_beads;
   static const double skins[] = {0.0, 0.1, 0.3, 1.0};
   enum { n_skins = sizeof skins / sizeof skins[0] };
@@ -255,7 +222,7 @@ END_TEST
  * of assert_same_as_all_pairs.  Two bonds on one pair: the reference path,
  * whose bits are those of shellbd_forces_compute on a list. */
 START_TEST(test_follows_bonds) {
-  shellbd_network *net = short_shell(250, 77);
+  shellbd_network *net = tu_short_shell(250, 77);
   const size_t n = net->n_beads;
   shellbd_forces_merged *m = merged_alloc(net, 0.3);
   shellbd_neighbours *plain = shellbd_forces_neighbours_alloc(net, 0.3);

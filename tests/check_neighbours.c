@@ -21,29 +21,13 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 #include "shellbd.h"
+#include "shellutil.h"
 #include "testutil.h"
 
 static double dist2(size_t n, const double *r, size_t i, size_t j) {
   double dx = r[i] - r[j], dy = r[n + i] - r[n + j],
          dz = r[2 * n + i] - r[2 * n + j];
   return dx * dx + dy * dy + dz * dz;
-}
-
-/* A built shell, sigma = N / R^2 = 20; tau_build shortened to 10 as in
- * check_forces.c (the tests are about the neighbour list on a realistic
- * compressed shell, not about the construction). */
-static shellbd_network *short_shell(size_t n, unsigned long seed) {
-  shellbd_build_params p;
-  shellbd_build_params_default(&p);
-  p.beads = n;
-  p.radius = sqrt((double)n / 20.0);
-  p.tau_build = 10.0;
-  p.seed = seed;
-  shellbd_network *net = NULL;
-  shellbd_error err = {0};
-  ck_assert_msg(shellbd_build_shell(&p, &net, &err) == SHELLBD_OK, "%s",
-                err.message);
-  return net;
 }
 
 /* ---------------------------------------------------------------- verlet */
@@ -155,7 +139,7 @@ static void walk_update(walk_check *w, shellbd_neighbours *nl, const double *r,
 START_TEST(test_walk_shell) {
   static const double skins[] = {0.3, 0.05, 0.71};
   const double skin = skins[_i];
-  shellbd_network *net = short_shell(250, 23 + (unsigned long)_i);
+  shellbd_network *net = tu_short_shell(250, 23 + (unsigned long)_i);
   const size_t n = net->n_beads;
   const double cutoff = shellbd_network_max_contact(net);
   shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin);
@@ -336,7 +320,7 @@ static void assert_bitwise_all_pairs(const shellbd_network *net,
  * diameter 1.21 and k_exc 61.3, PAPER mixing: a larger cutoff and three
  * pair types), 2 the same under CODE mixing. */
 START_TEST(test_forces_bitwise) {
-  shellbd_network *net = short_shell(250, 77);
+  shellbd_network *net = tu_short_shell(250, 77);
   const size_t n = net->n_beads;
   if (_i > 0) {
     net->n_species = 2;
@@ -384,7 +368,7 @@ END_TEST
  * 0.3 and 1: the same trajectory bit for bit, though the lists were rebuilt
  * on different steps (counted on a twin list of each skin). */
 START_TEST(test_bd_schedule) {
-  shellbd_network *net = short_shell(250, 5);
+  shellbd_network *net = tu_short_shell(250, 5);
   const size_t n = net->n_beads;
   static const double skins[] = {0.0, 0.1, 0.3, 1.0};
   const shellbd_bd_params p = {5e-4, 1.0, 0.3, 2.385};
