@@ -26,6 +26,7 @@
 #include "shellbd/output.h"
 #include "shellbd/parse.h"
 #include "shellbd/version.h"
+#include "pair.h"
 
 static const double *positions(const shellbd_network *net, const double *r)
 {
@@ -287,9 +288,11 @@ int shellbd_export_lammps_pair_table(FILE *stream, const shellbd_network *net,
         double rsq = lo * lo + (hi * hi - lo * lo) * (double) i
                      / (double) (m - 1);
         double rr = sqrt(rsq);
-        double overlap = c - rr > 0.0 ? c - rr : 0.0;
+        /* Eq. 1 (pair.h); F = -U'(r); 0 from contact on */
+        double energy = rr < c ? shellbd_pair_energy(k, c, rr) : 0.0;
+        double force = rr < c ? -shellbd_pair_slope(k, c, rr) : 0.0;
         failed |= fprintf(stream, "%zu %.17g %.17g %.17g\n", i + 1, rr,
-                          0.5 * k * overlap * overlap, k * overlap) < 0;
+                          energy, force) < 0;
       }
     }
   if (failed || ferror(stream))

@@ -37,6 +37,7 @@
 #include "shellbd/forces.h"
 #include "shellbd/neighbours.h"
 #include "shellbd/stability.h"
+#include "pair.h"
 
 int shellbd_stability_bound(const shellbd_network *net, const double *r,
                             double drag, shellbd_stability *out,
@@ -81,15 +82,18 @@ int shellbd_stability_bound(const shellbd_network *net, const double *r,
     const size_t count = shellbd_neighbours_count(nl);
     const size_t *first = shellbd_neighbours_first(nl);
     const size_t *second = shellbd_neighbours_second(nl);
+    shellbd_pair_table table;
+    shellbd_pair_table_fill(net, &table);
     for (size_t p = 0; p < count; p++) {
       size_t i = first[p], j = second[p];
-      double k, c;
-      shellbd_network_pair(net, net->species[i], net->species[j], &k, &c);
+      int si = net->species[i], sj = net->species[j];
+      double k = table.k[si][sj], c = table.contact[si][sj];
       double dx = r[i] - r[j], dy = r[n + i] - r[n + j],
              dz = r[2 * n + i] - r[2 * n + j];
-      if (k > 0 && dx * dx + dy * dy + dz * dz < c * c) {
-        k_eff[i] += k;
-        k_eff[j] += k;
+      /* finite positions (checked above): the test is d < c */
+      if (k > 0 && shellbd_pair_in_contact(dx * dx + dy * dy + dz * dz, c)) {
+        k_eff[i] += shellbd_pair_curvature(k);
+        k_eff[j] += shellbd_pair_curvature(k);
         contacts[i]++;
         contacts[j]++;
       }
