@@ -19,8 +19,9 @@
  * This file is the one home of Eq. 1 in the code: the force sums of
  * forces.c (the reference, over all pairs or a neighbour list), the BD
  * step's bond pass (forces_merged.c), the Hessian (hessian.c: U'' and
- * U'/d) and shellbd_network_pair (network.c) all evaluate it through the
- * functions below.  Each is written so that every caller rounds exactly as
+ * U'/d), the stability bound (stability.c: U''), the LAMMPS pair table
+ * (export.c) and shellbd_network_pair (network.c) all evaluate it through
+ * the functions below.  Each is written so that every caller rounds exactly as
  * before the kernel was shared (one expression, one order). */
 #ifndef SHELLBD_PAIR_H
 #define SHELLBD_PAIR_H
