@@ -26,19 +26,7 @@
 #include "shellbd/output.h"
 #include "shellbd/parse.h"
 #include "shellbd/version.h"
-
-static const char *const kind_names[] = { "harmonic", "pull" };
-static const char *const origin_names[] = { "shell", "connect", "chain",
-                                            "crosslink", "tether" };
-static const char *const mixing_names[] = { "code", "paper" };
-
-static int lookup(const char *const *names, int count, const char *word)
-{
-  for (int k = 0; k < count; k++)
-    if (strcmp(names[k], word) == 0)
-      return k;
-  return -1;
-}
+#include "pair.h"
 
 static const double *positions(const shellbd_network *net, const double *r)
 {
@@ -300,9 +288,11 @@ int shellbd_export_lammps_pair_table(FILE *stream, const shellbd_network *net,
         double rsq = lo * lo + (hi * hi - lo * lo) * (double) i
                      / (double) (m - 1);
         double rr = sqrt(rsq);
-        double overlap = c - rr > 0.0 ? c - rr : 0.0;
+        /* Eq. 1 (pair.h); F = -U'(r); 0 from contact on */
+        double energy = rr < c ? shellbd_pair_energy(k, c, rr) : 0.0;
+        double force = rr < c ? -shellbd_pair_slope(k, c, rr) : 0.0;
         failed |= fprintf(stream, "%zu %.17g %.17g %.17g\n", i + 1, rr,
-                          0.5 * k * overlap * overlap, k * overlap) < 0;
+                          energy, force) < 0;
       }
     }
   if (failed || ferror(stream))
@@ -567,7 +557,8 @@ int shellbd_export_bonds(FILE *stream, const shellbd_network *net)
   int failed = 0;
   failed |= fprintf(stream, "# format = %s\n# beads = %zu\n# bonds = %zu\n"
                     "# mixing = %s\n# species = %zu\n", BONDS_FORMAT,
-                    net->n_beads, net->n_bonds, mixing_names[net->mixing],
+                    net->n_beads, net->n_bonds,
+                    shellbd_network_mixing_name(net->mixing),
                     net->n_species) < 0;
   for (size_t s = 0; s < net->n_species; s++)
     failed |= fprintf(stream, "# species.%zu = %s %.17g %.17g\n", s,
@@ -583,8 +574,8 @@ int shellbd_export_bonds(FILE *stream, const shellbd_network *net)
   for (size_t b = 0; b < net->n_bonds && !failed; b++)
     failed |= fprintf(stream, "%zu %zu %.17g %.17g %s %s\n", net->bond_i[b],
                       net->bond_j[b], net->rest_length[b], net->stiffness[b],
-                      kind_names[net->bond_kind[b]],
-                      origin_names[net->bond_origin[b]]) < 0;
+                      shellbd_network_kind_name(net->bond_kind[b]),
+                      shellbd_network_origin_name(net->bond_origin[b])) < 0;
   return failed || ferror(stream) ? SHELLBD_EIO : SHELLBD_OK;
 }
 
@@ -1074,7 +1065,7 @@ static int header_entry(bonds_header *h, const char *name, size_t line,
       h->have_bonds = 1;
     }
   } else if (strcmp(key, "mixing") == 0) {
-    int m = lookup(mixing_names, 2, value);
+    int m = shellbd_network_mixing_value(value);
     if (m < 0)
       return shellbd_error_set(err, SHELLBD_EFORMAT,
                                "%s:%zu: mixing: '%s', expected code or paper",
@@ -1245,7 +1236,7 @@ static int read_bond_list(const char *path, size_t n, const double *r,
                                  "number, got '%s'", path, number, fields[3]);
       break;
     }
-    int kind = count >= 5 ? lookup(kind_names, 2, fields[4])
+    int kind = count >= 5 ? shellbd_network_kind_value(fields[4])
                           : SHELLBD_BOND_HARMONIC;
     if (kind < 0) {
       status = shellbd_error_set(err, SHELLBD_EFORMAT,
@@ -1253,7 +1244,7 @@ static int read_bond_list(const char *path, size_t n, const double *r,
                                  "pull", path, number, fields[4]);
       break;
     }
-    int origin = count >= 6 ? lookup(origin_names, 5, fields[5])
+    int origin = count >= 6 ? shellbd_network_origin_value(fields[5])
                             : SHELLBD_ORIGIN_SHELL;
     if (origin < 0) {
       status = shellbd_error_set(err, SHELLBD_EFORMAT,
