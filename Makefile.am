@@ -35,7 +35,17 @@ LIB_SOURCES = \
 	src/buckling.c \
 	src/hessian.c \
 	src/cholesky.c \
-	src/zerot.c \
+	src/zerot/params.c \
+	src/zerot/workspace.c \
+	src/zerot/gauge.c \
+	src/zerot/sparse.c \
+	src/zerot/linsol.c \
+	src/zerot/flow.c \
+	src/zerot/newton.c \
+	src/zerot/inertia.c \
+	src/zerot/spectrum.c \
+	src/zerot/minimize.c \
+	src/zerot/drivers.c \
 	src/protocol.c \
 	src/sweep.c \
 	src/version.c \
@@ -44,7 +54,8 @@ LIB_SOURCES = \
 # Headers of the library's sources that are not installed.
 LIB_PRIVATE_HEADER_FILES = \
 	src/sundials_compat.h \
-	src/cholesky.h
+	src/cholesky.h \
+	src/zerot/zerot_private.h
 
 # Installed as $(includedir)/shellbd/NAME.h.
 PUBLIC_HEADER_FILES = \

@@ -1,5 +1,5 @@
 /* src/cholesky.c: CHOLMOD's simplicial LDL^T for the symmetric positive
- * definite systems of zerot.c (src/cholesky.h). */
+ * definite systems of src/zerot/ (src/cholesky.h). */
 #include "cholesky.h"
 
 #include <math.h>

@@ -1,6 +1,6 @@
 /* src/cholesky.h (private, not installed): sparse LDL^T of a symmetric
  * positive definite matrix by CHOLMOD, for the zero-temperature solver's
- * linear systems (zerot.c; docs/zerot.md, "Cost").
+ * linear systems (src/zerot/; docs/zerot.md, "Cost").
  *
  * The caller writes the upper triangle of the matrix in compressed sparse
  * columns (column j: the rows i <= j, ascending) into the arrays of

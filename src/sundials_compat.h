@@ -1,5 +1,5 @@
-/* sundials_compat.h: the SUNDIALS 6.x / 7.x differences zerot.c meets, in
- * one place (private header, included by zerot.c only).
+/* sundials_compat.h: the SUNDIALS 6.x / 7.x differences src/zerot/ meets,
+ * in one place (private header, included by the zerot package only).
  *
  *   - SUNContext_Create takes a communicator: NULL in 6.x, SUN_COMM_NULL in
  *     7.x (a SUNComm, an int without MPI).

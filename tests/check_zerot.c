@@ -555,8 +555,8 @@ END_TEST
  * by 2u and letting 1 and 3 in by v each: U = k (u - v)^2 + 2 k_d v^2 -
  * F 2u, minimal at u - v = F/k, v = F/(2 k_d), so the compliance is
  * c = d(2u)/dF = 2/k + 1/k_d.  The Richardson value's error is
- * 2 (s/lambda)^2 relative (zerot.c), s = 1e-6 against lambda >= k_d/2 here:
- * 1e-12 covers it with round-off. */
+ * 2 (s/lambda)^2 relative (src/zerot/spectrum.c), s = 1e-6 against
+ * lambda >= k_d/2 here: 1e-12 covers it with round-off. */
 /* The square at rest, side 3 a, bonds 100 f0/a, poles 0 and 2; with a
  * bond k_d > 0 across the diagonal 1-3. */
 static shellbd_network *floppy_square(double k_d)

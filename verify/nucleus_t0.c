@@ -15,7 +15,7 @@
  *   1. the F = 0 steady state (shellbd_zerot_k1: relax, Newton, aligned);
  *   2. the share of the pole load on the floppy modes, two ways:
  *        sparse: shellbd_zerot_floppy_load, s (c(s) - c(2s)) from two
- *                shifted KLU solves (zerot.c);
+ *                shifted KLU solves (src/zerot/spectrum.c);
  *        dense:  sum_m (e.v_m)^2 g(lambda_m / s) / |e|^2 over every
  *                eigenpair of H off the symmetry modes (LAPACK dsyevr),
  *                g(x) = 2 / ((1 + x)(2 + x)), the same filter;

@@ -100,7 +100,8 @@ typedef struct {
   double atol;             /* absolute tolerance, a (1e-8) */
   double nonlin_coef;      /* CVODE's nonlinear convergence coefficient
                               (0.01; CVODE's default 0.1 can freeze the
-                              state next to a contact, see zerot.c) */
+                              state next to a contact, see
+                              src/zerot/flow.c) */
   double t_max;            /* give up at this time, tau (1e10) */
   long max_steps;          /* give up after this many steps (200000) */
   /* newton: KINSOL */
@@ -245,7 +246,7 @@ int shellbd_zerot_unstable_modes(shellbd_zerot *z, const shellbd_network *net,
  * -shift), and then direction (3N, may be NULL) a unit vector, zero on the
  * pinned coordinates, of curvature v.H.v < 0 (at most -shift to
  * round-off); -1 when undetermined.  The drivers' last resort where
- * Lanczos does not converge (zerot.c, unstable_count). */
+ * Lanczos does not converge (src/zerot/drivers.c, unstable_count). */
 int shellbd_zerot_ldlt_inertia(shellbd_zerot *z, const shellbd_network *net,
                                const double *r, double tension, double shift,
                                int *negative, double *direction,
