@@ -36,7 +36,17 @@ LIB_SOURCES = \
 	src/buckling.c \
 	src/hessian.c \
 	src/cholesky.c \
-	src/zerot.c \
+	src/zerot/params.c \
+	src/zerot/workspace.c \
+	src/zerot/gauge.c \
+	src/zerot/sparse.c \
+	src/zerot/linsol.c \
+	src/zerot/flow.c \
+	src/zerot/newton.c \
+	src/zerot/inertia.c \
+	src/zerot/spectrum.c \
+	src/zerot/minimize.c \
+	src/zerot/drivers.c \
 	src/protocol.c \
 	src/sweep.c \
 	src/version.c \
@@ -48,7 +58,8 @@ LIB_PRIVATE_HEADER_FILES = \
 	src/cholesky.h \
 	src/pair.h \
 	src/forces_internal.h \
-	src/forces_merged.h
+	src/forces_merged.h \
+	src/zerot/zerot_private.h
 
 # Installed as $(includedir)/shellbd/NAME.h.
 PUBLIC_HEADER_FILES = \

@@ -50,7 +50,7 @@ int shellbd_hessian_compute(shellbd_hessian *h, const shellbd_network *net,
                             const double *r, shellbd_neighbours *nl,
                             shellbd_error *err);
 
-/* A model of H for a minimiser's step (zerot.c, minimize): H plus, for
+/* A model of H for a minimiser's step (zerot/minimize.c): H plus, for
  * every pair with c <= d < c + margin, the normal stiffness k_ij u u^T it
  * will have once the pair touches.  Eq. 1 has no force at contact, so a
  * relaxed packing has pairs at d = c (to round-off), where H jumps by k_ij:
