@@ -213,8 +213,9 @@ else
   bad "an archive keyed by source.cksum: $(cat "$tmp/msg" "$tmp/err")"
 fi
 
-# 6 and 7. Rebuilt programs: a copy of the built tree, src/forces.c edited,
-# make shellbd (one object compiled, the library and program relinked).
+# 6 and 7. Rebuilt programs: a copy of the built tree, src/forces.c (a
+# comment) or src/pair.h (Eq. 1) edited, make shellbd (the objects that
+# include it compiled, the library and program relinked).
 top_src=$(cd "$srcdir" && pwd) top_build=$(pwd)
 case $top_build in
   "$top_src") rel=. ;;
@@ -256,13 +257,15 @@ else
       bad "rebuilt with a comment added: not restored: $(cat "$tmp/msg" "$tmp/err")"
     fi
   fi
-  # Eq. 1's prefactor k_ij 1% larger, in the repulsion of every pair.
-  line='  double overlap = d - c; /\* < 0 \*/'
-  if [ "$(grep -c "^$line\$" "$forces")" -ne 1 ]; then
-    bad "src/forces.c has not one line '$line' (repulsion_term) to change: update this test"
+  # Eq. 1's prefactor k_ij 1% larger, in the repulsion of every pair (its
+  # one home, src/pair.h, which forces.c includes).
+  pair="$tmp/tree/src/pair.h"
+  line='  \*k_ij = k;'
+  if [ "$(grep -c "^$line\$" "$pair")" -ne 1 ]; then
+    bad "src/pair.h has not one line '$line' (shellbd_pair_coefficients) to change: update this test"
   else
-    sed "s|^$line\$|&\\
-  k *= 1.01;|" "$forces" > "$tmp/forces.c" && cp "$tmp/forces.c" "$forces" || exit 1
+    sed "s|^$line\$|  k *= 1.01;\\
+&|" "$pair" > "$tmp/pair.h" && cp "$tmp/pair.h" "$pair" || exit 1
     if rebuild "the repulsion 1% stiffer"; then
       restore "$copy/shellbd" "$tmp/archive" "$tmp/stiffer"
       if [ $? -eq 0 ] && refused "$tmp/stiffer" \
