@@ -343,6 +343,35 @@ check "plot scaling: the paper's R^1, R^1, R^-1, R^-0.25 as dashed lines" \
   test "$(grep -o 'x\*\*(1) with lines dt 2' "$dir/s.gp" | wc -l)" -eq 4 \
   -a "$(grep -o 'x\*\*(-1) with lines dt 2' "$dir/s.gp" | wc -l)" -eq 2 \
   -a "$(grep -o 'x\*\*(-0.25) with lines dt 2' "$dir/s.gp" | wc -l)" -eq 2
+# the spectrum of paper_t0: one line per (preset, N, state), the paper's
+# n^-1 through the geometric centre (n = 2..8) of the last steady state:
+# f_n = 0.01 n at N = 100 (the built one twice that), so the prefactor is
+# exp(mean ln(0.01 n) + mean ln n) = 0.01 exp(2 mean ln n), mean over 2..8
+awk 'BEGIN {
+  printf "preset,beads,radius,shell,state"
+  for (n = 0; n <= 8; n++) printf ",f%d", n
+  print ""
+  for (s = 0; s < 2; s++) {
+    printf "paper,100,2.2,%d,built", s
+    for (n = 0; n <= 8; n++) printf ",%.17g", 0.02 * (n + 1)
+    print ""
+    printf "paper,100,2.2,%d,steady_state_F0", s
+    for (n = 0; n <= 8; n++) printf ",%.17g", 0.01 * n
+    print ""
+  } }' > "$work/spectrum.csv"
+new_case_dir
+expect_success "plot spectrum, script only" "$SHELLBD" plot spectrum "$work/spectrum.csv" \
+  --no-render -o "$dir/sp"
+check "plot spectrum: two groups, the mean of two shells each" \
+  test "$(grep -c 'mean of 2 shells' "$dir/sp.dat")" -eq 2
+check "plot spectrum: the steady state's f_4 is 0.04" \
+  test "$(awk '/steady state/ { g = 1 } g && $1 == 4 { printf "%.12g", $2 }' "$dir/sp.dat")" = 0.04
+prefactor=$(awk 'BEGIN { for (n = 2; n <= 8; n++) s += log(n); printf "%.6g", 0.01 * exp(2 * s / 7) }')
+check "plot spectrum: the paper's n^-1 drawn through the steady state's n = 2..8" \
+  test "$(grep -o '[0-9.e+-]*/x with lines dt 3' "$dir/sp.gp" | head -n 1 | awk -F/ '{ printf "%.6g", $1 }')" = "$prefactor"
+new_case_dir
+expect_usage "plot spectrum: the columns it needs" "needs columns beads, state" \
+  "$SHELLBD" plot spectrum "$good/curve.csv" -o "$dir/sp"
 new_case_dir
 expect_usage "plot curve: at most 8 files" "unexpected argument" \
   "$SHELLBD" plot curve "$work/smooth.csv" "$work/smooth.csv" "$work/smooth.csv" \

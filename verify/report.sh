@@ -370,6 +370,10 @@ if [ -n "$t0_data" ]; then
   echo ""
   echo "The data: $links."
   echo ""
+  if [ -f "$figures/paper_t0-spectrum.csv" ]; then
+    draw fig2-t0-spectrum "The zero-tension Fourier amplitudes f_n(0) against n at T = 0, built shells (dashed) and their F = 0 steady states (solid), with the paper's n^-1" \
+      spectrum paper_t0-spectrum.csv
+  fi
   for preset in $presets; do
     case $preset in *[!a-z-]*) continue ;; esac
     suffix=""

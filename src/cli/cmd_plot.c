@@ -10,6 +10,7 @@
  *                          filled against empty, Fig. 4D and its inset)
  *   network shell.net      a shell state with its bonds, side and end-on
  *                          (Fig. 2A)
+ *   spectrum spectra.csv   f_n(0) against n (paper_t0's spectrum part)
  *   experiment data.csv    force against extension with the short- and
  *                          long-extension lines (Fig. 4A)
  * The data (PREFIX.dat, PREFIX-fit.dat, ...) and the script PREFIX.gp are
@@ -85,6 +86,10 @@ static void print_help(void)
          "2A)\n"
          "  experiment data.csv  force vs extension with the two regimes "
          "(Fig. 4A)\n"
+         "  spectrum spectra.csv mean f_n(0) against n per (preset, N, "
+         "state), the\n"
+         "                       paper's n^-1 beside them (verify/paper_t0's\n"
+         "                       paper_t0-spectrum.csv)\n"
          "\n"
          "curve and buckling take up to 8 curve files, drawn in one figure "
          "(filled vs\n"
@@ -145,16 +150,18 @@ static int parse_options(int argc, char **argv, plot_options *o)
   }
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the kind (curve, scaling, buckling, "
-                           "network, experiment; see 'shellbd plot --help')");
+                           "network, experiment, spectrum; see 'shellbd plot "
+                           "--help')");
   o->kind = argv[optind];
   static const char *kinds[] = { "curve", "scaling", "buckling", "network",
-                                 "experiment" };
+                                 "experiment", "spectrum" };
   int known = 0;
   for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
     known |= strcmp(o->kind, kinds[k]) == 0;
   if (!known)
     return cli_usage_error(cmd, "'%s': unknown kind (curve, scaling, "
-                           "buckling, network, experiment)", o->kind);
+                           "buckling, network, experiment, spectrum)",
+                           o->kind);
   if (optind + 1 >= argc)
     return cli_usage_error(cmd, "%s: missing the input file", o->kind);
   const int several = strcmp(o->kind, "curve") == 0
@@ -1069,6 +1076,138 @@ static int plot_experiment(const plot_options *o, plot_files *files)
   return rc;
 }
 
+/* ---- spectrum (what sets f_n(0); verify/paper_t0's spectrum part) ---------- */
+
+/* The mean f_n, n = 2..count-1, of each (preset, beads, state) group of a
+ * table with columns preset (optional), beads, state and f0, f1, ...
+ * (paper_t0-spectrum.csv), log-log against n, one line per group: the
+ * F = 0 steady states solid, the built shells dashed, and the paper's
+ * f_n(0) ~ n^-1 (Results) drawn through the geometric centre, n = 2..8, of
+ * the last steady-state group. */
+enum { SPECTRUM_GROUPS = 16, SPECTRUM_MODES = 64 };
+
+typedef struct {
+  const char *data;
+  size_t groups, modes;
+  char title[SPECTRUM_GROUPS][96];
+  int built[SPECTRUM_GROUPS];
+  double paper_prefactor;
+} spectrum_context;
+
+static void spectrum_body(FILE *f, const void *context)
+{
+  const spectrum_context *c = context;
+  fputs("set logscale xy\nset xlabel 'n'\nset ylabel 'f_n (a)'\n"
+        "set key outside right\n"
+        "set title 'Zero-tension Fourier amplitudes f_n(0) (Eq. 9)'\nplot ", f);
+  for (size_t g = 0; g < c->groups; g++) {
+    gp_string(f, c->data);
+    fprintf(f, " index %zu using 1:2 with linespoints pt 7 ps 0.6 lc %zu "
+            "dt %d title ", g, g / 2 + 1, c->built[g] ? 2 : 1);
+    gp_string(f, c->title[g]);
+    fputs(", \\\n     ", f);
+  }
+  fprintf(f, "%.10g/x with lines dt 3 lw 2 lc rgb 'black' title "
+          "'paper: n^-1, drawn through the last steady state (n = 2..8)'\n",
+          c->paper_prefactor);
+}
+
+static int plot_spectrum(const plot_options *o, plot_files *files)
+{
+  shellbd_table *t = NULL;
+  shellbd_error err = { 0 };
+  int status = shellbd_table_read(o->input, SHELLBD_TABLE_HEADER_REQUIRED, &t,
+                                  &err);
+  if (status != SHELLBD_OK)
+    return cli_curves_input_error(cmd, status, &err);
+  int rc = CLI_EXIT_OK;
+  const long cb = shellbd_table_find(t, "beads");
+  const long cs = shellbd_table_find(t, "state");
+  const long cp = shellbd_table_find(t, "preset");
+  long cf[SPECTRUM_MODES];
+  size_t modes = 0;
+  for (; modes < SPECTRUM_MODES; modes++) {
+    char name[16];
+    snprintf(name, sizeof name, "f%zu", modes);
+    cf[modes] = shellbd_table_find(t, name);
+    if (cf[modes] < 0)
+      break;
+  }
+  if (cb < 0 || cs < 0 || modes < 9)
+    rc = cli_usage_error(cmd, "%s: needs columns beads, state and f0 .. f8 "
+                         "at least (paper_t0-spectrum.csv)", o->input);
+  spectrum_context ctx = { .modes = modes };
+  double (*sum)[SPECTRUM_MODES] = calloc(SPECTRUM_GROUPS, sizeof *sum);
+  size_t count[SPECTRUM_GROUPS] = { 0 };
+  char key[SPECTRUM_GROUPS][96];
+  if (rc == CLI_EXIT_OK && sum == NULL)
+    rc = cli_runtime_error(cmd, "out of memory");
+  for (size_t r = 0; rc == CLI_EXIT_OK && r < shellbd_table_rows(t); r++) {
+    double beads;
+    status = shellbd_table_double(t, r, (size_t) cb, &beads, &err);
+    if (status != SHELLBD_OK) {
+      rc = cli_library_error(cmd, status, &err);
+      break;
+    }
+    const char *state = shellbd_table_cell(t, r, (size_t) cs);
+    char k[96];
+    snprintf(k, sizeof k, "%s N=%.0f %s",
+             cp >= 0 ? shellbd_table_cell(t, r, (size_t) cp) : "", beads,
+             strcmp(state, "built") == 0 ? "built" : "steady state F=0");
+    size_t g = 0;
+    while (g < ctx.groups && strcmp(key[g], k) != 0)
+      g++;
+    if (g == ctx.groups) {
+      if (g == SPECTRUM_GROUPS) {
+        rc = cli_usage_error(cmd, "%s:%zu: more than %d (preset, beads, "
+                             "state) groups", o->input,
+                             shellbd_table_line(t, r), SPECTRUM_GROUPS);
+        break;
+      }
+      snprintf(key[g], sizeof key[g], "%s", k);
+      snprintf(ctx.title[g], sizeof ctx.title[g], "%s", k[0] == ' ' ? k + 1
+                                                                    : k);
+      ctx.built[g] = strcmp(state, "built") == 0;
+      ctx.groups++;
+    }
+    for (size_t n = 0; n < modes && rc == CLI_EXIT_OK; n++) {
+      double v;
+      status = shellbd_table_double(t, r, (size_t) cf[n], &v, &err);
+      if (status != SHELLBD_OK)
+        rc = cli_library_error(cmd, status, &err);
+      sum[g][n] += v;
+    }
+    count[g]++;
+  }
+  if (rc == CLI_EXIT_OK && ctx.groups == 0)
+    rc = cli_usage_error(cmd, "%s: no rows", o->input);
+  FILE *data = NULL, *script = NULL;
+  if (rc == CLI_EXIT_OK) rc = open_file(files, ".dat", &data);
+  if (rc == CLI_EXIT_OK) rc = open_file(files, ".gp", &script);
+  if (rc == CLI_EXIT_OK) {
+    double lnf = 0, lnn = 0;
+    for (size_t g = 0; g < ctx.groups; g++) {
+      fprintf(data, "%s# %s, mean of %zu shells\n# n f_n\n", g ? "\n\n" : "",
+              ctx.title[g], count[g]);
+      for (size_t n = 2; n < modes; n++)
+        fprintf(data, "%zu %.17g\n", n, sum[g][n] / (double) count[g]);
+      if (!ctx.built[g]) {
+        lnf = lnn = 0;
+        for (size_t n = 2; n <= 8; n++) {
+          lnf += log(sum[g][n] / (double) count[g]) / 7;
+          lnn += log((double) n) / 7;
+        }
+      }
+    }
+    ctx.paper_prefactor = exp(lnf + lnn);
+    ctx.data = files->path[0];
+    write_script(script, o, 1250, 600, spectrum_body, &ctx);
+  }
+  free(sum);
+  shellbd_table_free(t);
+  return rc;
+}
+
 int shellbd_cli_plot(int argc, char **argv)
 {
   gsl_set_error_handler_off();
@@ -1085,6 +1224,8 @@ int shellbd_cli_plot(int argc, char **argv)
     rc = plot_buckling(&o, &files);
   else if (strcmp(o.kind, "network") == 0)
     rc = plot_network(&o, &files);
+  else if (strcmp(o.kind, "spectrum") == 0)
+    rc = plot_spectrum(&o, &files);
   else
     rc = plot_experiment(&o, &files);
   /* the script is the last file opened */
