@@ -8,6 +8,29 @@
 
 #include "shellbd/observe.h"
 
+/* The centre of mass of the shell beads in the y-z plane, the axis of the
+ * polar coordinates of Eq. 9; returns the number of shell beads (0: none,
+ * the centre not set). */
+static size_t shell_centre(const shellbd_network *net, const double *r,
+                           double *cy, double *cz)
+{
+  size_t n = net->n_beads, shell = 0;
+  const double *y = r + n, *z = r + 2 * n;
+  double sy = 0, sz = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (net->species[i] != SHELLBD_SPECIES_SHELL)
+      continue;
+    sy += y[i];
+    sz += z[i];
+    shell++;
+  }
+  if (shell == 0)
+    return 0;
+  *cy = sy / (double) shell;
+  *cz = sz / (double) shell;
+  return shell;
+}
+
 /* f_n, n = 0 .. count - 1 (Eq. 9), about (cy, cz), over `shell` shell beads:
  * e^{i n phi} by repeated multiplication with e^{i phi} = (dy + i dz)/r. */
 static void modes(const shellbd_network *net, const double *r, double cy,
@@ -65,14 +88,10 @@ int shellbd_observe(const shellbd_network *net, const double *r,
       if (p[c] > hi[c])
         hi[c] = p[c];
     }
-    cy += y[i];
-    cz += z[i];
     shell++;
   }
-  if (shell == 0)
+  if (shell == 0 || shell_centre(net, r, &cy, &cz) == 0)
     return SHELLBD_EINVAL;
-  cy /= (double) shell;
-  cz /= (double) shell;
   obs->extension = hi[0] - lo[0];
   obs->transverse_y = hi[1] - lo[1];
   obs->transverse_z = hi[2] - lo[2];
@@ -88,21 +107,10 @@ int shellbd_observe(const shellbd_network *net, const double *r,
 int shellbd_observe_modes(const shellbd_network *net, const double *r,
                           size_t count, double *f)
 {
-  size_t n = net->n_beads;
-  const double *y = r + n, *z = r + 2 * n;
-  size_t shell = 0;
-  double cy = 0, cz = 0;
-  for (size_t i = 0; i < n; i++) {
-    if (net->species[i] != SHELLBD_SPECIES_SHELL)
-      continue;
-    cy += y[i];
-    cz += z[i];
-    shell++;
-  }
+  double cy, cz;
+  size_t shell = shell_centre(net, r, &cy, &cz);
   if (shell == 0)
     return SHELLBD_EINVAL;
-  cy /= (double) shell;
-  cz /= (double) shell;
   modes(net, r, cy, cz, shell, count, f);
   return SHELLBD_OK;
 }

@@ -949,6 +949,16 @@ static int parse_list(const char *text, double *v, size_t max)
   return (int) n;
 }
 
+/* One bootstrap resample: shells drawn with replacement within each
+ * radius, pick[i][j] the j-th draw at radius i. */
+static void draw_resample(gsl_rng *rng, const radius_result *rr, size_t nr,
+                          size_t **pick)
+{
+  for (size_t i = 0; i < nr; i++)
+    for (size_t j = 0; j < rr[i].shells; j++)
+      pick[i][j] = gsl_rng_uniform_int(rng, rr[i].shells);
+}
+
 /* ---- the spectrum part: what sets f_n(0) -------------------------------- */
 
 /* The radius means of f_n (relaxed or built) of the shells pick[i][j]. */
@@ -1068,9 +1078,7 @@ static void spectrum_report(verify_run *run, const char *pname,
   for (size_t i = 0; i < nr; i++)
     pick[i] = pick_store + i * MAX_SHELLS;
   for (size_t b = 0; b < REPLICATES; b++) {
-    for (size_t i = 0; i < nr; i++)
-      for (size_t j = 0; j < rr[i].shells; j++)
-        pick[i][j] = gsl_rng_uniform_int(rng, rr[i].shells);
+    draw_resample(rng, rr, nr, pick);
     spectrum_means(rr, nr, pick, 1, mean);
     spectrum_means(rr, nr, pick, 0, built);
     spectrum_stats(rr, nr, mean, built, boot + b * S_STATS);
@@ -1407,9 +1415,7 @@ static int run_preset(verify_run *run, int preset, const double *radii,
     for (size_t i = 0; i < nr; i++)
       pick[i] = pick_store + i * shells;
     for (size_t b = 0; b < REPLICATES; b++) {
-      for (size_t i = 0; i < nr; i++)
-        for (size_t j = 0; j < rr[i].shells; j++)
-          pick[i][j] = gsl_rng_uniform_int(rng, rr[i].shells);
+      draw_resample(rng, rr, nr, pick);
       int ok = estimate(rr, nr, pick, w, boot + b * C_CLAIMS, NULL, NULL)
                == 0;
       valid[b] = (unsigned char) ok;
