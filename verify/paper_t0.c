@@ -619,15 +619,13 @@ static int read_result(const point_dir *p, int part, size_t shell,
     default: bad = parse_values(rest, NS, s->fn_relaxed, NULL) != 0; break;
     }
   }
-  if (ferror(f)) {
+  if ((ferror(f) | (fclose(f) != 0)) && !bad) {
     bad = 1;
     field = "read error";
   }
-  fclose(f);
   if (bad) {
-    snprintf(msg, size, "%s:%d: %.40s: not a result of this task (remove the file to "
-             "compute it again)", path,
-             lineno, field);
+    snprintf(msg, size, "%s:%d: %.40s: not a result of this task (remove "
+             "the file to compute it again)", path, lineno, field);
     return -1;
   }
   static const int need[N_PARTS][NKEYS] = {
