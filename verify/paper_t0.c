@@ -412,8 +412,10 @@ static int open_point_dir(const char *pname, const point_dir *p,
 {
   char path[1100], want[4096], have[4096];
   FILE *m = fmemopen(want, sizeof want, "w");
-  if (m == NULL || write_plan_text(m, pname, p, master_seed) != 0
-      || fclose(m) != 0) {
+  int written = m != NULL && write_plan_text(m, pname, p, master_seed) == 0;
+  if (m != NULL && fclose(m) != 0)
+    written = 0;
+  if (!written) {
     snprintf(msg, size, "%s: cannot make the plan text", p->dir);
     return -1;
   }
@@ -436,8 +438,8 @@ static int open_point_dir(const char *pname, const point_dir *p,
     snprintf(msg, size, "%s: cannot read", path);
     return -1;
   }
-  char tmp[1200];
-  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  char tmp[1200];  /* this process's own: another run may write its plan */
+  snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long) getpid());
   FILE *f = fopen(tmp, "w");
   if (f == NULL || fputs(want, f) == EOF || fclose(f) != 0
       || rename(tmp, path) != 0) {
@@ -658,6 +660,38 @@ static void claim_path(char *path, size_t size, const point_dir *p, int part,
   snprintf(path, size, "%s/claim-%s-s%zu", p->dir, part_names[part], shell);
 }
 
+/* Claim the task whose claim file is path: 1 taken, 0 held by another
+ * process, -1 after a message.  The claim holds the claimer's process id
+ * (claim_alive) and appears whole: written to a file of this process's own
+ * and linked to path, which fails when path exists, so that no other run
+ * ever reads a claim without its id. */
+static int take_claim(const char *path)
+{
+  char tmp[1200], pid_text[32];
+  snprintf(tmp, sizeof tmp, "%s.%ld", path, (long) getpid());
+  snprintf(pid_text, sizeof pid_text, "%ld\n", (long) getpid());
+  FILE *f = fopen(tmp, "w");
+  if (f == NULL || fputs(pid_text, f) == EOF || fclose(f) != 0) {
+    fprintf(stderr, "paper_t0: %s: cannot write\n", tmp);
+    remove(tmp);
+    return -1;
+  }
+  int linked = link(tmp, path);
+  int link_errno = errno;
+  if (remove(tmp) != 0) {
+    fprintf(stderr, "paper_t0: %s: cannot remove: %s\n", tmp,
+            strerror(errno));
+    return -1;
+  }
+  if (linked == 0)
+    return 1;
+  if (link_errno == EEXIST)
+    return 0;
+  fprintf(stderr, "paper_t0: %s: cannot create: %s\n", path,
+          strerror(link_errno));
+  return -1;
+}
+
 /* sweep.c's build of a task's shell */
 static int build_task_shell(const shellbd_sweep_plan *plan, int preset,
                             const shellbd_sweep_task *task,
@@ -690,28 +724,11 @@ static int work_tasks(const shellbd_sweep_plan *plan, int preset,
         if (access(path, F_OK) == 0)
           continue;
         claim_path(path, sizeof path, &pd[i], part, j);
-        int fd = open(path, O_WRONLY | O_CREAT | O_EXCL, 0666);
-        if (fd < 0) {
-          if (errno == EEXIST)
-            continue;
-          fprintf(stderr, "paper_t0: %s: cannot create: %s\n", path,
-                  strerror(errno));
+        int got = take_claim(path);
+        if (got < 0)
           return 1;
-        }
-        /* the claimer's process id: a claim whose process has gone is
-         * stale (claim_alive) */
-        char pid_text[32];
-        int len = snprintf(pid_text, sizeof pid_text, "%ld\n",
-                           (long) getpid());
-        if (write(fd, pid_text, (size_t) len) != len) {
-          fprintf(stderr, "paper_t0: %s: cannot write\n", path);
-          close(fd);
-          return 1;
-        }
-        if (close(fd) != 0) {
-          fprintf(stderr, "paper_t0: %s: cannot write\n", path);
-          return 1;
-        }
+        if (got == 0)
+          continue;
         const shellbd_sweep_task *task = &items[i * shells + j];
         shell_result s = { .seed = task_seed(plan, task) };
         shellbd_error err = { 0 };
