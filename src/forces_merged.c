@@ -92,7 +92,8 @@ static int make_bonded(shellbd_forces_merged *m, const shellbd_network *net,
   size_t kept = 0;
   for (size_t i = 0; i < n; i++) {
     size_t begin = start[i], end = start[i + 1];
-    qsort(partner + begin, end - begin, sizeof *partner, compare_index);
+    if (end - begin > 1) /* also keeps a NULL partner list out of qsort */
+      qsort(partner + begin, end - begin, sizeof *partner, compare_index);
     start[i] = kept;
     for (size_t u = begin; u < end; u++)
       if (u == begin || partner[u] != partner[u - 1])
