@@ -1,6 +1,7 @@
 #!/bin/sh
 # verify/textbook_time.sh: the authors-code finite-temperature stage in
-# textbook time is the same process (issue 28, part 2).
+# textbook time is the same process (issue 28, part 2), and its zero stage
+# may be the solver's (part 3).
 #
 # Euler-Maruyama moves a bead by (F / zeta) dt + sqrt(2 kT_eff dt / zeta) g:
 # it depends on dt / zeta only.  The authors' finite-T stage (zeta = 1/kT,
@@ -106,5 +107,102 @@ verify_report textbook-dt-halving 2 correctness within \
   0 "a step fine enough for the stationary law" \
   "$(awk -v e=$4 -v s=$2 'BEGIN { printf "%.4g", e + 4 * s }')" \
   "SE of B's ensemble mean over shells ($4) + 4 SE of the paired shift" "$1" "$2" a
+
+# D, E: the zero stage.  Below kT = 0.5 the authors' code first runs a zero
+# stage of 2e6 steps at drag 1, with noise of the point's kT and the
+# tension on (tau_zero 1000); textbook time cannot shorten it, and at
+# kT = 1e-3 it is 95 % of an authors-code task (verify/README.md).
+# `--zero-t-stage solver` replaces it with the T = 0 steady state at the
+# tension: the same gradient flow without its 1e-3 noise, run to its end.
+# Seed-paired (D's shells, every point's seeds), at the Methods' stage
+# lengths (tau_build 100, tau_zero 1000, tau_sim 7500, window 2500, kT =
+# 1e-3, the finite-T stage in textbook time):
+#   D  --textbook-time, the Euler zero stage, as the code runs it;
+#   E  --textbook-time --zero-t-stage solver;
+#   D0 (full tier, INFO) D with --kT-zero 0: the Euler zero stage without
+#      its noise, to tell the stage's noise from its finite length.
+# Fast tier: N = 80, R = 2, F = 0 and 10, 4 shells; full tier: N = 250 (the
+# paper's smallest shell), F = 0, 4, 20 and 60, 8 shells.
+#  zero-stage-solver-F<F>  (INFO: it decides whether the shortcut may be
+#      used, it does not test the code) at each tension, the 95 % t interval over shells
+#      of the paired difference E_s - D_s of the window's mean extension
+#      lies within +-SE_ens(D), D's standard error over its shells there
+#      (the margin, fixed before the data: the substitution must not move a
+#      point by more than the uncertainty the tier reports for it).  The
+#      interval is the shells' scatter of the difference, so a noisier
+#      comparison widens it and cannot be called equivalent more easily.
+#      Measured: the end of the interval farthest from 0.
+if [ "$verify_tier" = full ]; then
+  zshells=8 zbeads=250 zradius=3.5355339059327378 zforces=4,20,60
+else
+  zshells=4 zbeads=80 zradius=2 zforces=10
+fi
+zcommon="--preset authors-code --kT 1e-3 --beads $zbeads --radius $zradius \
+  --force $zforces --shells $zshells --tau-build 100 --tau-zero 1000 \
+  --tau-sim 7500 --window 2500 --textbook-time --quiet"
+zrun() {  # name extra-options
+  name=$1
+  shift
+  # shellcheck disable=SC2086 # option lists: split on purpose
+  verify_sweep $zcommon "$@" --workdir "$tmp/$name.work" -o "$tmp/$name.csv" \
+    --shells-output "$tmp/$name-shells.csv" > "$tmp/out" 2> "$tmp/err" \
+    || verify_die "sweep $name"
+}
+zrun zero-euler
+mkdir -p "$tmp/zero-solver.work" \
+  && cp "$tmp"/zero-euler.work/shell-*.net "$tmp/zero-solver.work/" \
+  || verify_die "sharing the shells"
+zrun zero-solver --zero-t-stage solver
+if [ "$verify_tier" = full ]; then
+  # D0: D's Euler zero stage without its noise (--kT-zero 0): whether a
+  # difference of E from D is the stage's noise or its finite length
+  mkdir -p "$tmp/zero-quiet.work" \
+    && cp "$tmp"/zero-euler.work/shell-*.net "$tmp/zero-quiet.work/" \
+    || verify_die "sharing the shells"
+  zrun zero-quiet --kT-zero 0
+fi
+# the per-shell table's rows: force shell extension
+zrows() {
+  grep -v '^#' "$1" | awk -F, '
+    NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { print $c["force"], $c["shell"], $c["extension"] }' | sort -k1,1g -k2,2n
+}
+zrows "$tmp/zero-euler-shells.csv" > "$tmp/d"
+zrows "$tmp/zero-solver-shells.csv" > "$tmp/e"
+if [ -f "$tmp/zero-quiet-shells.csv" ]; then
+  zrows "$tmp/zero-quiet-shells.csv" > "$tmp/q"
+  paste -d' ' "$tmp/d" "$tmp/q" "$tmp/e" | awk '$1 != f { if (n) print f, n, dq / n, eq / n; f = $1; n = dq = eq = 0 }
+    { n++; dq += ($6 - $3) ^ 2; eq += ($9 - $6) ^ 2 }
+    END { if (n) print f, n, dq / n, eq / n }' | while read -r f n dq eq; do
+    verify_info "F = $f: rms over $n shells of D0 - D (the zero stage's kT = 1e-3 noise) $(awk -v x="$dq" 'BEGIN { printf "%.3g", sqrt(x) }') a, of E - D0 (its finite length, 1000 tau) $(awk -v x="$eq" 'BEGIN { printf "%.3g", sqrt(x) }') a"
+  done
+fi
+[ "$(wc -l < "$tmp/d")" -eq "$(wc -l < "$tmp/e")" ] \
+  && [ "$(awk '{ print $1, $2 }' "$tmp/d")" = "$(awk '{ print $1, $2 }' "$tmp/e")" ] \
+  || verify_die "the Euler and solver runs' per-shell tables name other points"
+for f in $(awk '{ print $1 }' "$tmp/d" | uniq); do
+  # F -> S mean(E - D) SE(E - D) mean(D) SE_ens(D) mean(E) SE_ens(E)
+  set -- $(paste -d' ' "$tmp/d" "$tmp/e" | awk -v f="$f" '$1 == f {
+      n++; x[n] = $3; y[n] = $6 }
+    END { for (i = 1; i <= n; i++) { d += (y[i] - x[i]) / n; mx += x[i] / n; my += y[i] / n }
+      for (i = 1; i <= n; i++) { sd += (y[i] - x[i] - d) ^ 2 / (n - 1)
+        sx += (x[i] - mx) ^ 2 / (n - 1); sy += (y[i] - my) ^ 2 / (n - 1) }
+      printf "%d %.8g %.4g %.8g %.4g %.8g %.4g\n", n, d, sqrt(sd / n), mx, sqrt(sx / n), my, sqrt(sy / n) }')
+  [ "$1" -eq "$zshells" ] || verify_die "F = $f: $1 shells, expected $zshells"
+  ci=$(verify_t_interval "$2" "$3" $(( $1 - 1 )))
+  far=$(echo "$ci" | awk '{ a = $1 < 0 ? -$1 : $1; b = $2 < 0 ? -$2 : $2; printf "%.4g", (a > b ? a : b) }')
+  # inside the margin: equivalent; wholly outside: not equivalent
+  decision=$(echo "$ci" | awk -v m="$5" '{
+    if ($1 !~ /[0-9]/) print "undecided (no interval)"
+    else if ($1 >= -m && $2 <= m) print "equivalent"
+    else if ($2 < -m || $1 > m) print "not equivalent"
+    else print "undecided" }')
+  verify_info "F = $f: <ext> Euler zero stage $4 +- $5 a, solver zero stage $6 +- $7 a (SE over $1 shells); paired E - D = $2 +- $3 a, 95 % CI [$ci]: $decision"
+  verify_note "zero-stage-solver-F$f" 3 \
+    "the solver zero stage in place of the authors-code Euler zero stage at F = $f: $decision (95 % CI of E - D [$ci] against +-$5 a)" \
+    "sweep --preset authors-code --textbook-time, N = $zbeads, kT = 1e-3, tau_zero 1000, $1 seed-paired shells; far end of the 95 % t interval over shells of E - D" \
+    "$5" "the margin: SE over shells of the Euler run at that tension" "$far" "$3" a \
+    "a decision about a shortcut, not a property of the code: the authors-code tier may use the solver zero stage only where every tension is equivalent (verify/README.md)"
+done
 verify_end
 exit $?
