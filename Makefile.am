@@ -403,11 +403,9 @@ verify_paper_t0_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 # Its work directory: one result per task, resumed bit for bit, damaged
 # results and other studies' plans refused.
 SHELL_TESTS += tests/paper_t0_resume.sh
-# Fig. 4 B at T = 0 by the Euler flow, filled against empty (run by hand,
-# see its header; not yet a check group): built by make check so that it
-# keeps compiling.
-check_PROGRAMS += verify/nucleus_compare
-verify_nucleus_compare_SOURCES = verify/nucleus_compare.c
+# Fig. 4 B at T = 0 over several nuclei: the secants filled against empty.
+VERIFY_TESTS += verify/nucleus_compare
+verify_nucleus_compare_SOURCES = verify/nucleus_compare.c $(VERIFY_COMMON)
 verify_nucleus_compare_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 SHELL_TESTS += $(VERIFY_SHELL_TESTS)
 AM_TESTS_ENVIRONMENT += \

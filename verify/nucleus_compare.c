@@ -1,203 +1,231 @@
-/* verify/nucleus_compare.c: the small-tension stiffness of the filled shell
- * (the nucleus model, Fig. 4 B) against the empty shell of the same
- * construction, at zero temperature.
+/* verify/nucleus_compare.c: Fig. 4B at zero temperature, the filled shell
+ * (the nucleus model) against the empty shell of the same construction,
+ * over several nuclei (verification item 12; the T = 0 analogue of
+ * verify/nucleus_fig4.sh).
  *
- * Both networks come from one seed and one set of shell parameters: the
- * nucleus from shellbd_build_nucleus, the empty shell from
- * shellbd_build_shell with the nucleus's shell parameters (the same
- * placement draws; tests/check_polymer.c shows that a nucleus without
- * polymer is that shell bit for bit).  Each is brought to its force balance
- * by the kT = 0 gradient flow of Eq. 2,
- *     zeta dr/dt = -grad U(r),   zeta = 1,
- * integrated by shellbd_bd_step (Euler, dt = 5e-4) at F = 0, then at each
- * tension of an increasing list, continuing from the previous state (a
- * quasi-static ramp).  A state counts as balanced when the extension L =
- * max x - min x over shell beads changes by less than `tol` over a window
- * of `window` time units (then |dL/dt| < tol / window); the largest force
- * on any bead is printed beside it.  The stiffness of each interval is
- *     k = (F_b - F_a) / (L_b - L_a)   (f0/a),
- * and k[nN/um] = k[f0/a] * 5.9 pN / 0.7 um (Methods: a = 0.7 um,
- * f0 = 5.9 pN).
+ * Fig. 4B's two statements: "the tethered cross-linked polymer interior
+ * markedly stiffens the small-tension response", and beyond l1 "the
+ * stiffness is dominated by the properties of the exterior polymer shell,
+ * as shown by the similar slopes for large tensions".  At T = 0 each is a
+ * ratio of secants of the tension-extension curve, filled over empty:
+ *     k_small = (F_s - 0) / (L(F_s) - L(0)),
+ *     k_large = (F_b - F_a) / (L(F_b) - L(F_a)),
+ * L = max x - min x of the shell beads, each L(F) the steady state of the
+ * gradient flow of Eq. 2 at tension F reached from the built network (as
+ * the paper's protocol starts every tension from the built shell), by
+ * shellbd_zerot_steady_state with the minimiser's descent (zerot.h: the
+ * flow does not finish on paper-size nuclei in a session; nucleus_t0.c).
+ * F_s = 1 f0 lies in the first regime (the empty z = 4 shell's F1* is a
+ * few f0), F_a = 30 and F_b = 50 f0 in the second, as the default ramp of
+ * this program's first version, whose Euler flow this replaces.
  *
- * Build (from a configured and built tree):
- *   ./libtool --mode=link cc -std=c11 -O2 -I src -I . \
- *      verify/nucleus_compare.c libshellbd.la -lm -o nucleus_compare
- * Run:
- *   ./nucleus_compare [preset [seed [tensions [window [tol [t_max]]]]]]
- * tensions: a comma-separated increasing list starting at 0; defaults:
- * paper 1 0,1,2,4,7,10,20,30,40,50 10 1e-4 600. */
+ * Nuclei: the nucleus of each preset (build.h, polymer.h defaults: N =
+ * 1000, R = 7.1, z = 4, N_p = 552) from the seeds
+ * shellbd_seed_derive(1, "nucleus-compare/<preset>/nucleus=<k>"), and the
+ * empty shell from the same shell parameters (the same placement draws: a
+ * nucleus without polymer is that shell bit for bit, tests/check_polymer.c).
+ * Full tier: 5 nuclei per preset at the paper's size; fast tier: 3 nuclei
+ * of 120 shell beads (R = 2.45, sigma = 20) and 40 polymer beads, paper
+ * preset only (a test of the program: its verdicts say nothing about the
+ * paper's nuclei).
+ *
+ * Each ratio's CI: the 95 % t interval of the mean over nuclei of the
+ * logarithm of the per-nucleus ratio (a ratio is positive, its log is
+ * closer to normal), mapped back by exp; measured: exp of that mean (the
+ * geometric mean ratio).  Margins, fixed before the data:
+ *   small-tension ratio >= 1.5   ("markedly stiffer": at least 1.5 times,
+ *                                 as nucleus_t0.c's Hessian k1 check);
+ *   large-tension ratio in [0.8, 1.25]  ("similar slopes": within a
+ *                                 quarter either way, symmetric in log). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_cdf.h>
+
 #include "shellbd.h"
+#include "shellbd/zerot.h"
+#include "verify.h"
 
-#define MAX_TENSIONS 32
-static double tensions[MAX_TENSIONS];
-static int n_tensions;
+enum { N_TENSIONS = 4, MAX_NUCLEI = 8 };
+/* 0, F_s, F_a, F_b (f0) */
+static const double tensions[N_TENSIONS] = { 0, 1, 30, 50 };
 
-/* "0,1,2.5" -> tensions; refuses anything else. */
-static int parse_tensions(const char *text)
+/* L(F) at each tension, each from the built state; SHELLBD_OK or the
+ * solver's status with err set. */
+static int curve(const shellbd_network *net, double *L, long *steps,
+                 shellbd_error *err)
 {
-  char buffer[512];
-  if (strlen(text) >= sizeof buffer)
-    return SHELLBD_EINVAL;
-  strcpy(buffer, text);
-  n_tensions = 0;
-  for (char *item = strtok(buffer, ","); item != NULL;
-       item = strtok(NULL, ",")) {
-    if (n_tensions == MAX_TENSIONS
-        || shellbd_parse_double(item, &tensions[n_tensions]) != SHELLBD_OK
-        || (n_tensions > 0 && !(tensions[n_tensions]
-                                > tensions[n_tensions - 1])))
-      return SHELLBD_EINVAL;
-    n_tensions++;
+  shellbd_zerot_params p;
+  shellbd_zerot_params_default(&p);
+  p.descent = SHELLBD_ZEROT_DESCENT_MINIMIZE;
+  size_t dim = 3 * net->n_beads;
+  shellbd_zerot *z = shellbd_zerot_alloc(net, &p, err);
+  double *r = malloc(dim * sizeof *r);
+  int status = SHELLBD_ENOMEM;
+  if (z == NULL || r == NULL) {
+    if (z != NULL)
+      shellbd_error_set(err, SHELLBD_ENOMEM, "out of memory");
+    goto done;
   }
-  return n_tensions >= 2 && tensions[0] == 0 ? SHELLBD_OK : SHELLBD_EINVAL;
-}
-
-/* Methods: a = 0.7 um, f0 = 5.9 pN, so 1 f0/a = 5.9 / 0.7 pN/um. */
-#define NN_PER_UM_PER_F0_PER_A (5.9e-3 / 0.7)
-
-typedef struct {
-  double window, tol, t_max, dt;
-} flow_params;
-
-static int check(int status, const shellbd_error *err, const char *what)
-{
-  if (status != SHELLBD_OK) {
-    fprintf(stderr, "nucleus_compare: %s: %s\n", what,
-            err->message[0] ? err->message : shellbd_strerror(status));
-    exit(EXIT_FAILURE);
+  *steps = 0;
+  for (int k = 0; k < N_TENSIONS; k++) {
+    memcpy(r, net->r, dim * sizeof *r);
+    shellbd_zerot_stats stats;
+    status = shellbd_zerot_steady_state(z, net, r, tensions[k], &stats, err);
+    if (status != SHELLBD_OK)
+      goto done;
+    *steps += stats.min_steps;
+    shellbd_observables obs;
+    if ((status = shellbd_observe(net, r, &obs)) != SHELLBD_OK) {
+      shellbd_error_set(err, status, "observe");
+      goto done;
+    }
+    L[k] = obs.extension;
   }
+  status = SHELLBD_OK;
+done:
+  free(r);
+  shellbd_zerot_free(z);
   return status;
 }
 
-/* Runs the gradient flow at tension F from r until L is steady; returns L,
- * the time used in *t and the largest bead force in *fmax. */
-static double balance(const shellbd_network *net, double *r, double F,
-                      const flow_params *fp, double *t, double *fmax)
+/* exp of the mean of log x over n values, and exp of its 95 % t interval;
+ * NAN bounds below 2 values or for a value <= 0. */
+static void log_t_interval(const double *x, int n, double *mean, double *lo,
+                           double *hi)
 {
-  shellbd_error err = { 0 };
-  shellbd_bd *bd = shellbd_bd_alloc(net, SHELLBD_RNG_DEFAULT, 1, 0.3, &err);
-  if (bd == NULL)
-    check(SHELLBD_ENOMEM, &err, "BD workspace");
-  shellbd_bd_params p = { fp->dt, 1.0, 0.0, F };
-  check(shellbd_bd_params_check(&p, &err), &err, "BD parameters");
-  unsigned long chunk = (unsigned long) llround(fp->window / fp->dt);
-  shellbd_observables obs;
-  check(shellbd_observe(net, r, &obs), &err, "observe");
-  double L = obs.extension;
-  *t = 0;
-  for (;;) {
-    for (unsigned long s = 0; s < chunk; s++)
-      check(shellbd_bd_step(bd, net, r, &p, &err), &err, "BD step");
-    *t += fp->window;
-    check(shellbd_observe(net, r, &obs), &err, "observe");
-    double change = fabs(obs.extension - L);
-    L = obs.extension;
-    if (change < fp->tol || *t >= fp->t_max)
-      break;
+  double m = 0, v = 0;
+  int ok = n >= 1;
+  for (int i = 0; i < n; i++) {
+    ok = ok && x[i] > 0 && isfinite(x[i]);
+    m += log(x[i]) / n;
   }
-  double *f = malloc(3 * net->n_beads * sizeof *f);
-  if (f == NULL)
-    check(SHELLBD_ENOMEM, &err, "forces");
-  check(shellbd_forces_compute(net, r, F, NULL, f, NULL), &err, "forces");
-  *fmax = shellbd_forces_max_norm(net->n_beads, f);
-  free(f);
-  shellbd_bd_free(bd);
-  return L;
+  *mean = ok ? exp(m) : NAN;
+  *lo = *hi = NAN;
+  if (!ok || n < 2)
+    return;
+  for (int i = 0; i < n; i++)
+    v += (log(x[i]) - m) * (log(x[i]) - m) / (n - 1);
+  double q = gsl_cdf_tdist_Pinv(0.975, n - 1);
+  *lo = exp(m - q * sqrt(v / n));
+  *hi = exp(m + q * sqrt(v / n));
 }
 
-static void curve(const char *name, const shellbd_network *net,
-                  const flow_params *fp, double *L)
+int main(void)
 {
-  size_t n = net->n_beads;
-  double *r = malloc(3 * n * sizeof *r);
-  if (r == NULL) {
-    fprintf(stderr, "nucleus_compare: out of memory\n");
-    exit(EXIT_FAILURE);
+  verify_run *run = verify_begin("nucleus_compare");
+  if (run == NULL)
+    return 1;
+  int full = verify_tier_get() == VERIFY_TIER_FULL;
+  static const int presets[] = { SHELLBD_PRESET_PAPER,
+                                 SHELLBD_PRESET_AUTHORS_CODE };
+  const int n_presets = full ? 2 : 1, n_nuclei = full ? 5 : 3;
+  for (int q = 0; q < n_presets; q++) {
+    int preset = presets[q];
+    const char *name = shellbd_preset_name(preset);
+    double small[MAX_NUCLEI], large[MAX_NUCLEI];
+    int done = 0;
+    for (int k = 0; k < n_nuclei; k++) {
+      shellbd_polymer_params np;
+      shellbd_nucleus_params_default(&np, preset);
+      np.shell.mixing = shellbd_preset_mixing(preset);
+      char key[96];
+      snprintf(key, sizeof key, "nucleus-compare/%s/nucleus=%d", name, k);
+      np.shell.seed = shellbd_seed_derive(1, key);
+      if (!full) {
+        /* a small nucleus at the paper's density sigma = 20: 120 shell
+         * beads, 40 polymer beads (about the paper's polymer volume
+         * fraction), 4 cross-links and 4 tethers; it tests the program,
+         * not the claim (too few polymer beads to stiffen anything) */
+        np.shell.beads = 120;
+        np.shell.radius = sqrt(120.0 / 20.0);
+        np.beads = 40;
+        np.crosslinks = 4;
+        np.tethers = 4;
+        np.tether_margin = 1;
+      }
+      double L[2][N_TENSIONS];
+      long steps[2] = { 0, 0 };
+      int ok = 1;
+      for (int filled = 0; filled < 2 && ok; filled++) {
+        shellbd_network *net = NULL;
+        shellbd_error err = { 0 };
+        int status = filled ? shellbd_build_nucleus(&np, &net, &err)
+                            : shellbd_build_shell(&np.shell, &net, &err);
+        if (status == SHELLBD_OK)
+          status = curve(net, L[filled], &steps[filled], &err);
+        shellbd_network_free(net);
+        if (status != SHELLBD_OK) {
+          char id[96];
+          snprintf(id, sizeof id, "nucleus-compare-%s-%d-%s", name, k,
+                   filled ? "filled" : "empty");
+          verify_error(run, id, "12", err.message[0] ? err.message
+                                                     : shellbd_strerror(status));
+          ok = 0;
+        }
+      }
+      if (!ok)
+        continue;
+      double ks[2], kl[2];
+      for (int filled = 0; filled < 2; filled++) {
+        ks[filled] = (tensions[1] - tensions[0])
+                     / (L[filled][1] - L[filled][0]);
+        kl[filled] = (tensions[3] - tensions[2])
+                     / (L[filled][3] - L[filled][2]);
+      }
+      small[done] = ks[1] / ks[0];
+      large[done] = kl[1] / kl[0];
+      verify_info(run, "%s nucleus %d (seed %lu, %zu + %zu beads): L at F "
+                  "= 0, 1, 30, 50: empty %.6f %.6f %.6f %.6f, filled %.6f "
+                  "%.6f %.6f %.6f a; secant 0..1 empty %.4g, filled %.4g "
+                  "f0/a (ratio %.4g); 30..50 empty %.4g, filled %.4g f0/a "
+                  "(ratio %.4g); minimiser steps %ld, %ld", name, k,
+                  np.shell.seed, np.shell.beads, np.beads, L[0][0], L[0][1],
+                  L[0][2], L[0][3], L[1][0], L[1][1], L[1][2], L[1][3],
+                  ks[0], ks[1], small[done], kl[0], kl[1], large[done],
+                  steps[0], steps[1]);
+      done++;
+    }
+    if (done == 0)
+      continue;
+    char method[320], ci_method[160];
+    snprintf(method, sizeof method,
+             "%d nuclei (%s preset; seeds derived from 1) and the same "
+             "shells empty; each L(F) the T = 0 steady state from the built "
+             "state (shellbd_zerot_steady_state, descent minimize); "
+             "per-nucleus secant ratio filled / empty", done, name);
+    snprintf(ci_method, sizeof ci_method, "95 %% t interval over %d nuclei "
+             "of the mean log ratio, mapped by exp", done);
+    double m, lo, hi;
+    char id[64], claim[200];
+    log_t_interval(small, done, &m, &lo, &hi);
+    snprintf(id, sizeof id, "nucleus-compare-small-%s", name);
+    snprintf(claim, sizeof claim, "%s: at T = 0 the filled shell's secant "
+             "over F = 0..1 f0 is markedly higher than the empty shell's "
+             "(Fig. 4B, first regime)", name);
+    verify_replicate(run, &(verify_claim) {
+      .id = id, .item = "12", .claim = claim, .method = method,
+      .source = "Fig. 4B (the interior markedly stiffens the small-tension "
+                "response)",
+      .reason = "'markedly stiffer' read as at least 1.5 times as stiff",
+      .ci_method = ci_method, .unit = "", .paper = NAN,
+      .region_low = 1.5, .region_high = INFINITY,
+      .measured = m, .se = NAN, .ci_low = lo, .ci_high = hi });
+    log_t_interval(large, done, &m, &lo, &hi);
+    snprintf(id, sizeof id, "nucleus-compare-large-%s", name);
+    snprintf(claim, sizeof claim, "%s: at T = 0 the filled and the empty "
+             "shell's slopes over F = 30..50 f0 are similar (Fig. 4B, large "
+             "tensions)", name);
+    verify_replicate(run, &(verify_claim) {
+      .id = id, .item = "12", .claim = claim, .method = method,
+      .source = "Fig. 4B (similar slopes for large tensions)",
+      .reason = "'similar' read as within a quarter either way (0.8 to "
+                "1.25, symmetric in log)",
+      .ci_method = ci_method, .unit = "", .paper = 1,
+      .region_low = 0.8, .region_high = 1.25,
+      .measured = m, .se = NAN, .ci_low = lo, .ci_high = hi });
   }
-  memcpy(r, net->r, 3 * n * sizeof *r);
-  for (int k = 0; k < n_tensions; k++) {
-    double t, fmax;
-    L[k] = balance(net, r, tensions[k], fp, &t, &fmax);
-    printf("%-7s F = %5.1f  L = %.6f  (t = %5.0f, max|f| = %.2e)\n", name,
-           tensions[k], L[k], t, fmax);
-    fflush(stdout);
-  }
-  free(r);
-}
-
-int main(int argc, char **argv)
-{
-  int preset = argc > 1 ? shellbd_preset_from_name(argv[1])
-                        : SHELLBD_PRESET_PAPER;
-  if (preset < 0) {
-    fprintf(stderr, "nucleus_compare: unknown preset %s\n", argv[1]);
-    return EXIT_FAILURE;
-  }
-  shellbd_polymer_params p;
-  shellbd_nucleus_params_default(&p, preset);
-  if (argc > 2)
-    p.shell.seed = strtoul(argv[2], NULL, 10);
-  if (parse_tensions(argc > 3 ? argv[3] : "0,1,2,4,7,10,20,30,40,50")
-      != SHELLBD_OK) {
-    fprintf(stderr, "nucleus_compare: tensions: expected an increasing "
-            "list 0,F1,F2,... of at most %d values\n", MAX_TENSIONS);
-    return EXIT_FAILURE;
-  }
-  flow_params fp = { 10, 1e-4, 600, p.shell.dt };
-  if (argc > 4)
-    fp.window = atof(argv[4]);
-  if (argc > 5)
-    fp.tol = atof(argv[5]);
-  if (argc > 6)
-    fp.t_max = atof(argv[6]);
-  printf("preset %s, seed %lu: N = %zu, R = %.6g, z = %d..%d, N_p = %zu, "
-         "N_c = %zu, N_s = %zu\n", shellbd_preset_name(preset), p.shell.seed,
-         p.shell.beads, p.shell.radius, p.shell.z, p.shell.z_max, p.beads,
-         p.crosslinks, p.tethers);
-  printf("gradient flow: zeta = 1, kT = 0, dt = %g; steady when |dL| < %g "
-         "over %g tau (at most %g tau per tension)\n", fp.dt, fp.tol,
-         fp.window, fp.t_max);
-
-  shellbd_error err = { 0 };
-  shellbd_network *filled = NULL, *empty = NULL;
-  check(shellbd_build_nucleus(&p, &filled, &err), &err, "nucleus");
-  check(shellbd_build_shell(&p.shell, &empty, &err), &err, "shell");
-  shellbd_polymer_summary s;
-  shellbd_polymer_summarize(filled, filled->r, &s);
-  printf("nucleus: %zu polymer beads, %zu chain bonds, %zu cross-links, "
-         "%zu tethers, R_g = %.4f, shell mean radius %.4f\n",
-         s.polymer_beads, s.chain_bonds, s.crosslinks, s.tethers,
-         s.radius_of_gyration, s.shell_radius);
-
-  double Lf[MAX_TENSIONS], Le[MAX_TENSIONS];
-  curve("empty", empty, &fp, Le);
-  curve("filled", filled, &fp, Lf);
-
-  printf("\n interval      k empty   k filled  (f0/a)   k empty   k filled "
-         "(nN/um)  filled/empty\n");
-  for (int k = 1; k < n_tensions; k++) {
-    double dF = tensions[k] - tensions[k - 1];
-    double ke = dF / (Le[k] - Le[k - 1]), kf = dF / (Lf[k] - Lf[k - 1]);
-    printf(" %4.0f..%-4.0f  %9.3f  %9.3f           %8.4f  %8.4f         "
-           "%6.2f\n", tensions[k - 1], tensions[k], ke, kf,
-           ke * NN_PER_UM_PER_F0_PER_A, kf * NN_PER_UM_PER_F0_PER_A, kf / ke);
-  }
-  int last = n_tensions - 1;
-  double dF = tensions[last] - tensions[0];
-  double ke = dF / (Le[last] - Le[0]), kf = dF / (Lf[last] - Lf[0]);
-  printf(" %4.0f..%-4.0f  %9.3f  %9.3f           %8.4f  %8.4f         "
-         "%6.2f\n", tensions[0], tensions[last], ke, kf,
-         ke * NN_PER_UM_PER_F0_PER_A, kf * NN_PER_UM_PER_F0_PER_A, kf / ke);
-  printf("strain L/L(0) - 1:\n");
-  for (int k = 1; k < n_tensions; k++)
-    printf("  F = %5.1f  empty %.4f  filled %.4f\n", tensions[k],
-           Le[k] / Le[0] - 1, Lf[k] / Lf[0] - 1);
-  shellbd_network_free(filled);
-  shellbd_network_free(empty);
-  return EXIT_SUCCESS;
+  return verify_end(run);
 }
