@@ -52,7 +52,8 @@ forces=0,1,2,3,4,6,8,10,13,16,20,25,30,40,50,60,80,100
 if [ "$verify_tier" = full ]; then
   work=${SHELLBD_VERIFY_WORK:-.}/buckling_kt
   size="--beads 250 --radius $(awk 'BEGIN { printf "%.17g", sqrt(250 / 20) }')"
-  presets="paper authors-code"
+  # SHELLBD_VERIFY_PRESETS: a subset, to run one reading in a session
+  presets=${SHELLBD_VERIFY_PRESETS:-paper authors-code}
   protocol="--shells 11 --tau-build 100 --tau-zero 1000 --tau-sim ${SHELLBD_VERIFY_TAU_SIM:-7500} --window ${SHELLBD_VERIFY_WINDOW:-2500}"
 else
   # SHELLBD_VERIFY_FAST_WORK: keep the fast tier's sweeps there

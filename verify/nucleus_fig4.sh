@@ -142,7 +142,8 @@ rise_of() {
       printf "%.6g %.6g\n", r / 7, sqrt(q) / 7 }'
 }
 
-for preset in paper authors-code; do
+# SHELLBD_VERIFY_PRESETS: a subset, to run one reading in a session
+for preset in ${SHELLBD_VERIFY_PRESETS:-paper authors-code}; do
   if [ "$preset" = paper ]; then R=7.1; nc=55; else R=7.0710678118654752; nc=41; fi
   if [ "$verify_tier" = full ]; then
     shell="--beads 1000 --radius $R --z 4"

@@ -51,7 +51,8 @@ forces=0,1,2,3,4,6,8,10,13,16,20,25,30,40,50,60,80,100
 if [ "$verify_tier" = full ]; then
   work=${SHELLBD_VERIFY_WORK:-.}/paper_claims
   radii=3.5355339059327378,5,7.0710678118654755,8.6602540378443873,10
-  presets="paper authors-code"
+  # SHELLBD_VERIFY_PRESETS: a subset, to run one reading in a session
+  presets=${SHELLBD_VERIFY_PRESETS:-paper authors-code}
   boot=2000
   protocol="--shells 11 --tau-build 100 --tau-zero 1000 --tau-sim ${SHELLBD_VERIFY_TAU_SIM:-7500} --window ${SHELLBD_VERIFY_WINDOW:-2500}"
 else
