@@ -198,34 +198,36 @@ int main(void)
              "per-nucleus secant ratio filled / empty", done, name);
     snprintf(ci_method, sizeof ci_method, "95 %% t interval over %d nuclei "
              "of the mean log ratio, mapped by exp", done);
-    double m, lo, hi;
-    char id[64], claim[200];
-    log_t_interval(small, done, &m, &lo, &hi);
-    snprintf(id, sizeof id, "nucleus-compare-small-%s", name);
-    snprintf(claim, sizeof claim, "%s: at T = 0 the filled shell's secant "
-             "over F = 0..1 f0 is markedly higher than the empty shell's "
-             "(Fig. 4B, first regime)", name);
-    verify_replicate(run, &(verify_claim) {
-      .id = id, .item = "12", .claim = claim, .method = method,
-      .source = "Fig. 4B (the interior markedly stiffens the small-tension "
-                "response)",
-      .reason = "'markedly stiffer' read as at least 1.5 times as stiff",
-      .ci_method = ci_method, .unit = "", .paper = NAN,
-      .region_low = 1.5, .region_high = INFINITY,
-      .measured = m, .se = NAN, .ci_low = lo, .ci_high = hi });
-    log_t_interval(large, done, &m, &lo, &hi);
-    snprintf(id, sizeof id, "nucleus-compare-large-%s", name);
-    snprintf(claim, sizeof claim, "%s: at T = 0 the filled and the empty "
-             "shell's slopes over F = 30..50 f0 are similar (Fig. 4B, large "
-             "tensions)", name);
-    verify_replicate(run, &(verify_claim) {
-      .id = id, .item = "12", .claim = claim, .method = method,
-      .source = "Fig. 4B (similar slopes for large tensions)",
-      .reason = "'similar' read as within a quarter either way (0.8 to "
-                "1.25, symmetric in log)",
-      .ci_method = ci_method, .unit = "", .paper = 1,
-      .region_low = 0.8, .region_high = 1.25,
-      .measured = m, .se = NAN, .ci_low = lo, .ci_high = hi });
+    /* Fig. 4B's two statements, their margins fixed here (header) */
+    const struct {
+      const char *part, *claim, *source, *reason;
+      double paper, low, high;
+      const double *ratios;
+    } claims[] = {
+      { "small", "the filled shell's secant over F = 0..1 f0 is markedly "
+        "higher than the empty shell's (Fig. 4B, first regime)",
+        "Fig. 4B (the interior markedly stiffens the small-tension "
+        "response)", "'markedly stiffer' read as at least 1.5 times as "
+        "stiff", NAN, 1.5, INFINITY, small },
+      { "large", "the filled and the empty shell's slopes over F = 30..50 "
+        "f0 are similar (Fig. 4B, large tensions)",
+        "Fig. 4B (similar slopes for large tensions)", "'similar' read as "
+        "within a quarter either way (0.8 to 1.25, symmetric in log)",
+        1, 0.8, 1.25, large },
+    };
+    for (size_t c = 0; c < sizeof claims / sizeof claims[0]; c++) {
+      double m, lo, hi;
+      char id[64], claim[240];
+      log_t_interval(claims[c].ratios, done, &m, &lo, &hi);
+      snprintf(id, sizeof id, "nucleus-compare-%s-%s", claims[c].part, name);
+      snprintf(claim, sizeof claim, "%s: at T = 0 %s", name, claims[c].claim);
+      verify_replicate(run, &(verify_claim) {
+        .id = id, .item = "12", .claim = claim, .method = method,
+        .source = claims[c].source, .reason = claims[c].reason,
+        .ci_method = ci_method, .unit = "", .paper = claims[c].paper,
+        .region_low = claims[c].low, .region_high = claims[c].high,
+        .measured = m, .se = NAN, .ci_low = lo, .ci_high = hi });
+    }
   }
   return verify_end(run);
 }
