@@ -632,7 +632,7 @@ static int sweep_feasible(const cli_sweep_options *o)
   return CLI_EXIT_OK;
 }
 
-/* What the study can mean (issue 31), before any work: every Euler stage's
+/* What the study can mean, before any work: every Euler stage's
  * thermal step (a kT that every step would blow up with is refused,
  * naming kT), and the samples of the window, counted as the protocol
  * takes them (protocol.c: every sample_steps steps of a measured Euler

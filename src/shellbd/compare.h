@@ -1,5 +1,5 @@
 /* shellbd/compare.h: does a candidate table agree with a reference table?
- * Issue 8; docs/validating.md.
+ * docs/validating.md.
  *
  * Both are CSV tables of table.h (the formats of docs/formats.md).  Rows
  * are matched by their key columns; every other column of the reference is

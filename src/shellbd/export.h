@@ -1,5 +1,5 @@
 /* shellbd/export.h: the same network in other programs' formats, and back.
- * Issue 8; docs/validating.md walks through their use, docs/formats.md
+ * docs/validating.md walks through their use, docs/formats.md
  * ("Exports") defines every file.
  *
  *  LAMMPS   a data file (atom_style bond), an input script and the tables

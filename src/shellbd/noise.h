@@ -9,7 +9,8 @@
  *    with binary64 arithmetic and no fused multiply-add reproduces it bit for
  *    bit;
  *  - sequential, any GSL generator by name ("mt19937", "taus2", ...): the
- *    draws of gsl_ran_gaussian_ziggurat in order, as before issue 27.
+ *    draws of gsl_ran_gaussian_ziggurat in order (the default before the
+ *    counter-based generator).
  * The workspace is allocated once; shellbd_noise_gaussians allocates
  * nothing. */
 #ifndef SHELLBD_NOISE_H

@@ -1,5 +1,5 @@
 /* shellbd/validate.h: the validation ladder of another implementation
- * (issue 32; docs/validating.md).
+ * (docs/validating.md).
  *
  * A manifest (verify/reference/manifest.ini) lists checks, each a pair of
  * tables compared by compare.h: a stored reference file and the file a

@@ -1,5 +1,5 @@
 /* shellbd/zerot.h: the zero-temperature force balance of the shell, on
- * SUNDIALS (CVODE, KINSOL, KLU).  Issue 3; docs/model.md, "Zero temperature".
+ * SUNDIALS (CVODE, KINSOL, KLU).  docs/model.md, "Zero temperature".
  *
  * At kT = 0, Eq. 2 is the gradient flow
  *   zeta dr/dt = f(r) = -grad U(r)                                    (1)
@@ -88,7 +88,7 @@ enum { SHELLBD_ZEROT_DESCENT_FLOW = 0, SHELLBD_ZEROT_DESCENT_MINIMIZE = 1 };
 
 /* The factorisation of the symmetric systems (shellbd_zerot_params.linear):
  * CHOLMOD's LDL^T where the matrix is positive definite, KLU otherwise
- * (default), or KLU always (the solver before issue 26; for benchmarks). */
+ * (default), or KLU always (the solver before CHOLMOD; for benchmarks). */
 enum { SHELLBD_ZEROT_LINEAR_CHOLMOD = 0, SHELLBD_ZEROT_LINEAR_KLU = 1 };
 
 typedef struct {
