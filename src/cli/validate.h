@@ -1,6 +1,7 @@
 /* cli/validate.h: option helpers shared by the validation commands
  * (export, import, compare, reference; docs/validating.md).  Same
- * conventions as common.h: one line on stderr and CLI_EXIT_USAGE on bad input. */
+ * conventions as common.h: one line on stderr and CLI_EXIT_USAGE on bad
+ * input. */
 #ifndef SHELLBD_CLI_VALIDATE_H
 #define SHELLBD_CLI_VALIDATE_H
 
