@@ -53,8 +53,12 @@ shellbd_protocol *fuzz_checkpoint_run(const shellbd_network *net)
   shellbd_protocol_params p;
   shellbd_protocol_params_init(&p);
   p.n_stages = 2;
-  p.stage[0] = (shellbd_stage_spec) { "sim", 0.01, 1.0, 1e-3, 0, 0 };
-  p.stage[1] = (shellbd_stage_spec) { "window", 0.02, 1.0, 1e-3, 1, 0 };
+  p.stage[0] = (shellbd_stage_spec) { .name = "sim", .duration = 0.01,
+                                      .drag = 1.0, .kT = 1e-3,
+                                      .time_scale = 1.0 };
+  p.stage[1] = (shellbd_stage_spec) { .name = "window", .duration = 0.02,
+                                      .drag = 1.0, .kT = 1e-3, .measure = 1,
+                                      .time_scale = 1.0 };
   p.dt = 5e-4;
   p.sample_every = 5e-3;
   p.skin = 0.3;
@@ -106,6 +110,9 @@ static int fuzz_checkpoint(const uint8_t *data, size_t size)
 {
   shellbd_network *net = octahedron();
   shellbd_protocol *run = net != NULL ? fuzz_checkpoint_run(net) : NULL;
+  /* a run that cannot be allocated would leave every input untested */
+  if (net != NULL && run == NULL)
+    fuzz_fail("checkpoint", "the fixed run is refused by shellbd_protocol_alloc");
   fuzz_stream in;
   if (run == NULL || fuzz_stream_open(&in, data, size) != 0) {
     shellbd_protocol_free(run);
