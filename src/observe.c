@@ -1,12 +1,76 @@
 /* observe.c: shape observables over the shell beads (shellbd/observe.h).
- *   L = max x - min x;  L_y, L_z likewise;  pole distance |r_max - r_min|;
+ *   L = max x - min x;  L_y, L_z likewise, L_perp = (L_y + L_z) / 2;
+ *   pole distance |r_max - r_min|;
  *   f_n = |sum_j r_perp,j e^{i n phi_j}| / (pi N_s)          (Eq. 9)
  * about the shell's centre of mass in the y-z plane.  The extents update the
  * minimum and the maximum independently (the authors' code's `else if` could
  * miss one, see the reference facts). */
 #include <math.h>
+#include <string.h>
 
 #include "shellbd/observe.h"
+#include "shellbd/status.h"
+
+static const shellbd_observable_desc table[SHELLBD_OBS_COUNT] = {
+  SHELLBD_OBSERVABLES(SHELLBD_OBS_ROW_)
+};
+
+const shellbd_observable_desc *shellbd_observe_table(void)
+{
+  return table;
+}
+
+const char *shellbd_observe_name(int observable)
+{
+  return observable >= 0 && observable < SHELLBD_OBS_COUNT
+             ? table[observable].name
+             : "unknown";
+}
+
+static int selected(const shellbd_observable_desc *row, unsigned outputs)
+{
+  return (row->outputs & outputs) == outputs;
+}
+
+size_t shellbd_observe_names(char *buffer, size_t size,
+                             const shellbd_observable_desc *rows, size_t count,
+                             unsigned outputs, const char *separator)
+{
+  size_t length = 0, gap = strlen(separator);
+  int first = 1;
+  if (size > 0)
+    buffer[0] = '\0';
+  for (size_t o = 0; o < count; o++) {
+    if (!selected(&rows[o], outputs))
+      continue;
+    const char *parts[2] = { first ? "" : separator, rows[o].name };
+    size_t lengths[2] = { first ? 0 : gap, strlen(rows[o].name) };
+    for (int k = 0; k < 2; k++) {
+      if (length < size) {
+        size_t room = size - 1 - length;
+        size_t n = lengths[k] < room ? lengths[k] : room;
+        memcpy(buffer + length, parts[k], n);
+        buffer[length + n] = '\0';
+      }
+      length += lengths[k];
+    }
+    first = 0;
+  }
+  return length;
+}
+
+int shellbd_observe_write(FILE *stream, const shellbd_observable_desc *rows,
+                          size_t count, unsigned outputs, const double *value)
+{
+  int first = 1, failed = 0;
+  for (size_t o = 0; o < count && !failed; o++) {
+    if (!selected(&rows[o], outputs))
+      continue;
+    failed = fprintf(stream, first ? "%.17g" : ",%.17g", value[o]) < 0;
+    first = 0;
+  }
+  return failed ? SHELLBD_EIO : SHELLBD_OK;
+}
 
 /* The centre of mass of the shell beads in the y-z plane, the axis of the
  * polar coordinates of Eq. 9; returns the number of shell beads (0: none,
@@ -95,12 +159,13 @@ int shellbd_observe(const shellbd_network *net, const double *r,
   obs->extension = hi[0] - lo[0];
   obs->transverse_y = hi[1] - lo[1];
   obs->transverse_z = hi[2] - lo[2];
+  obs->transverse = 0.5 * (obs->transverse_y + obs->transverse_z);
   size_t a = net->pole_min, b = net->pole_max;
   obs->pole_distance = sqrt((x[b] - x[a]) * (x[b] - x[a])
                             + (y[b] - y[a]) * (y[b] - y[a])
                             + (z[b] - z[a]) * (z[b] - z[a]));
 
-  modes(net, r, cy, cz, shell, SHELLBD_N_MODES, obs->f);
+  modes(net, r, cy, cz, shell, SHELLBD_N_MODES, &obs->value[SHELLBD_OBS_F0]);
   return SHELLBD_OK;
 }
 

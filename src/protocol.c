@@ -32,18 +32,6 @@ struct shellbd_protocol {
   double *series;                  /* SHELLBD_OBS_COUNT x sample_capacity */
 };
 
-static const char *const observable_names[SHELLBD_OBS_COUNT] = {
-  "extension", "pole_distance", "transverse_y", "transverse_z", "transverse",
-  "f0", "f1", "f2", "f3", "f4", "f5", "f6", "f7", "f8"
-};
-
-const char *shellbd_protocol_observable_name(int observable)
-{
-  return observable >= 0 && observable < SHELLBD_OBS_COUNT
-             ? observable_names[observable]
-             : "unknown";
-}
-
 void shellbd_protocol_params_init(shellbd_protocol_params *p)
 {
   memset(p, 0, sizeof *p);
@@ -296,16 +284,8 @@ static int take_sample(shellbd_protocol *run, shellbd_error *err)
     return shellbd_error_set(err, SHELLBD_EINVAL, "observables: no shell bead");
   if (run->samples >= run->sample_capacity)
     return shellbd_error_set(err, SHELLBD_EINVAL, "protocol: sample overflow");
-  double values[SHELLBD_OBS_COUNT];
-  values[SHELLBD_OBS_EXTENSION] = obs.extension;
-  values[SHELLBD_OBS_POLE_DISTANCE] = obs.pole_distance;
-  values[SHELLBD_OBS_TRANSVERSE_Y] = obs.transverse_y;
-  values[SHELLBD_OBS_TRANSVERSE_Z] = obs.transverse_z;
-  values[SHELLBD_OBS_TRANSVERSE] = 0.5 * (obs.transverse_y + obs.transverse_z);
-  for (int m = 0; m < SHELLBD_N_MODES; m++)
-    values[SHELLBD_OBS_F0 + m] = obs.f[m];
   for (int o = 0; o < SHELLBD_OBS_COUNT; o++)
-    run->series[(size_t) o * run->sample_capacity + run->samples] = values[o];
+    run->series[(size_t) o * run->sample_capacity + run->samples] = obs.value[o];
   run->samples++;
   return SHELLBD_OK;
 }
@@ -438,7 +418,7 @@ int shellbd_protocol_summary(const shellbd_protocol *run,
                              &out[o]) != SHELLBD_OK)
       return shellbd_error_set(err, SHELLBD_EINVAL,
                                "protocol: %s: non-finite sample",
-                               observable_names[o]);
+                               shellbd_observe_name(o));
   return SHELLBD_OK;
 }
 

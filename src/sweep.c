@@ -405,8 +405,8 @@ static int write_result(const char *path, const shellbd_sweep_task *task, size_t
   write_textbook(f, run);
   fprintf(f, "%s", result_columns);
   for (int o = 0; o < SHELLBD_OBS_COUNT; o++)
-    fprintf(f, ",%s,%s_se", shellbd_protocol_observable_name(o),
-            shellbd_protocol_observable_name(o));
+    fprintf(f, ",%s,%s_se", shellbd_observe_name(o),
+            shellbd_observe_name(o));
   fprintf(f, "\n%zu,%zu,%zu,%.17g,%s,%lu,%zu,%.17g,%d", task->point, task->shell,
           k, force, down ? "down" : "up", seed, s[0].n, s[0].tau_int,
           s[0].reliable);
@@ -653,13 +653,13 @@ static int read_result(const char *const *workdirs, size_t n_workdirs,
   double value;
   for (int o = 0; o < SHELLBD_OBS_COUNT && status == SHELLBD_OK; o++) {
     char name[64];
-    snprintf(name, sizeof name, "%s", shellbd_protocol_observable_name(o));
+    snprintf(name, sizeof name, "%s", shellbd_observe_name(o));
     long c = shellbd_table_find(t, name);
-    snprintf(name, sizeof name, "%s_se", shellbd_protocol_observable_name(o));
+    snprintf(name, sizeof name, "%s_se", shellbd_observe_name(o));
     long cse = shellbd_table_find(t, name);
     if (c < 0 || cse < 0) {
       status = shellbd_error_set(err, SHELLBD_EFORMAT, "%s: no column %s", found,
-                                 shellbd_protocol_observable_name(o));
+                                 shellbd_observe_name(o));
       break;
     }
     status = shellbd_table_double(t, 0, (size_t) c, &out->mean[o], err);
@@ -693,6 +693,29 @@ static int read_result(const char *const *workdirs, size_t n_workdirs,
     status = shellbd_error_set(err, SHELLBD_EFORMAT, "%s: seed: not an integer", found);
   shellbd_table_free(t);
   return status;
+}
+
+/* The columns of the merged tables (docs/protocol.md) come from observe.h's
+ * table.  The curve gives the extension and the transverse diameter columns
+ * of their own (the extension's time SE, the strains) and then every other
+ * observable, ensemble mean and SE, in the table's order; the shells table
+ * starts with the extension and the transverse diameter (with their SE) and
+ * the three extents, then every other observable.  A new row of the table
+ * is thus a new column of both, at the end. */
+static const int curve_lead[] = { SHELLBD_OBS_EXTENSION, SHELLBD_OBS_TRANSVERSE };
+static const int shells_lead[] = { SHELLBD_OBS_EXTENSION, SHELLBD_OBS_TRANSVERSE,
+                                   SHELLBD_OBS_TRANSVERSE_Y, SHELLBD_OBS_TRANSVERSE_Z,
+                                   SHELLBD_OBS_POLE_DISTANCE };
+enum { N_CURVE_LEAD = sizeof curve_lead / sizeof curve_lead[0],
+       N_SHELLS_LEAD = sizeof shells_lead / sizeof shells_lead[0],
+       N_SHELLS_WITH_SE = 2 /* the first two of shells_lead */ };
+
+static int in_list(int o, const int *list, size_t n)
+{
+  for (size_t k = 0; k < n; k++)
+    if (list[k] == o)
+      return 1;
+  return 0;
 }
 
 static void ensemble(const double *values, size_t m, FILE *f)
@@ -784,19 +807,25 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
                "(per shell); ensemble mean and SE over shells (curve)\n");
   }
   shellbd_meta_free(nucleus_keys);
-  fprintf(fc, "beads,radius,kbond,kT,preset,force,direction,shells,extension,"
-              "extension_se,extension_time_se,strain,strain_se,transverse,"
-              "transverse_se,transverse_strain,transverse_strain_se,pole_distance,"
-              "pole_distance_se,transverse_y,transverse_y_se,transverse_z,"
-              "transverse_z_se");
-  for (int m = 0; m < SHELLBD_N_MODES; m++)
-    fprintf(fc, ",f%d,f%d_se", m, m);
+  const char *ext = shellbd_observe_name(SHELLBD_OBS_EXTENSION);
+  const char *tr = shellbd_observe_name(SHELLBD_OBS_TRANSVERSE);
+  fprintf(fc, "beads,radius,kbond,kT,preset,force,direction,shells,%s,%s_se,"
+              "%s_time_se,strain,strain_se,%s,%s_se,transverse_strain,"
+              "transverse_strain_se", ext, ext, ext, tr, tr);
+  for (int o = 0; o < SHELLBD_OBS_COUNT; o++)
+    if (!in_list(o, curve_lead, N_CURVE_LEAD))
+      fprintf(fc, ",%s,%s_se", shellbd_observe_name(o), shellbd_observe_name(o));
   fprintf(fc, ",tau_int_max,unreliable_shells%s\n", interior_column);
   fprintf(fs, "beads,radius,kbond,kT,preset,force,direction,shell,seed,samples,"
-              "tau_int,reliable,extension,extension_se,transverse,transverse_se,"
-              "transverse_y,transverse_z,pole_distance");
-  for (int m = 0; m < SHELLBD_N_MODES; m++)
-    fprintf(fs, ",f%d", m);
+              "tau_int,reliable");
+  for (size_t q = 0; q < N_SHELLS_LEAD; q++) {
+    fprintf(fs, ",%s", shellbd_observe_name(shells_lead[q]));
+    if (q < N_SHELLS_WITH_SE)
+      fprintf(fs, ",%s_se", shellbd_observe_name(shells_lead[q]));
+  }
+  for (int o = 0; o < SHELLBD_OBS_COUNT; o++)
+    if (!in_list(o, shells_lead, N_SHELLS_LEAD))
+      fprintf(fs, ",%s", shellbd_observe_name(o));
   fprintf(fs, "%s\n", interior_column);
 
   int status = SHELLBD_OK;
@@ -861,16 +890,11 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
                     / z->mean[SHELLBD_OBS_EXTENSION];
       }
       ensemble(values, S, fc);
-      const int rest[] = { SHELLBD_OBS_POLE_DISTANCE, SHELLBD_OBS_TRANSVERSE_Y,
-                           SHELLBD_OBS_TRANSVERSE_Z };
-      for (int q = 0; q < 3; q++) {
+      for (int o = 0; o < SHELLBD_OBS_COUNT; o++) {
+        if (in_list(o, curve_lead, N_CURVE_LEAD))
+          continue;
         for (size_t s = 0; s < S; s++)
-          values[s] = res[s * rows_per_point + row].mean[rest[q]];
-        ensemble(values, S, fc);
-      }
-      for (int m = 0; m < SHELLBD_N_MODES; m++) {
-        for (size_t s = 0; s < S; s++)
-          values[s] = res[s * rows_per_point + row].mean[SHELLBD_OBS_F0 + m];
+          values[s] = res[s * rows_per_point + row].mean[o];
         ensemble(values, S, fc);
       }
       fprintf(fc, ",%.17g,%zu%s\n", tau_max, unreliable, interior_cell);
@@ -879,13 +903,14 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
         fprintf(fs, "%zu,%.17g,%.17g,%.17g,%s,%.17g,%s,%zu,%lu,%zu,%.17g,%d",
                 task.beads, task.radius, task.kbond, task.kT, preset, force,
                 down ? "down" : "up", s, r->seed, r->samples, r->tau_int, r->reliable);
-        const int cols[] = { SHELLBD_OBS_EXTENSION };
-        fprintf(fs, ",%.17g,%.17g", r->mean[cols[0]], r->se[cols[0]]);
-        fprintf(fs, ",%.17g,%.17g,%.17g,%.17g,%.17g", r->mean[SHELLBD_OBS_TRANSVERSE],
-                r->se[SHELLBD_OBS_TRANSVERSE], r->mean[SHELLBD_OBS_TRANSVERSE_Y],
-                r->mean[SHELLBD_OBS_TRANSVERSE_Z], r->mean[SHELLBD_OBS_POLE_DISTANCE]);
-        for (int m = 0; m < SHELLBD_N_MODES; m++)
-          fprintf(fs, ",%.17g", r->mean[SHELLBD_OBS_F0 + m]);
+        for (size_t q = 0; q < N_SHELLS_LEAD; q++) {
+          fprintf(fs, ",%.17g", r->mean[shells_lead[q]]);
+          if (q < N_SHELLS_WITH_SE)
+            fprintf(fs, ",%.17g", r->se[shells_lead[q]]);
+        }
+        for (int o = 0; o < SHELLBD_OBS_COUNT; o++)
+          if (!in_list(o, shells_lead, N_SHELLS_LEAD))
+            fprintf(fs, ",%.17g", r->mean[o]);
         fprintf(fs, "%s\n", interior_cell);
       }
     }

@@ -8,7 +8,12 @@
  *          translation and rotation about x;
  *  box     extents of a box-shaped set, extremal beads first and last;
  *  species beads of species 1 change nothing; pole_distance uses the
- *          network's poles; no shell bead is an error. */
+ *          network's poles; no shell bead is an error;
+ *  table   the descriptor table: every row's field, index and name agree,
+ *          the column lists of the file formats (docs/formats.md) are its
+ *          rows; and its recipe followed on a table of this test's own,
+ *          one row more (the radius of gyration) and its computation. */
+#define _GNU_SOURCE /* open_memstream */
 #include <float.h>
 #include <gsl/gsl_rng.h>
 #include "shellbd.h"
@@ -61,14 +66,14 @@ START_TEST(test_sphere) {
     shellbd_network *net = spiral(n, R);
     shellbd_observables obs;
     ck_assert_int_eq(shellbd_observe(net, net->r, &obs), SHELLBD_OK);
-    err0[s] = obs.f[0] - R / 4;
+    err0[s] = obs.f0 - R / 4;
     printf("sphere N = %zu: f_0 - R/4 = %.3g, max f_n (n >= 1) = ", n, err0[s]);
-    ck_assert_close(obs.f[0], R / 4, 0.2 * R * pow(dn, -1.5));
+    ck_assert_close(obs.f0, R / 4, 0.2 * R * pow(dn, -1.5));
     double fmax_n = 0;
     for (int m = 1; m < SHELLBD_N_MODES; m++) {
-      ck_assert_msg(obs.f[m] >= 0.0 && obs.f[m] <= R / dn,
-                    "N = %zu: f_%d = %.3g > R/N", n, m, obs.f[m]);
-      fmax_n = fmax(fmax_n, obs.f[m]);
+      ck_assert_msg(obs.value[SHELLBD_OBS_F0 + m] >= 0.0 && obs.value[SHELLBD_OBS_F0 + m] <= R / dn,
+                    "N = %zu: f_%d = %.3g > R/N", n, m, obs.value[SHELLBD_OBS_F0 + m]);
+      fmax_n = fmax(fmax_n, obs.value[SHELLBD_OBS_F0 + m]);
     }
     printf("%.3g\n", fmax_n);
     /* R u_0 - R u_{N-1}: a few roundings of numbers <= R, 8 eps R */
@@ -119,8 +124,8 @@ static void assert_ring_modes(const shellbd_observables *obs, double tol) {
   for (int m = 0; m < SHELLBD_N_MODES; m++) {
     double expect = m == 0 ? RING_R / M_PI
                            : m == RING_N ? RING_R * RING_EPS / (2 * M_PI) : 0.0;
-    ck_assert_msg(tu_close(obs->f[m], expect, tol),
-                  "ring f_%d = %.17g, expected %.17g", m, obs->f[m], expect);
+    ck_assert_msg(tu_close(obs->value[SHELLBD_OBS_F0 + m], expect, tol),
+                  "ring f_%d = %.17g, expected %.17g", m, obs->value[SHELLBD_OBS_F0 + m], expect);
   }
 }
 
@@ -182,8 +187,8 @@ START_TEST(test_ring_spectrum) {
   shellbd_observables obs;
   ck_assert_int_eq(shellbd_observe(net, net->r, &obs), SHELLBD_OK);
   for (int m = 0; m < SHELLBD_N_MODES; m++)
-    ck_assert_msg(obs.f[m] == f[m], "f_%d: %.17g from observe, %.17g from "
-                  "observe_modes", m, obs.f[m], f[m]);
+    ck_assert_msg(obs.value[SHELLBD_OBS_F0 + m] == f[m], "f_%d: %.17g from observe, %.17g from "
+                  "observe_modes", m, obs.value[SHELLBD_OBS_F0 + m], f[m]);
   /* no shell bead: refused */
   for (size_t j = 0; j < RING_M; j++)
     net->species[j] = SHELLBD_SPECIES_POLYMER;
@@ -324,9 +329,184 @@ START_TEST(test_single_bead) {
   ck_assert_close(obs.transverse_y, 0.0, 0.0);
   ck_assert_close(obs.pole_distance, 0.0, 0.0);
   for (int m = 0; m < SHELLBD_N_MODES; m++) {
-    ck_assert(isfinite(obs.f[m]));
-    ck_assert_close(obs.f[m], 0.0, 0.0);
+    ck_assert(isfinite(obs.value[SHELLBD_OBS_F0 + m]));
+    ck_assert_close(obs.value[SHELLBD_OBS_F0 + m], 0.0, 0.0);
   }
+  shellbd_network_free(net);
+}
+END_TEST
+
+/* ---- the descriptor table ------------------------------------------------ */
+
+/* Every row: its field and value[SHELLBD_OBS_<ID>] are one storage, its name
+ * is its field's, and the row of the table is that index's. */
+#define CHECK_ROW_(ID, field, u, out, text)                                   \
+  ck_assert_ptr_eq(&obs.field, &obs.value[SHELLBD_OBS_##ID]);                 \
+  ck_assert_str_eq(shellbd_observe_name(SHELLBD_OBS_##ID), #field);           \
+  ck_assert_str_eq(table[SHELLBD_OBS_##ID].unit, u);                          \
+  ck_assert_uint_eq(table[SHELLBD_OBS_##ID].outputs, out);                    \
+  ck_assert_str_eq(table[SHELLBD_OBS_##ID].description, text);                \
+  rows++;
+
+START_TEST(test_table_rows) {
+  const shellbd_observable_desc *table = shellbd_observe_table();
+  shellbd_observables obs;
+  int rows = 0;
+  SHELLBD_OBSERVABLES(CHECK_ROW_)
+  ck_assert_int_eq(rows, SHELLBD_OBS_COUNT);
+  for (int o = 0; o < SHELLBD_OBS_COUNT; o++) {
+    ck_assert_ptr_eq(shellbd_observe_name(o), table[o].name);
+    /* a column name: lower case, digits and '_', unique */
+    ck_assert_uint_gt(strlen(table[o].name), 0);
+    ck_assert_uint_eq(strspn(table[o].name, "abcdefghijklmnopqrstuvwxyz0123456789_"),
+                      strlen(table[o].name));
+    ck_assert_uint_gt(strlen(table[o].unit), 0);
+    ck_assert_uint_gt(strlen(table[o].description), 0);
+    for (int q = 0; q < o; q++)
+      ck_assert_str_ne(table[q].name, table[o].name);
+  }
+  ck_assert_str_eq(shellbd_observe_name(-1), "unknown");
+  ck_assert_str_eq(shellbd_observe_name(SHELLBD_OBS_COUNT), "unknown");
+  /* f_n by index is the row F<n> */
+  for (int m = 0; m < SHELLBD_N_MODES; m++) {
+    char name[8];
+    snprintf(name, sizeof name, "f%d", m);
+    ck_assert_str_eq(shellbd_observe_name(SHELLBD_OBS_F0 + m), name);
+  }
+}
+END_TEST
+
+/* The column lists of the files, as docs/formats.md states them (written by
+ * hand there and here): run's and solve's per-configuration columns, the
+ * T = 0 reference curve's, and every row (the protocol's samples and
+ * checkpoints, the sweep's results).  A row added to the table changes one
+ * of these on purpose; this test then says which files change. */
+START_TEST(test_table_formats) {
+  const shellbd_observable_desc *table = shellbd_observe_table();
+  char buffer[512];
+  const char *frame = "extension,pole_distance,transverse_y,transverse_z,"
+                      "f0,f1,f2,f3,f4,f5,f6,f7,f8";
+  const char *tzero = "extension,pole_distance,transverse_y,transverse_z";
+  const char *all = "extension pole_distance transverse_y transverse_z "
+                    "transverse f0 f1 f2 f3 f4 f5 f6 f7 f8";
+  ck_assert_uint_eq(shellbd_observe_names(buffer, sizeof buffer, table,
+                                          SHELLBD_OBS_COUNT, SHELLBD_OBS_FRAME, ","),
+                    strlen(frame));
+  ck_assert_str_eq(buffer, frame);
+  shellbd_observe_names(buffer, sizeof buffer, table, SHELLBD_OBS_COUNT,
+                        SHELLBD_OBS_TZERO, ",");
+  ck_assert_str_eq(buffer, tzero);
+  shellbd_observe_names(buffer, sizeof buffer, table, SHELLBD_OBS_COUNT, 0, " ");
+  ck_assert_str_eq(buffer, all);
+  /* both bits: the rows that have both */
+  shellbd_observe_names(buffer, sizeof buffer, table, SHELLBD_OBS_COUNT,
+                        SHELLBD_OBS_FRAME | SHELLBD_OBS_TZERO, ",");
+  ck_assert_str_eq(buffer, tzero);
+  /* too small a buffer: the whole length returned, a NUL-terminated prefix
+   * kept; none at all: only the length */
+  char small[12];
+  ck_assert_uint_eq(shellbd_observe_names(small, sizeof small, table,
+                                          SHELLBD_OBS_COUNT, SHELLBD_OBS_TZERO, ","),
+                    strlen(tzero));
+  ck_assert_str_eq(small, "extension,p");
+  ck_assert_uint_eq(shellbd_observe_names(NULL, 0, table, SHELLBD_OBS_COUNT, 0, " "),
+                    strlen(all));
+}
+END_TEST
+
+/* The recipe of observe.h followed on a table of this test's own: one row
+ * more, the radius of gyration R_g = sqrt(<|r - r_cm|^2>) over the shell
+ * beads, and its computation.  The struct, the indices, the names and the
+ * CSV columns follow from the row; the rows before it keep their places. */
+#define TEST_OBSERVABLES(X)                                                 \
+  SHELLBD_OBSERVABLES(X)                                                    \
+  X(RADIUS_OF_GYRATION, radius_of_gyration, "a", SHELLBD_OBS_FRAME,         \
+    "R_g = sqrt(<|r - r_cm|^2>) over the shell beads")
+
+#define TEST_INDEX_(ID, field, unit, outputs, description) TEST_OBS_##ID,
+enum { TEST_OBSERVABLES(TEST_INDEX_) TEST_OBS_COUNT };
+typedef union {
+  struct { TEST_OBSERVABLES(SHELLBD_OBS_FIELD_) };
+  double value[TEST_OBS_COUNT];
+} test_observables;
+static const shellbd_observable_desc test_table[TEST_OBS_COUNT] = {
+  TEST_OBSERVABLES(SHELLBD_OBS_ROW_)
+};
+
+/* The computation: shellbd_observe's rows, then R_g. */
+static int test_observe(const shellbd_network *net, const double *r,
+                        test_observables *obs) {
+  shellbd_observables base;
+  int status = shellbd_observe(net, r, &base);
+  if (status != SHELLBD_OK) return status;
+  memcpy(obs->value, base.value, sizeof base.value);
+  size_t n = net->n_beads, shell = 0;
+  double c[3] = { 0, 0, 0 }, s2 = 0;
+  for (size_t i = 0; i < n; i++)
+    if (net->species[i] == SHELLBD_SPECIES_SHELL) {
+      for (int k = 0; k < 3; k++) c[k] += r[k * n + i];
+      shell++;
+    }
+  for (int k = 0; k < 3; k++) c[k] /= (double)shell;
+  for (size_t i = 0; i < n; i++)
+    if (net->species[i] == SHELLBD_SPECIES_SHELL)
+      for (int k = 0; k < 3; k++)
+        s2 += (r[k * n + i] - c[k]) * (r[k * n + i] - c[k]);
+  obs->radius_of_gyration = sqrt(s2 / (double)shell);
+  return SHELLBD_OK;
+}
+
+START_TEST(test_table_recipe) {
+  /* the rows before the new one are the library's, at the same indices */
+  ck_assert_int_eq(TEST_OBS_COUNT, SHELLBD_OBS_COUNT + 1);
+  ck_assert_int_eq(TEST_OBS_RADIUS_OF_GYRATION, SHELLBD_OBS_COUNT);
+  ck_assert_int_eq(TEST_OBS_F8, SHELLBD_OBS_F8);
+  const shellbd_observable_desc *table = shellbd_observe_table();
+  for (int o = 0; o < SHELLBD_OBS_COUNT; o++)
+    ck_assert_str_eq(test_table[o].name, table[o].name);
+  /* the octahedron of half-diagonal 2.385 about (0.7, -1.3, 0.4): r_cm is
+   * its centre, every bead at 2.385 from it, so R_g = 2.385 up to the
+   * rounding of the shifted coordinates (a few ulp of 2.385) */
+  const double h = 2.385, centre[3] = { 0.7, -1.3, 0.4 };
+  shellbd_network *net = shellbd_network_alloc(6);
+  ck_assert_ptr_nonnull(net);
+  for (size_t i = 0; i < 6; i++)
+    for (int k = 0; k < 3; k++)
+      net->r[k * 6 + i] = centre[k] + ((size_t)k == i / 2 ? (i % 2 ? -h : h) : 0.0);
+  net->pole_max = 0;
+  net->pole_min = 1;
+  test_observables obs;
+  ck_assert_int_eq(test_observe(net, net->r, &obs), SHELLBD_OK);
+  ck_assert_close(obs.radius_of_gyration, h, 8 * DBL_EPSILON * h);
+  ck_assert_ptr_eq(&obs.radius_of_gyration, &obs.value[TEST_OBS_RADIUS_OF_GYRATION]);
+  ck_assert_close(obs.extension, 2 * h, 8 * DBL_EPSILON * h);
+  /* the per-configuration header gains one column, at the end */
+  char mine[512], extended[512];
+  shellbd_observe_names(mine, sizeof mine, table, SHELLBD_OBS_COUNT,
+                        SHELLBD_OBS_FRAME, ",");
+  shellbd_observe_names(extended, sizeof extended, test_table, TEST_OBS_COUNT,
+                        SHELLBD_OBS_FRAME, ",");
+  ck_assert_str_eq(extended + strlen(mine), ",radius_of_gyration");
+  ck_assert(strncmp(extended, mine, strlen(mine)) == 0);
+  /* and its row one cell more: the library's cells, then R_g */
+  char *a = NULL, *b = NULL;
+  size_t na = 0, nb = 0;
+  FILE *fa = open_memstream(&a, &na), *fb = open_memstream(&b, &nb);
+  ck_assert_ptr_nonnull(fa);
+  ck_assert_ptr_nonnull(fb);
+  ck_assert_int_eq(shellbd_observe_write(fa, table, SHELLBD_OBS_COUNT,
+                                         SHELLBD_OBS_FRAME, obs.value), SHELLBD_OK);
+  ck_assert_int_eq(shellbd_observe_write(fb, test_table, TEST_OBS_COUNT,
+                                         SHELLBD_OBS_FRAME, obs.value), SHELLBD_OK);
+  fclose(fa);
+  fclose(fb);
+  char cell[64];
+  snprintf(cell, sizeof cell, ",%.17g", obs.radius_of_gyration);
+  ck_assert_uint_eq(nb, na + strlen(cell));
+  ck_assert(strncmp(a, b, na) == 0);
+  ck_assert_str_eq(b + na, cell);
+  free(a);
+  free(b);
   shellbd_network_free(net);
 }
 END_TEST
@@ -342,6 +522,11 @@ static Suite *observe_suite(void) {
   tcase_add_loop_test(tc, test_box, 0, 2);
   tcase_add_test(tc, test_pole_distance);
   tcase_add_test(tc, test_single_bead);
+  suite_add_tcase(s, tc);
+  tc = tcase_create("table");
+  tcase_add_test(tc, test_table_rows);
+  tcase_add_test(tc, test_table_formats);
+  tcase_add_test(tc, test_table_recipe);
   suite_add_tcase(s, tc);
   return s;
 }

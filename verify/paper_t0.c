@@ -209,7 +209,7 @@ static int run_curve(shellbd_zerot *z, const shellbd_network *net, double *r,
       return status;
     out->L_ind[k] = o.extension;
     if (k == 0)
-      memcpy(out->fn0, o.f, sizeof out->fn0);
+      memcpy(out->fn0, &o.value[SHELLBD_OBS_F0], sizeof out->fn0);
   }
   return SHELLBD_OK;
 }

@@ -195,10 +195,10 @@ static int zero_t_branch(const buckling_options *o, const cli_curve *c,
     if (j == 0)
       L0 = obs.extension;
     strain[j] = (obs.extension - L0) / L0;
-    Lp[j] = 0.5 * (obs.transverse_y + obs.transverse_z);
+    Lp[j] = obs.transverse;
     zero[j] = 0.0;
     for (int k = 0; k < M; k++) {
-      modes[j * M + k] = obs.f[k];
+      modes[j * M + k] = obs.value[SHELLBD_OBS_F0 + k];
       zmodes[j * M + k] = 0.0;
     }
   }

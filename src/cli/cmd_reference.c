@@ -442,9 +442,15 @@ static int run_tzero(int argc, char **argv, const char *command)
   int failed = 0;
   if (rc == CLI_EXIT_OK) {
     failed |= cli_write_header(s, meta, net) != SHELLBD_OK;
-    failed |= fputs("tension,extension,pole_distance,transverse_y,"
-                    "transverse_z,energy,lambda_shape,unstable,residual,"
-                    "method\n", s) < 0;
+    /* the tension, the extents of observe.h's table, the solver's */
+    char header[1024];
+    if (cli_observable_columns(header, sizeof header, "tension",
+                               SHELLBD_OBS_TZERO, "energy,lambda_shape,"
+                               "unstable,residual,method") != SHELLBD_OK)
+      rc = cli_runtime_error(cmd, "the column names exceed %zu bytes",
+                             sizeof header);
+    else
+      failed |= fprintf(s, "%s\n", header) < 0;
   }
   double at = 0.0;
   shellbd_zerot_stats stats;
@@ -472,11 +478,13 @@ static int run_tzero(int argc, char **argv, const char *command)
       rc = cli_library_error(cmd, status, &err);
       break;
     }
-    failed |= fprintf(s, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,"
-                      "%s\n", tensions[k], obs.extension, obs.pole_distance,
-                      obs.transverse_y, obs.transverse_z, stats.energy, lambda,
-                      stats.unstable, stats.residual,
-                      shellbd_zerot_method_name(stats.method)) < 0;
+    failed |= fprintf(s, "%.17g,", tensions[k]) < 0
+              || shellbd_observe_write(s, shellbd_observe_table(),
+                                       SHELLBD_OBS_COUNT, SHELLBD_OBS_TZERO,
+                                       obs.value) != SHELLBD_OK
+              || fprintf(s, ",%.17g,%.17g,%d,%.17g,%s\n", stats.energy, lambda,
+                         stats.unstable, stats.residual,
+                         shellbd_zerot_method_name(stats.method)) < 0;
     if (prefix != NULL)
       rc = save_state(prefix, k, net, r, tensions[k], command);
   }

@@ -71,12 +71,18 @@ static const struct option long_options[] = {
   { NULL, 0, NULL, 0 }
 };
 
-static const char columns[] =
-    "time,extension,pole_distance,transverse_y,transverse_z,"
-    "f0,f1,f2,f3,f4,f5,f6,f7,f8,energy";
+/* The series' columns: the time, the per-configuration observables of
+ * observe.h's table, the energy. */
+static int columns(char *buffer, size_t size)
+{
+  return cli_observable_columns(buffer, size, "time", SHELLBD_OBS_FRAME,
+                                "energy");
+}
 
 static void print_help(void)
 {
+  char header[1024];
+  (void) columns(header, sizeof header);
   printf("usage: shellbd run shell.net --force F --kT T --time t "
          "-o series.csv [options]\n"
          "\n"
@@ -125,7 +131,7 @@ static void print_help(void)
          "\n"
          "columns: %s\n",
          SHELLBD_DT_DEFAULT, default_seed, default_sample_every,
-         SHELLBD_NOISE_PHILOX, columns);
+         SHELLBD_NOISE_PHILOX, header);
 }
 
 static int parse_option(int c, run_options *o)
@@ -437,14 +443,10 @@ typedef struct {
 
 static int write_row(FILE *f, const cli_sample *s, double time_factor)
 {
-  const shellbd_observables *obs = &s->obs;
-  if (fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g", s->time * time_factor,
-              obs->extension,
-              obs->pole_distance, obs->transverse_y, obs->transverse_z) < 0)
+  if (fprintf(f, "%.17g,", s->time * time_factor) < 0
+      || shellbd_observe_write(f, shellbd_observe_table(), SHELLBD_OBS_COUNT,
+                               SHELLBD_OBS_FRAME, s->obs.value) != SHELLBD_OK)
     return SHELLBD_EIO;
-  for (int n = 0; n < SHELLBD_N_MODES; n++)
-    if (fprintf(f, ",%.17g", obs->f[n]) < 0)
-      return SHELLBD_EIO;
   return fprintf(f, ",%.17g\n", s->energy.total) < 0 ? SHELLBD_EIO
                                                      : SHELLBD_OK;
 }
@@ -632,8 +634,12 @@ static int simulate(const run_options *o, const run_plan *plan,
     .first_averaged = cli_sample_count(&plan->traj) / 2,
     .extension_sum = 0.0, .averaged = 0, .time_factor = plan->time_factor
   };
+  char header[1024];
+  if (columns(header, sizeof header) != SHELLBD_OK)
+    return cli_runtime_error(cmd, "the column names exceed %zu bytes",
+                             sizeof header);
   if (cli_write_header(series, run_meta, net) != SHELLBD_OK
-      || fprintf(series, "%s\n", columns) < 0)
+      || fprintf(series, "%s\n", header) < 0)
     return cli_runtime_error(cmd, "%s: write failed", o->output);
   memcpy(r, net->r, 3 * net->n_beads * sizeof *r);
   shellbd_error err = { 0 };

@@ -48,10 +48,14 @@ static const char cmd[] = "solve";
 /* Tensions in one command at most. */
 #define MAX_TENSIONS 1000000
 
-static const char columns[] =
-    "force,extension,pole_distance,transverse_y,transverse_z,"
-    "f0,f1,f2,f3,f4,f5,f6,f7,f8,lambda_min,residual,method,direction,"
-    "lambda_shape,stiffness,energy";
+/* The curve's columns: the tension, the per-configuration observables of
+ * observe.h's table, then the solver's. */
+static int columns(char *buffer, size_t size)
+{
+  return cli_observable_columns(buffer, size, "force", SHELLBD_OBS_FRAME,
+                                "lambda_min,residual,method,direction,"
+                                "lambda_shape,stiffness,energy");
+}
 
 typedef struct {
   const char *network, *forces, *output, *final;
@@ -87,6 +91,8 @@ static const struct option long_options[] = {
 
 static void print_help(const shellbd_zerot_params *d)
 {
+  char header[1024];
+  (void) columns(header, sizeof header);
   printf("usage: shellbd solve shell.net --force LIST -o curve.csv [options]\n"
          "\n"
          "The zero-temperature force balance of the shell at each tension of "
@@ -126,7 +132,7 @@ static void print_help(const shellbd_zerot_params *d)
          "\n"
          "columns: %s\n",
          d->force_tol, d->max_tension_step, d->rtol, d->skin,
-         d->eigen_max_iter, columns);
+         d->eigen_max_iter, header);
 }
 
 static int parse_option(int c, solve_options *o)
@@ -400,11 +406,9 @@ static int write_row(sweep *w, const double *r, double tension,
     return status;
   double stiffness = c > 0 ? 1.0 / c : NAN;
   FILE *f = w->csv;
-  int bad = fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g", tension,
-                    obs.extension, obs.pole_distance, obs.transverse_y,
-                    obs.transverse_z) < 0;
-  for (int n = 0; n < SHELLBD_N_MODES; n++)
-    bad |= fprintf(f, ",%.17g", obs.f[n]) < 0;
+  int bad = fprintf(f, "%.17g,", tension) < 0
+            || shellbd_observe_write(f, shellbd_observe_table(), SHELLBD_OBS_COUNT,
+                                     SHELLBD_OBS_FRAME, obs.value) != SHELLBD_OK;
   bad |= fprintf(f, ",%.17g,%.17g,%s,%s,%.17g,%.17g,%.17g\n", lambda,
                  s->residual, shellbd_zerot_method_name(s->method), direction,
                  shape, stiffness, s->energy) < 0;
@@ -606,8 +610,14 @@ static int run_sweep(const solve_options *o, const tension_list *l,
   if ((rc = cli_open_output(cmd, "-o", o->output, &out)) != CLI_EXIT_OK)
     goto done;
   w.csv = shellbd_output_stream(out);
+  char header[1024];
+  if (columns(header, sizeof header) != SHELLBD_OK) {
+    rc = cli_runtime_error(cmd, "the column names exceed %zu bytes",
+                           sizeof header);
+    goto done;
+  }
   if (cli_write_header(w.csv, meta, net) != SHELLBD_OK
-      || fprintf(w.csv, "%s\n", columns) < 0) {
+      || fprintf(w.csv, "%s\n", header) < 0) {
     rc = cli_runtime_error(cmd, "%s: write failed", o->output);
     goto done;
   }

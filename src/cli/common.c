@@ -347,6 +347,21 @@ int cli_open_output(const char *cmd, const char *opt, const char *path,
   return CLI_EXIT_OK;
 }
 
+int cli_observable_columns(char *buffer, size_t size, const char *head,
+                           unsigned outputs, const char *tail)
+{
+  int n = snprintf(buffer, size, "%s,", head);
+  if (n < 0 || (size_t) n >= size)
+    return SHELLBD_EINVAL;
+  size_t used = (size_t) n;
+  used += shellbd_observe_names(buffer + used, size - used, shellbd_observe_table(),
+                                SHELLBD_OBS_COUNT, outputs, ",");
+  if (used >= size)
+    return SHELLBD_EINVAL;
+  n = snprintf(buffer + used, size - used, ",%s", tail);
+  return n < 0 || (size_t) n >= size - used ? SHELLBD_EINVAL : SHELLBD_OK;
+}
+
 int cli_check_output(const char *cmd, const char *opt, const char *path)
 {
   shellbd_output *probe;

@@ -122,6 +122,13 @@ int cli_check_output(const char *cmd, const char *opt, const char *path);
 int cli_open_output(const char *cmd, const char *opt, const char *path,
                     shellbd_output **out);
 
+/* The header line of a table with observable columns: head, the names of
+ * the rows of observe.h's table whose outputs include `outputs`, tail, comma
+ * separated, into buffer.  SHELLBD_EINVAL when it does not fit (buffer then
+ * holds the truncated line). */
+int cli_observable_columns(char *buffer, size_t size, const char *head,
+                           unsigned outputs, const char *tail);
+
 /* ---- provenance ---------------------------------------------------------- */
 
 /* "shellbd <argv[0]> <argv[1]> ...": the command line as typed after the

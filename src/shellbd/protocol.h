@@ -63,20 +63,6 @@ double shellbd_protocol_textbook_step(const shellbd_protocol_params *p,
                                       double tension, double interval);
 
 
-/* The observables sampled, in this order. */
-enum {
-  SHELLBD_OBS_EXTENSION = 0,
-  SHELLBD_OBS_POLE_DISTANCE,
-  SHELLBD_OBS_TRANSVERSE_Y,
-  SHELLBD_OBS_TRANSVERSE_Z,
-  SHELLBD_OBS_TRANSVERSE,     /* (L_y + L_z) / 2 */
-  SHELLBD_OBS_F0,             /* f_0 .. f_8 follow */
-  SHELLBD_OBS_COUNT = SHELLBD_OBS_F0 + SHELLBD_N_MODES
-};
-/* "extension", "pole_distance", "transverse_y", "transverse_z",
- * "transverse", "f0".."f8". */
-const char *shellbd_protocol_observable_name(int observable);
-
 /* The standard protocol: zero stage (tau_zero at the preset's zero stage;
  * omitted when tau_zero = 0 and solver is 0; the SUNDIALS steady state when
  * solver is 1), optional transient (tau_transient > 0 at kT_transient with
@@ -146,7 +132,8 @@ double shellbd_protocol_stage_dt(const shellbd_protocol *run, size_t k);
 size_t shellbd_protocol_stage(const shellbd_protocol *run);
 const double *shellbd_protocol_positions(const shellbd_protocol *run);
 
-/* Samples taken so far, and the series of one observable. */
+/* Samples taken so far, and the series of one observable (every row of
+ * observe.h's table, SHELLBD_OBS_<ID>). */
 size_t shellbd_protocol_samples(const shellbd_protocol *run);
 const double *shellbd_protocol_series(const shellbd_protocol *run,
                                       int observable);
