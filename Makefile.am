@@ -143,6 +143,7 @@ CHECK_TESTS = \
 	tests/check_forces_merged \
 	tests/check_build \
 	tests/check_observe \
+	tests/check_protocol \
 	tests/check_fit \
 	tests/check_linescan \
 	tests/check_units \

@@ -448,13 +448,18 @@ int shellbd_protocol_checkpoint_write(const shellbd_protocol *run,
   size_t size = rng != NULL ? gsl_rng_size(rng) : 0;
   int failed = 0;
   failed |= fprintf(stream,
-                    "# shellbd checkpoint\nformat = shellbd-checkpoint 1\n"
+                    "# shellbd checkpoint\nformat = shellbd-checkpoint 2\n"
                     "beads = %zu\ntension = %.17g\nseed = %lu\nrng = %s\n"
                     "stages = %zu\nstage = %zu\nstage_step = %llu\n"
                     "steps_done = %llu\nsamples = %zu\n",
                     n, run->tension, run->seed, run->p.rng, run->p.n_stages,
                     run->stage, run->stage_step, run->steps_done,
                     run->samples) < 0;
+  /* the names of the [samples] columns (observe.h's table) */
+  failed |= fputs("observables =", stream) < 0;
+  for (int o = 0; o < SHELLBD_OBS_COUNT && !failed; o++)
+    failed |= fprintf(stream, " %s", shellbd_observe_name(o)) < 0;
+  failed |= fputc('\n', stream) == EOF;
   if (rng != NULL) {
     failed |= fputs("rng_state = ", stream) < 0;
     for (size_t k = 0; k < size && !failed; k++)
@@ -511,6 +516,51 @@ static int expect_value(line_reader *lr, shellbd_meta *h, const char *key,
                              "%s: checkpoint: %s: expected '%s' (this run), got '%s'",
                              lr->name, key, expected, value ? value : "(none)");
   return SHELLBD_OK;
+}
+
+/* Whether line is "key = ..." (spaces around the key allowed). */
+static int line_has_key(const char *line, const char *key)
+{
+  while (isspace((unsigned char) *line))
+    line++;
+  size_t n = strlen(key);
+  if (strncmp(line, key, n) != 0)
+    return 0;
+  line += n;
+  while (isspace((unsigned char) *line))
+    line++;
+  return *line == '=';
+}
+
+/* The checkpoint's observables (value, from line `line`) against this
+ * build's table, column by column: the first that differs is named. */
+static int expect_observables(const char *value, const char *name, size_t line,
+                              shellbd_error *err)
+{
+  if (value == NULL)
+    return shellbd_error_set(err, SHELLBD_EFORMAT,
+                             "%s: checkpoint: observables: missing (the names "
+                             "of the [samples] columns)", name);
+  const char *p = value;
+  for (int o = 0;; o++) {
+    while (isspace((unsigned char) *p))
+      p++;
+    const char *end = p;
+    while (*end != '\0' && !isspace((unsigned char) *end))
+      end++;
+    int n = (int) (end - p);
+    const char *mine = o < SHELLBD_OBS_COUNT ? shellbd_observe_name(o) : NULL;
+    if (n == 0 && mine == NULL)
+      return SHELLBD_OK;
+    if (mine == NULL || (size_t) n != strlen(mine) || strncmp(p, mine, (size_t) n) != 0)
+      return shellbd_error_set(err, SHELLBD_EFORMAT,
+                               "%s:%zu: checkpoint: observables: column %d is "
+                               "'%.*s', this build's is '%s': the samples are "
+                               "of other observables", name, line, o + 1,
+                               n > 0 ? n : 6, n > 0 ? p : "(none)",
+                               mine != NULL ? mine : "(none)");
+    p = end;
+  }
 }
 
 /* Reads count numbers from the current line into out. */
@@ -592,6 +642,7 @@ int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
     status = bad(&lr, err, "expected '# shellbd checkpoint'");
     goto done;
   }
+  size_t observables_line = 0;
   for (;;) {
     if (!read_line(&lr)) {
       status = bad(&lr, err, "unexpected end of file in the header");
@@ -603,10 +654,12 @@ int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
       status = bad(&lr, err, "expected 'key = value'");
       goto done;
     }
+    if (line_has_key(lr.line, "observables"))
+      observables_line = lr.number;
   }
   char buffer[64];
   snprintf(buffer, sizeof buffer, "%zu", n);
-  if ((status = expect_value(&lr, h, "format", "shellbd-checkpoint 1", err))
+  if ((status = expect_value(&lr, h, "format", "shellbd-checkpoint 2", err))
       || (status = expect_value(&lr, h, "beads", buffer, err)))
     goto done;
   snprintf(buffer, sizeof buffer, "%.17g", run->tension);
@@ -617,7 +670,9 @@ int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
       || (status = expect_value(&lr, h, "rng", run->p.rng, err)))
     goto done;
   snprintf(buffer, sizeof buffer, "%zu", run->p.n_stages);
-  if ((status = expect_value(&lr, h, "stages", buffer, err)))
+  if ((status = expect_value(&lr, h, "stages", buffer, err))
+      || (status = expect_observables(shellbd_meta_get(h, "observables"), name,
+                                      observables_line, err)))
     goto done;
   size_t stage, samples;
   unsigned long stage_step, steps_done;
@@ -690,7 +745,9 @@ int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
     double values[SHELLBD_OBS_COUNT];
     if (!read_line(&lr) || read_numbers(&lr, values, SHELLBD_OBS_COUNT) != SHELLBD_OK) {
       free(state_bytes);
-      status = bad(&lr, err, "samples: expected 14 numbers");
+      char what[64];
+      snprintf(what, sizeof what, "samples: expected %d numbers", SHELLBD_OBS_COUNT);
+      status = bad(&lr, err, what);
       goto done;
     }
     for (int o = 0; o < SHELLBD_OBS_COUNT; o++)

@@ -11,9 +11,10 @@
  * them), integrated by shellbd_bd_step.  The run object is advanced in
  * chunks of steps (GSL style: alloc / advance / done), so that a driver can
  * report progress, checkpoint and stop between chunks.  A checkpoint holds
- * the positions, the stage and step counters, the samples and, for a GSL
- * generator, its state (counter-based noise needs none): a run restored from it
- * continues bit for bit as if it had never stopped. */
+ * the positions, the stage and step counters, the samples under the names of
+ * their observables (observe.h's table) and, for a GSL generator, its state
+ * (counter-based noise needs none): a run restored from it continues bit for
+ * bit as if it had never stopped. */
 #ifndef SHELLBD_PROTOCOL_H
 #define SHELLBD_PROTOCOL_H
 
@@ -147,8 +148,8 @@ int shellbd_protocol_summary(const shellbd_protocol *run,
 int shellbd_protocol_checkpoint_write(const shellbd_protocol *run,
                                       FILE *stream);
 /* Restores a checkpoint into run, which must have been allocated with the
- * same network, parameters, tension and seed (checked: a mismatch is
- * SHELLBD_EFORMAT naming the field). */
+ * same network, parameters, tension and seed, by a build of the same
+ * observables (checked: a mismatch is SHELLBD_EFORMAT naming the field). */
 int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
                                      const char *name, shellbd_error *err);
 
