@@ -91,7 +91,7 @@ static void rewrite(const shellbd_network *net, const shellbd_protocol *run)
   FILE *in = status == SHELLBD_OK ? fmemopen(text, length, "r") : NULL;
   if (again != NULL && in != NULL) {
     shellbd_error err = { 0 };
-    if (shellbd_protocol_checkpoint_read(again, in, "again", &err)
+    if (shellbd_protocol_checkpoint_read(again, in, "again", 1, &err)
         != SHELLBD_OK) {
       fprintf(stderr, "%s\n", err.message);
       fuzz_fail("checkpoint", "a checkpoint written by shellbd does not read back");
@@ -120,7 +120,7 @@ static int fuzz_checkpoint(const uint8_t *data, size_t size)
     return 0;
   }
   shellbd_error err = { 0 };
-  int status = shellbd_protocol_checkpoint_read(run, in.stream, "fuzz.ckpt",
+  int status = shellbd_protocol_checkpoint_read(run, in.stream, "fuzz.ckpt", 1,
                                                 &err);
   fuzz_stream_close(&in);
   if (status != SHELLBD_OK && shellbd_protocol_steps_done(run) != 0)

@@ -624,9 +624,10 @@ static int read_state(const char *state_hex, const char *check, size_t size,
 }
 
 int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
-                                     const char *name, shellbd_error *err)
+                                     const char *name, size_t first_line,
+                                     shellbd_error *err)
 {
-  line_reader lr = { stream, name, NULL, 0, 0 };
+  line_reader lr = { stream, name, NULL, 0, first_line > 0 ? first_line - 1 : 0 };
   shellbd_meta *h = shellbd_meta_alloc();
   size_t n = run->net->n_beads;
   double *r = malloc(3 * n * sizeof *r);

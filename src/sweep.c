@@ -434,10 +434,13 @@ static int save_checkpoint(const char *path, size_t k, const char *interior,
 
 /* Reads "step = K" and "interior = X" (a checkpoint written before the
  * line existed is of an empty shell), refuses an interior other than the
- * task's, and positions the stream at the protocol checkpoint. */
+ * task's, and positions the stream at the protocol checkpoint, which starts
+ * on line *first_line of the file. */
 static int checkpoint_step(FILE *stream, const char *path, size_t *k,
-                           const char *interior, shellbd_error *err)
+                           const char *interior, size_t *first_line,
+                           shellbd_error *err)
 {
+  *first_line = 3;
   char line[256];
   if (fgets(line, sizeof line, stream) == NULL
       || strcmp(line, "# shellbd sweep checkpoint\n") != 0
@@ -454,6 +457,7 @@ static int checkpoint_step(FILE *stream, const char *path, size_t *k,
   if (fgets(line, sizeof line, stream) != NULL && strncmp(line, "interior = ", 11) == 0) {
     line[strcspn(line, "\n")] = '\0';
     saved = line + 11;
+    *first_line = 4;
   } else if (fseek(stream, here, SEEK_SET) != 0) {
     return shellbd_error_set(err, SHELLBD_EIO, "%s: cannot seek", path);
   }
@@ -495,10 +499,11 @@ int shellbd_sweep_run_task(const shellbd_sweep_plan *plan, const char *workdir,
   memcpy(state, net->r, 3 * n * sizeof *state);
   char checkpoint[4096], result[4096];
   path_name(checkpoint, sizeof checkpoint, workdir, "checkpoint-t%zu.txt", index, 0);
-  size_t start = 0;
+  size_t start = 0, first_line = 1;
   FILE *resume = fopen(checkpoint, "r");
   if (resume != NULL) {
-    status = checkpoint_step(resume, checkpoint, &start, task.interior, err);
+    status = checkpoint_step(resume, checkpoint, &start, task.interior,
+                             &first_line, err);
     if (status == SHELLBD_OK && start >= length)
       status = shellbd_error_set(err, SHELLBD_EFORMAT, "%s: step out of range",
                                  checkpoint);
@@ -534,7 +539,8 @@ int shellbd_sweep_run_task(const shellbd_sweep_plan *plan, const char *workdir,
       break;
     }
     if (resume != NULL && k == start) {
-      status = shellbd_protocol_checkpoint_read(run, resume, checkpoint, err);
+      status = shellbd_protocol_checkpoint_read(run, resume, checkpoint,
+                                                first_line, err);
       fclose(resume);
       resume = NULL;
       if (status != SHELLBD_OK) {

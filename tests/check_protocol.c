@@ -73,13 +73,15 @@ static char *checkpoint_after_35(const shellbd_network *net) {
   return text;
 }
 
-/* Reads text into a fresh run; returns the status, the message in err. */
+/* Reads text, its first line line first_line of "ck.txt", into a fresh
+ * run; returns the status, the message in err. */
 static int read_text(const shellbd_network *net, const char *text,
-                     shellbd_protocol **out, shellbd_error *err) {
+                     size_t first_line, shellbd_protocol **out,
+                     shellbd_error *err) {
   shellbd_protocol *run = fixed_run(net);
   FILE *f = fmemopen((void *)text, strlen(text), "r");
   ck_assert_ptr_nonnull(f);
-  int status = shellbd_protocol_checkpoint_read(run, f, "ck.txt", err);
+  int status = shellbd_protocol_checkpoint_read(run, f, "ck.txt", first_line, err);
   fclose(f);
   if (out != NULL)
     *out = run;
@@ -145,7 +147,7 @@ START_TEST(test_resume) {
   char *text = checkpoint_after_35(net);
   shellbd_protocol *whole = fixed_run(net), *resumed = NULL;
   shellbd_error err = { 0 };
-  ck_assert_msg(read_text(net, text, &resumed, &err) == SHELLBD_OK, "%s",
+  ck_assert_msg(read_text(net, text, 1, &resumed, &err) == SHELLBD_OK, "%s",
                 err.message);
   ck_assert_int_eq(shellbd_protocol_advance(whole, 1000, NULL), SHELLBD_OK);
   ck_assert_int_eq(shellbd_protocol_advance(resumed, 1000, NULL), SHELLBD_OK);
@@ -197,17 +199,20 @@ START_TEST(test_refused) {
   shellbd_network *net = octahedron();
   char *text = checkpoint_after_35(net);
   char *bad = replace_line(text, "observables = ", refusals[_i].line);
-  char expect[512];
-  snprintf(expect, sizeof expect, refusals[_i].message,
-           line_of(text, "observables = "));
-  shellbd_protocol *run = NULL;
-  shellbd_error err = { 0 };
-  ck_assert_int_eq(read_text(net, bad, &run, &err), SHELLBD_EFORMAT);
-  ck_assert_str_eq(err.message, expect);
-  /* the run is left as it was: it starts from step 0 */
-  ck_assert_uint_eq(shellbd_protocol_steps_done(run), 0);
-  ck_assert_uint_eq(shellbd_protocol_samples(run), 0);
-  shellbd_protocol_free(run);
+  /* a file of its own, and after 3 lines of a caller's (a sweep's) */
+  for (size_t first = 1; first <= 4; first += 3) {
+    char expect[512];
+    snprintf(expect, sizeof expect, refusals[_i].message,
+             line_of(text, "observables = ") + first - 1);
+    shellbd_protocol *run = NULL;
+    shellbd_error err = { 0 };
+    ck_assert_int_eq(read_text(net, bad, first, &run, &err), SHELLBD_EFORMAT);
+    ck_assert_str_eq(err.message, expect);
+    /* the run is left as it was: it starts from step 0 */
+    ck_assert_uint_eq(shellbd_protocol_steps_done(run), 0);
+    ck_assert_uint_eq(shellbd_protocol_samples(run), 0);
+    shellbd_protocol_free(run);
+  }
   free(bad);
   free(text);
   shellbd_network_free(net);
@@ -222,7 +227,7 @@ START_TEST(test_old_format) {
   char *no_names = replace_line(text, "observables = ", NULL);
   char *old = replace_line(no_names, "format = ", "format = shellbd-checkpoint 1");
   shellbd_error err = { 0 };
-  ck_assert_int_eq(read_text(net, old, NULL, &err), SHELLBD_EFORMAT);
+  ck_assert_int_eq(read_text(net, old, 1, NULL, &err), SHELLBD_EFORMAT);
   ck_assert_str_eq(err.message, "ck.txt: checkpoint: format: expected "
                                 "'shellbd-checkpoint 2' (this run), got "
                                 "'shellbd-checkpoint 1'");

@@ -247,6 +247,18 @@ if [ $stopped -eq 3 ] && [ "$checkpoints" -ge 1 ]; then
       && ok "a checkpoint of another interior: refused" \
       || bad "a checkpoint of another interior: wrong message"
   fi
+  # a checkpoint of a build with one observable more (observe.h's recipe):
+  # refused as bad input, its line and column named
+  sed 's/^observables = .*/& radius_of_gyration/' "$tmp/ck.saved" > "$ck"
+  line=$(grep -n '^observables = ' "$tmp/ck.saved" | cut -d: -f1)
+  $SHELLBD sweep $nargs --resume -o "$tmp/nres/curve.csv" > /dev/null \
+    2> "$tmp/obs.err"
+  st=$?
+  if [ $st -eq 2 ] && grep -q "$(basename "$ck"):$line: checkpoint: observables: column 15 is 'radius_of_gyration', this build's is '(none)'" "$tmp/obs.err"; then
+    ok "a checkpoint of other observables: refused (exit 2, line and column named)"
+  else
+    bad "a checkpoint of other observables: exit $st, $(cat "$tmp/obs.err")"
+  fi
   cp "$tmp/ck.saved" "$ck"
   if $SHELLBD sweep $nargs --resume -o "$tmp/nres/curve.csv" > /dev/null \
      && same "$tmp/n1/curve.csv" "$tmp/nres/curve.csv" \

@@ -149,8 +149,12 @@ int shellbd_protocol_checkpoint_write(const shellbd_protocol *run,
                                       FILE *stream);
 /* Restores a checkpoint into run, which must have been allocated with the
  * same network, parameters, tension and seed, by a build of the same
- * observables (checked: a mismatch is SHELLBD_EFORMAT naming the field). */
+ * observables (checked: a mismatch is SHELLBD_EFORMAT naming the field).
+ * Messages name the file `name` and its lines, the checkpoint's first line
+ * ("# shellbd checkpoint") being line first_line of it (1 for a file of its
+ * own, more when the checkpoint follows lines of the caller's). */
 int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
-                                     const char *name, shellbd_error *err);
+                                     const char *name, size_t first_line,
+                                     shellbd_error *err);
 
 #endif
