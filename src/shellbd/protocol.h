@@ -11,9 +11,10 @@
  * them), integrated by shellbd_bd_step.  The run object is advanced in
  * chunks of steps (GSL style: alloc / advance / done), so that a driver can
  * report progress, checkpoint and stop between chunks.  A checkpoint holds
- * the positions, the stage and step counters, the samples and, for a GSL
- * generator, its state (counter-based noise needs none): a run restored from it
- * continues bit for bit as if it had never stopped. */
+ * the positions, the stage and step counters, the samples under the names of
+ * their observables (observe.h's table) and, for a GSL generator, its state
+ * (counter-based noise needs none): a run restored from it continues bit for
+ * bit as if it had never stopped. */
 #ifndef SHELLBD_PROTOCOL_H
 #define SHELLBD_PROTOCOL_H
 
@@ -62,20 +63,6 @@ typedef struct {
 double shellbd_protocol_textbook_step(const shellbd_protocol_params *p,
                                       double tension, double interval);
 
-
-/* The observables sampled, in this order. */
-enum {
-  SHELLBD_OBS_EXTENSION = 0,
-  SHELLBD_OBS_POLE_DISTANCE,
-  SHELLBD_OBS_TRANSVERSE_Y,
-  SHELLBD_OBS_TRANSVERSE_Z,
-  SHELLBD_OBS_TRANSVERSE,     /* (L_y + L_z) / 2 */
-  SHELLBD_OBS_F0,             /* f_0 .. f_8 follow */
-  SHELLBD_OBS_COUNT = SHELLBD_OBS_F0 + SHELLBD_N_MODES
-};
-/* "extension", "pole_distance", "transverse_y", "transverse_z",
- * "transverse", "f0".."f8". */
-const char *shellbd_protocol_observable_name(int observable);
 
 /* The standard protocol: zero stage (tau_zero at the preset's zero stage;
  * omitted when tau_zero = 0 and solver is 0; the SUNDIALS steady state when
@@ -146,7 +133,8 @@ double shellbd_protocol_stage_dt(const shellbd_protocol *run, size_t k);
 size_t shellbd_protocol_stage(const shellbd_protocol *run);
 const double *shellbd_protocol_positions(const shellbd_protocol *run);
 
-/* Samples taken so far, and the series of one observable. */
+/* Samples taken so far, and the series of one observable (every row of
+ * observe.h's table, SHELLBD_OBS_<ID>). */
 size_t shellbd_protocol_samples(const shellbd_protocol *run);
 const double *shellbd_protocol_series(const shellbd_protocol *run,
                                       int observable);
@@ -160,9 +148,13 @@ int shellbd_protocol_summary(const shellbd_protocol *run,
 int shellbd_protocol_checkpoint_write(const shellbd_protocol *run,
                                       FILE *stream);
 /* Restores a checkpoint into run, which must have been allocated with the
- * same network, parameters, tension and seed (checked: a mismatch is
- * SHELLBD_EFORMAT naming the field). */
+ * same network, parameters, tension and seed, by a build of the same
+ * observables (checked: a mismatch is SHELLBD_EFORMAT naming the field).
+ * Messages name the file `name` and its lines, the checkpoint's first line
+ * ("# shellbd checkpoint") being line first_line of it (1 for a file of its
+ * own, more when the checkpoint follows lines of the caller's). */
 int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
-                                     const char *name, shellbd_error *err);
+                                     const char *name, size_t first_line,
+                                     shellbd_error *err);
 
 #endif
