@@ -27,6 +27,7 @@ LIB_SOURCES = \
 	src/preset.c \
 	src/build.c \
 	src/bd.c \
+	src/trajectory.c \
 	src/observe.c \
 	src/stats.c \
 	src/table.c \
@@ -76,6 +77,7 @@ PUBLIC_HEADER_FILES = \
 	src/shellbd/preset.h \
 	src/shellbd/build.h \
 	src/shellbd/bd.h \
+	src/shellbd/trajectory.h \
 	src/shellbd/observe.h \
 	src/shellbd/stats.h \
 	src/shellbd/table.h \

@@ -12,6 +12,7 @@
 #include "shellbd/preset.h"
 #include "shellbd/protocol.h"
 #include "shellbd/streams.h"
+#include "shellbd/trajectory.h"
 #include "shellbd/zerot.h"
 
 struct shellbd_protocol {
@@ -310,6 +311,26 @@ static int take_sample(shellbd_protocol *run, shellbd_error *err)
   return SHELLBD_OK;
 }
 
+/* The protocol's sample callback for shellbd_trajectory_run: a sample of
+ * the measured stage.  status keeps the sample's own failure apart from a
+ * failed step (whose message names the stage). */
+typedef struct {
+  shellbd_protocol *run;
+  int status;
+} sampler;
+
+static int sample_stage(void *data, const shellbd_network *net,
+                        const double *r, unsigned long long step,
+                        shellbd_error *err)
+{
+  (void) net;
+  (void) r;
+  (void) step;
+  sampler *smp = data;
+  smp->status = take_sample(smp->run, err);
+  return smp->status;
+}
+
 static int solver_stage(shellbd_protocol *run, const shellbd_stage_spec *s,
                         shellbd_error *err)
 {
@@ -342,28 +363,32 @@ int shellbd_protocol_advance(shellbd_protocol *run,
       run->steps_done++;
       max_steps--;
     } else {
-      shellbd_bd_params bp = { run->stage_dt[run->stage], s->drag, s->kT,
-                               run->tension };
       unsigned long long left = run->stage_steps[run->stage] - run->stage_step;
       unsigned long long chunk = left < max_steps ? left : max_steps;
+      const shellbd_trajectory_params tp = {
+        .bd = { run->stage_dt[run->stage], s->drag, s->kT, run->tension },
+        .first_step = run->stage_step,
+        .steps = chunk,
+        .sample_steps = run->sample_steps[run->stage],
+        .sample_first = 0
+      };
       /* the noise of (stage, step): wherever the run was resumed */
       shellbd_bd_seek(run->bd, SHELLBD_STAGE_PROTOCOL(run->stage),
                       run->stage_step);
-      for (unsigned long long k = 0; k < chunk; k++) {
-        int status = shellbd_bd_step(run->bd, run->net, run->r, &bp, err);
-        if (status != SHELLBD_OK) {
+      sampler smp = { run, SHELLBD_OK };
+      unsigned long long done = 0;
+      int status = shellbd_trajectory_run(run->bd, run->net, run->r, &tp,
+                                          s->measure ? sample_stage : NULL,
+                                          &smp, &done, err);
+      run->stage_step += done;
+      run->steps_done += done;
+      if (status != SHELLBD_OK) {
+        if (smp.status == SHELLBD_OK) {  /* the step failed, not a sample */
           char context[64];
           snprintf(context, sizeof context, "stage %s", s->name);
           shellbd_error_prefix(err, context);
-          return status;
         }
-        run->stage_step++;
-        run->steps_done++;
-        if (s->measure && run->stage_step % run->sample_steps[run->stage] == 0) {
-          status = take_sample(run, err);
-          if (status != SHELLBD_OK)
-            return status;
-        }
+        return status;
       }
       max_steps -= chunk;
     }

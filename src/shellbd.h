@@ -14,6 +14,7 @@
 #include "shellbd/noise.h"
 #include "shellbd/streams.h"
 #include "shellbd/bd.h"
+#include "shellbd/trajectory.h"
 #include "shellbd/observe.h"
 #include "shellbd/stats.h"
 #include "shellbd/table.h"

@@ -1,7 +1,8 @@
 /* cli/common.c: helpers shared by the shellbd subcommands (cli/common.h):
  * one-line error messages, strict option values with range checks, output
  * probes, provenance metadata, network summaries, the nucleus options of
- * `build` and `sweep`, and the sampled BD loop.
+ * `build` and `sweep`, and the samples of a BD run (observables and
+ * energy) taken along the library's loop (shellbd/trajectory.h).
  * No physics here: every number about the model comes from the library. */
 #include <getopt.h>
 #include <limits.h>
@@ -460,27 +461,39 @@ int cli_auto_descent(const shellbd_network *net)
 
 unsigned long long cli_sample_count(const cli_trajectory_params *p)
 {
-  return p->steps / p->sample_steps + 1;
+  return shellbd_trajectory_sample_count(p->steps, p->sample_steps);
 }
 
-static int take_sample(const shellbd_network *net, const double *r,
-                       unsigned long long step, const cli_trajectory_params *p,
-                       shellbd_neighbours *nl, cli_sample *sample,
+/* What the library's loop hands each sample to: the run's parameters, the
+ * samples' own neighbour list and the subcommand's callback. */
+typedef struct {
+  const cli_trajectory_params *p;
+  shellbd_neighbours *nl;
+  cli_sample_fn on_sample;
+  void *context;
+} sampler;
+
+/* The observables (Eq. 9's extension, the modes) and the energy at the
+ * run's tension of the state after `step` steps, for the callback. */
+static int take_sample(void *data, const shellbd_network *net,
+                       const double *r, unsigned long long step,
                        shellbd_error *err)
 {
-  sample->step = step;
-  sample->time = (double) step * p->bd.dt;
-  sample->r = r;
-  int status = shellbd_observe(net, r, &sample->obs);
+  const sampler *s = data;
+  cli_sample sample;
+  sample.step = step;
+  sample.time = (double) step * s->p->bd.dt;
+  sample.r = r;
+  int status = shellbd_observe(net, r, &sample.obs);
   if (status != SHELLBD_OK)
     return shellbd_error_set(err, status, "no shell bead to observe");
-  status = shellbd_forces_compute(net, r, p->bd.tension, nl, NULL,
-                                  &sample->energy);
+  status = shellbd_forces_compute(net, r, s->p->bd.tension, s->nl, NULL,
+                                  &sample.energy);
   if (status != SHELLBD_OK)
     return shellbd_error_set(err, status,
                              "energy at step %llu: %s", step,
                              shellbd_strerror(status));
-  return SHELLBD_OK;
+  return s->on_sample(s->context, net, &sample, err);
 }
 
 int cli_trajectory(const shellbd_network *net, double *r,
@@ -499,22 +512,13 @@ int cli_trajectory(const shellbd_network *net, double *r,
     return shellbd_error_set(err, SHELLBD_ENOMEM,
                              "out of memory for a neighbour list");
   }
-  int status = SHELLBD_OK;
-  for (unsigned long long step = 0;; step++) {
-    if (step % p->sample_steps == 0) {
-      cli_sample sample;
-      status = take_sample(net, r, step, p, nl, &sample, err);
-      if (status == SHELLBD_OK)
-        status = on_sample(context, net, &sample, err);
-      if (status != SHELLBD_OK)
-        break;
-    }
-    if (step == p->steps)
-      break;
-    status = shellbd_bd_step(bd, net, r, &p->bd, err);
-    if (status != SHELLBD_OK)
-      break;
-  }
+  const shellbd_trajectory_params tp = {
+    .bd = p->bd, .first_step = 0, .steps = p->steps,
+    .sample_steps = p->sample_steps, .sample_first = 1
+  };
+  sampler s = { .p = p, .nl = nl, .on_sample = on_sample, .context = context };
+  int status = shellbd_trajectory_run(bd, net, r, &tp, take_sample, &s, NULL,
+                                      err);
   shellbd_neighbours_free(nl);
   shellbd_bd_free(bd);
   return status;

@@ -1,7 +1,8 @@
 /* cli/common.h: what the shellbd subcommands share: their entry points, the
  * exit statuses, one-line error reporting, strict option parsing with range
- * checks, provenance metadata, and the sampled Brownian-dynamics loop that
- * both `run` and `demo` drive.
+ * checks, provenance metadata, and the samples (observables and energy)
+ * that both `run` and `demo` take along the library's trajectory loop
+ * (shellbd/trajectory.h).
  *
  * Conventions of every cli_* function that can fail on user input: it prints
  * exactly one line "shellbd <command>: <option or file:line>: <problem>" on
@@ -171,7 +172,7 @@ int cli_build_network(const char *cmd, const shellbd_build_params *p,
  * else the flow. */
 int cli_auto_descent(const shellbd_network *net);
 
-/* ---- the sampled BD loop -------------------------------------------------- */
+/* ---- samples of a BD run (the loop: shellbd/trajectory.h) ---------------- */
 
 /* One sample: the state after `step` steps (time = step * dt). */
 typedef struct {
@@ -197,7 +198,7 @@ typedef struct {
 } cli_trajectory_params;
 
 /* Integrates r (3N, updated in place; starts at the network's state or any
- * other) for p->steps steps with shellbd_bd_step, sampling every
+ * other) for p->steps steps with shellbd_trajectory_run, sampling every
  * p->sample_steps steps and at step 0.  Returns the first failing status
  * (SHELLBD_EBLOWUP with the library's message, or the callback's). */
 int cli_trajectory(const shellbd_network *net, double *r,
