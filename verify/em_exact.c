@@ -56,6 +56,33 @@ static shellbd_network *dimer(double k, double d)
   return net;
 }
 
+/* The samples of well(): q^2 per axis and step, the lag-1 sums of q. */
+typedef struct {
+  size_t n;
+  double *sq;                 /* 3 x n */
+  double lag[3], norm[3], prev[3];
+} well_samples;
+
+/* The sample callback of well(): q = r_0 - r_1 per axis after step `step`
+ * (1..n) of the measured part. */
+static int well_sample(void *data, const shellbd_network *net,
+                       const double *r, unsigned long long step,
+                       shellbd_error *err)
+{
+  (void) net;
+  (void) err;
+  well_samples *w = data;
+  size_t s = (size_t) step - 1;
+  for (int c = 0; c < 3; c++) {
+    double q = r[2 * c] - r[2 * c + 1];
+    w->sq[c * w->n + s] = q * q;
+    w->lag[c] += w->prev[c] * q;
+    w->norm[c] += w->prev[c] * w->prev[c];
+    w->prev[c] = q;
+  }
+  return SHELLBD_OK;
+}
+
 static int well(verify_run *run, size_t n)
 {
   shellbd_error err = { 0 };
@@ -76,23 +103,23 @@ static int well(verify_run *run, size_t n)
   const shellbd_bd_params p = { .dt = dt, .drag = zeta, .kT = kT,
                                 .tension = 0.0 };
   const double a = 2 * k_bond * dt / zeta;
-  int status = SHELLBD_OK;
   /* start from the stationary law's scale; 20 / a steps forget it */
-  for (size_t s = 0; s < (size_t) (20 / a) && status == SHELLBD_OK; s++)
-    status = shellbd_bd_step(bd, net, net->r, &p, &err);
-  double lag[3] = { 0, 0, 0 }, norm[3] = { 0, 0, 0 }, prev[3];
+  const shellbd_trajectory_params burn_in = {
+    .bd = p, .steps = (size_t) (20 / a), .sample_steps = 1
+  };
+  int status = shellbd_trajectory_run(bd, net, net->r, &burn_in, NULL,
+                                      NULL, NULL, &err);
+  well_samples w = { .n = n, .sq = sq, .lag = { 0, 0, 0 },
+                     .norm = { 0, 0, 0 } };
   for (int c = 0; c < 3; c++)
-    prev[c] = net->r[2 * c] - net->r[2 * c + 1];
-  for (size_t s = 0; s < n && status == SHELLBD_OK; s++) {
-    status = shellbd_bd_step(bd, net, net->r, &p, &err);
-    for (int c = 0; c < 3; c++) {
-      double q = net->r[2 * c] - net->r[2 * c + 1];
-      sq[c * n + s] = q * q;
-      lag[c] += prev[c] * q;
-      norm[c] += prev[c] * prev[c];
-      prev[c] = q;
-    }
-  }
+    w.prev[c] = net->r[2 * c] - net->r[2 * c + 1];
+  const shellbd_trajectory_params measured = {
+    .bd = p, .steps = n, .sample_steps = 1
+  };
+  if (status == SHELLBD_OK)
+    status = shellbd_trajectory_run(bd, net, net->r, &measured, well_sample,
+                                    &w, NULL, &err);
+  double *lag = w.lag, *norm = w.norm;
   int ok = status == SHELLBD_OK;
   if (!ok)
     verify_error(run, "em-variance", "2", err.message);
@@ -169,8 +196,11 @@ static int free_beads(verify_run *run, size_t windows, double t_window)
   for (size_t w = 0; w < windows && status == SHELLBD_OK; w++) {
     for (int k = 0; k < 6; k++)
       start[k] = net->r[k];
-    for (size_t s = 0; s < steps && status == SHELLBD_OK; s++)
-      status = shellbd_bd_step(bd, net, net->r, &p, &err);
+    const shellbd_trajectory_params window = {
+      .bd = p, .steps = steps, .sample_steps = 1
+    };
+    status = shellbd_trajectory_run(bd, net, net->r, &window, NULL, NULL,
+                                    NULL, &err);
     /* bead 1 (pole_max) drifts by +F t, bead 0 by -F t */
     double d1 = net->r[1] - start[1], d0 = net->r[0] - start[0];
     drift += (d1 - d0) / 2;

@@ -123,6 +123,51 @@ typedef struct {
   double worst_residual;  /* largest max |f| of a quench, f0 */
 } kt_result;
 
+/* The samples of run_kt: the state after each `every` steps quenched. */
+typedef struct {
+  shellbd_zerot *z;
+  double *q;                  /* dim: the quenched copy */
+  size_t dim;
+  double tension, d0, u0;
+  size_t samples;
+  unsigned long long every;
+  double dt;
+  double *paired, *unpaired, *d_q;  /* per sample */
+  size_t off;                 /* samples quenched to another minimum */
+  kt_result *out;
+} quench_samples;
+
+/* The sample callback: sample s = step / every - 1 of the trajectory r,
+ * quenched by the steady-state solver, its pole distance paired with the
+ * quench's. */
+static int quench_sample(void *data, const shellbd_network *net,
+                         const double *r, unsigned long long step,
+                         shellbd_error *err)
+{
+  quench_samples *qs = data;
+  kt_result *out = qs->out;
+  size_t s = (size_t) (step / qs->every) - 1;
+  memcpy(qs->q, r, qs->dim * sizeof *qs->q);
+  shellbd_zerot_stats st;
+  int status;
+  if ((status = shellbd_zerot_steady_state(qs->z, net, qs->q, qs->tension,
+                                           &st, err)))
+    return status;
+  out->worst_residual = fmax(out->worst_residual, st.residual);
+  double d;
+  if ((status = pole_distance(net, r, &d))
+      || (status = pole_distance(net, qs->q, &qs->d_q[s])))
+    return shellbd_error_set(err, status, "observables: no shell bead");
+  qs->paired[s] = d - qs->d_q[s];
+  qs->unpaired[s] = d - qs->d0;
+  if (fabs(qs->d_q[s] - qs->d0) > same_minimum) {
+    if (qs->off++ == 0)
+      out->first_off = (double) ((s + 1) * qs->every) * qs->dt;
+  }
+  out->energy_shift += (st.energy - qs->u0) / (double) qs->samples;
+  return SHELLBD_OK;
+}
+
 /* BD at kT from the branch minimum `start` (d_0 = d0); a sample every
  * `every` steps, `samples` in all, each quenched in z. */
 static int run_kt(const shellbd_network *net, shellbd_zerot *z,
@@ -150,33 +195,22 @@ static int run_kt(const shellbd_network *net, shellbd_zerot *z,
   }
   memcpy(r, start, dim * sizeof *r);
   shellbd_bd_params p = { SHELLBD_DT_DEFAULT, 1.0, kT, tension };
-  size_t off = 0;
   out->worst_residual = 0;
   out->first_off = NAN;
   out->energy_shift = 0;
-  for (size_t s = 0; s < samples; s++) {
-    for (unsigned long long k = 0; k < every; k++)
-      if ((status = shellbd_bd_step(bd, net, r, &p, err)) != SHELLBD_OK)
-        goto done;
-    memcpy(q, r, dim * sizeof *q);
-    shellbd_zerot_stats st;
-    if ((status = shellbd_zerot_steady_state(z, net, q, tension, &st, err)))
-      goto done;
-    out->worst_residual = fmax(out->worst_residual, st.residual);
-    double d;
-    if ((status = pole_distance(net, r, &d))
-        || (status = pole_distance(net, q, &d_q[s]))) {
-      shellbd_error_set(err, status, "observables: no shell bead");
-      goto done;
-    }
-    paired[s] = d - d_q[s];
-    unpaired[s] = d - d0;
-    if (fabs(d_q[s] - d0) > same_minimum) {
-      if (off++ == 0)
-        out->first_off = (double) ((s + 1) * every) * p.dt;
-    }
-    out->energy_shift += (st.energy - u0) / (double) samples;
-  }
+  quench_samples qs = { .z = z, .q = q, .dim = dim, .tension = tension,
+                        .d0 = d0, .u0 = u0, .samples = samples,
+                        .every = every, .dt = p.dt, .paired = paired,
+                        .unpaired = unpaired, .d_q = d_q, .off = 0,
+                        .out = out };
+  const shellbd_trajectory_params tp = {
+    .bd = p, .steps = (unsigned long long) samples * every,
+    .sample_steps = every, .sample_first = 0
+  };
+  if ((status = shellbd_trajectory_run(bd, net, r, &tp, quench_sample, &qs,
+                                       NULL, err)))
+    goto done;
+  size_t off = qs.off;
   const size_t skip = samples / 10;
   if ((status = shellbd_stats_series(paired + skip, samples - skip,
                                      &out->paired))

@@ -75,6 +75,20 @@ static int exact_mean(double *mean, double *error)
   return 1;
 }
 
+/* The sample callback of a block: adds |q| of the state r to *data. */
+static int add_length(void *data, const shellbd_network *net,
+                      const double *r, unsigned long long step,
+                      shellbd_error *err)
+{
+  (void) net;
+  (void) step;
+  (void) err;
+  double *sum = data;
+  double dx = r[1] - r[0], dy = r[3] - r[2], dz = r[5] - r[4];
+  *sum += sqrt(dx * dx + dy * dy + dz * dz);
+  return SHELLBD_OK;
+}
+
 /* <|q|> at time step dt over `blocks` blocks of 0.1 tau. */
 static int mean_extension(double dt, size_t blocks, unsigned long seed,
                           double *mean, double *se, shellbd_error *err)
@@ -103,16 +117,17 @@ static int mean_extension(double dt, size_t blocks, unsigned long seed,
   const shellbd_bd_params p = { .dt = dt, .drag = zeta, .kT = kT,
                                 .tension = 0.0 };
   const size_t per_block = (size_t) llround(0.1 / dt);
-  for (size_t s = 0; s < per_block && status == SHELLBD_OK; s++)
-    status = shellbd_bd_step(bd, net, net->r, &p, err);   /* burn-in */
+  /* a block: per_block steps, |q| summed after each */
+  const shellbd_trajectory_params block_run = {
+    .bd = p, .steps = per_block, .sample_steps = 1, .sample_first = 0
+  };
+  if (status == SHELLBD_OK)   /* burn-in: one block, no samples */
+    status = shellbd_trajectory_run(bd, net, net->r, &block_run, NULL, NULL,
+                                    NULL, err);
   for (size_t b = 0; b < blocks && status == SHELLBD_OK; b++) {
     double sum = 0;
-    for (size_t s = 0; s < per_block && status == SHELLBD_OK; s++) {
-      status = shellbd_bd_step(bd, net, net->r, &p, err);
-      double dx = net->r[1] - net->r[0], dy = net->r[3] - net->r[2],
-             dz = net->r[5] - net->r[4];
-      sum += sqrt(dx * dx + dy * dy + dz * dz);
-    }
+    status = shellbd_trajectory_run(bd, net, net->r, &block_run, add_length,
+                                    &sum, NULL, err);
     block[b] = sum / per_block;
   }
   if (status == SHELLBD_OK) {

@@ -519,6 +519,24 @@ static int write_snapshot(FILE *s, unsigned long step, const double *r,
   return failed;
 }
 
+/* The trajectory's sample callback: the snapshot of step `step` to the
+ * stream of data; a failed write sets failed and stops the loop
+ * (SHELLBD_EIO). */
+typedef struct {
+  FILE *stream;
+  int failed;
+} snapshot_writer;
+
+static int snapshot_sample(void *data, const shellbd_network *net,
+                           const double *r, unsigned long long step,
+                           shellbd_error *err)
+{
+  (void) err;
+  snapshot_writer *w = data;
+  w->failed = write_snapshot(w->stream, (unsigned long) step, r, net->n_beads);
+  return w->failed ? SHELLBD_EIO : SHELLBD_OK;
+}
+
 /* The words and Gaussians of steps 0 .. noise_steps - 1 (stage 0). */
 static int write_noise(const bd_options *o, const shellbd_network *net,
                        const char *command)
@@ -708,15 +726,21 @@ static int run_bd(int argc, char **argv, const char *command)
     failed |= fputs("step,bead,x,y,z\n", s) < 0;
     failed |= write_snapshot(s, 0, r, n);
   }
-  for (unsigned long step = 1; step <= o.steps && rc == CLI_EXIT_OK && !failed;
-       step++) {
-    status = shellbd_bd_step(bd, net, r, &bp, &err);
-    if (status != SHELLBD_OK) {
+  if (rc == CLI_EXIT_OK && !failed) {
+    /* the snapshots of steps every, 2 every, ...; then the last */
+    const shellbd_trajectory_params tp = {
+      .bd = bp, .first_step = 0, .steps = o.steps, .sample_steps = o.every,
+      .sample_first = 0
+    };
+    snapshot_writer w = { s, 0 };
+    status = shellbd_trajectory_run(bd, net, r, &tp, snapshot_sample, &w,
+                                    NULL, &err);
+    if (w.failed)
+      failed = 1;
+    else if (status != SHELLBD_OK)
       rc = cli_library_error(cmd, status, &err);
-      break;
-    }
-    if (step % o.every == 0 || step == o.steps)
-      failed |= write_snapshot(s, step, r, n);
+    else if (o.steps % o.every != 0)
+      failed |= write_snapshot(s, o.steps, r, n);
   }
   if (rc == CLI_EXIT_OK && failed)
     rc = cli_runtime_error(cmd, "%s: write failed", o.output);
