@@ -31,6 +31,7 @@ LIB_SOURCES = \
 	src/observe.c \
 	src/stats.c \
 	src/table.c \
+	src/curves.c \
 	src/units.c \
 	src/fit.c \
 	src/linescan.c \
@@ -81,6 +82,7 @@ PUBLIC_HEADER_FILES = \
 	src/shellbd/observe.h \
 	src/shellbd/stats.h \
 	src/shellbd/table.h \
+	src/shellbd/curves.h \
 	src/shellbd/units.h \
 	src/shellbd/fit.h \
 	src/shellbd/linescan.h \
@@ -114,8 +116,6 @@ CLI_SOURCES = \
 	src/cli/cmd_run.c \
 	src/cli/cmd_sweep.c \
 	src/cli/cmd_demo.c \
-	src/cli/curves.c \
-	src/cli/curves.h \
 	src/cli/cmd_fit.c \
 	src/cli/cmd_scaling.c \
 	src/cli/cmd_units.c \
@@ -275,7 +275,7 @@ PUBLIC_HEADER_FILES += src/shellbd/resources.h src/shellbd/stability.h
 # their seed corpora and every input that once crashed or hung them
 # (tests/fuzz-regressions/<name>/) with tests/check_fuzz_regressions.
 FUZZ_TARGETS = network table curves meta numbers linescan checkpoint plan
-FUZZ_CLI_SOURCES = src/cli/common.c src/cli/curves.c
+FUZZ_CLI_SOURCES = src/cli/common.c
 CHECK_TESTS += tests/check_stability tests/check_fuzz_regressions
 tests_check_fuzz_regressions_SOURCES = tests/check_fuzz_regressions.c \
 	fuzz/fuzz.h fuzz/fuzz_common.c fuzz/fuzz_network.c fuzz/fuzz_table.c \

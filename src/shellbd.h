@@ -18,6 +18,7 @@
 #include "shellbd/observe.h"
 #include "shellbd/stats.h"
 #include "shellbd/table.h"
+#include "shellbd/curves.h"
 #include "shellbd/units.h"
 #include "shellbd/fit.h"
 #include "shellbd/linescan.h"

@@ -15,7 +15,6 @@
 #include <string.h>
 
 #include "common.h"
-#include "curves.h"
 
 static const char cmd[] = "buckling";
 
@@ -101,7 +100,7 @@ static int parse_options(int argc, char **argv, buckling_options *o)
 /* The SE over shells of the jump contrast of per-shell values v(s, j),
  * each first mapped by the strain reference when strain is set. */
 static double paired_se(const shellbd_buckling_result *r,
-                        const cli_shell_matrix *mat, int strain,
+                        const shellbd_curves_matrix *mat, int strain,
                         double *scratch)
 {
   for (size_t s = 0; s < mat->m; s++) {
@@ -126,14 +125,14 @@ static double paired_se(const shellbd_buckling_result *r,
  * prints lambda_min, the strain and snap-throughs per tension, runs the
  * jump detector on the T = 0 curve and compares its interval with the
  * finite-temperature jump r. */
-static int zero_t_branch(const buckling_options *o, const cli_curve *c,
+static int zero_t_branch(const buckling_options *o, const shellbd_curve *c,
                          const shellbd_buckling_result *finite)
 {
   shellbd_network *net = NULL;
   shellbd_error err = { 0 };
   int status = shellbd_network_read(o->zero_t, &net, &err);
   if (status != SHELLBD_OK)
-    return cli_curves_input_error(cmd, status, &err);
+    return cli_input_error(cmd, status, &err);
   size_t shell_beads = 0;
   for (size_t i = 0; i < net->n_beads; i++)
     shell_beads += net->species[i] == SHELLBD_SPECIES_SHELL;
@@ -246,7 +245,7 @@ static int zero_t_branch(const buckling_options *o, const cli_curve *c,
   return rc;
 }
 
-static int analyse_branch(const buckling_options *o, const cli_curve *c,
+static int analyse_branch(const buckling_options *o, const shellbd_curve *c,
                           const shellbd_table *shells, double *Fn,
                           double *Fn_se, FILE *table)
 {
@@ -269,15 +268,20 @@ static int analyse_branch(const buckling_options *o, const cli_curve *c,
                            c->label, err.message);
   double strain_pse = NAN, transverse_pse = NAN;
   if (shells != NULL) {
-    cli_shell_matrix ext, trans;
-    int rc = cli_shells_matrix(cmd, shells, c, "extension", &ext);
+    shellbd_curves_matrix ext, trans;
+    shellbd_error read_err = { 0 };
+    status = shellbd_curves_shells_matrix(shells, c, "extension", &ext,
+                                          &read_err);
+    int rc = cli_input_status(cmd, status, &read_err);
     if (rc != CLI_EXIT_OK)
       return rc;
-    rc = cli_shells_check_strain(cmd, o->shells, c, &ext);
-    if (rc == CLI_EXIT_OK)
-      rc = cli_shells_matrix(cmd, shells, c, "transverse", &trans);
+    status = shellbd_curves_check_strain(o->shells, c, &ext, &read_err);
+    if (status == SHELLBD_OK)
+      status = shellbd_curves_shells_matrix(shells, c, "transverse", &trans,
+                                            &read_err);
+    rc = cli_input_status(cmd, status, &read_err);
     if (rc != CLI_EXIT_OK) {
-      cli_shell_matrix_free(&ext);
+      shellbd_curves_matrix_free(&ext);
       return rc;
     }
     double *scratch = malloc(ext.m * sizeof *scratch);
@@ -288,8 +292,8 @@ static int analyse_branch(const buckling_options *o, const cli_curve *c,
       transverse_pse = paired_se(&r, &trans, 0, scratch);
     }
     free(scratch);
-    cli_shell_matrix_free(&ext);
-    cli_shell_matrix_free(&trans);
+    shellbd_curves_matrix_free(&ext);
+    shellbd_curves_matrix_free(&trans);
     if (rc != CLI_EXIT_OK)
       return rc;
   }
@@ -351,11 +355,18 @@ int shellbd_cli_buckling(int argc, char **argv)
     free(command);
     return rc < 0 ? CLI_EXIT_OK : rc;
   }
-  cli_curve_set *set = NULL;
-  rc = cli_curves_read(cmd, o.input, CLI_CURVE_STRAIN | CLI_CURVE_SHAPE, &set);
+  shellbd_curve_set *set = NULL;
+  shellbd_error read_err = { 0 };
+  rc = cli_input_status(cmd, shellbd_curves_read(o.input,
+                                                 SHELLBD_CURVES_STRAIN
+                                                 | SHELLBD_CURVES_SHAPE,
+                                                 &set, &read_err),
+                        &read_err);
   shellbd_table *shells = NULL;
   if (rc == CLI_EXIT_OK && o.shells != NULL)
-    rc = cli_shells_read(cmd, o.shells, &shells);
+    rc = cli_input_status(cmd, shellbd_curves_shells_read(o.shells, &shells,
+                                                          &read_err),
+                          &read_err);
   shellbd_output *out = NULL;
   FILE *table = NULL;
   if (rc == CLI_EXIT_OK && o.output != NULL) {
@@ -387,7 +398,7 @@ int shellbd_cli_buckling(int argc, char **argv)
     }
   }
   for (size_t b = 0; rc == CLI_EXIT_OK && b < set->n; b++) {
-    const cli_curve *c = &set->curve[b];
+    const shellbd_curve *c = &set->curve[b];
     double *Fn = malloc(2 * c->n * M * sizeof *Fn);
     if (Fn == NULL) {
       rc = cli_runtime_error(cmd, "out of memory");
@@ -407,7 +418,7 @@ int shellbd_cli_buckling(int argc, char **argv)
   }
   shellbd_output_abort(out);
   shellbd_table_free(shells);
-  cli_curves_free(set);
+  shellbd_curves_free(set);
   free(command);
   return rc;
 }

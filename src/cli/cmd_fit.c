@@ -21,7 +21,6 @@
 #include <gsl/gsl_errno.h>
 
 #include "common.h"
-#include "curves.h"
 
 static const char cmd[] = "fit";
 
@@ -240,7 +239,8 @@ typedef struct {
   double kT_sim;
 } units_view;
 
-static int units_for(const fit_options *o, const cli_curve *c, units_view *v)
+static int units_for(const fit_options *o, const shellbd_curve *c,
+                     units_view *v)
 {
   v->on = o->physical;
   if (!o->physical)
@@ -313,7 +313,7 @@ static int workspace_for(size_t n, shellbd_fit_workspace **w)
 /* The fit; SHELLBD_EINVAL-class refusals are returned as CLI_EXIT_USAGE
  * with the reason in *reason (nothing printed). */
 static int fit_branch(const fit_options *o, const shellbd_fit_params *p,
-                      const cli_curve *c, const shellbd_table *shells,
+                      const shellbd_curve *c, const shellbd_table *shells,
                       shellbd_fit_workspace **w, gsl_rng *rng,
                       branch_fit *out, char *reason, size_t reason_size)
 {
@@ -362,10 +362,13 @@ static int fit_branch(const fit_options *o, const shellbd_fit_params *p,
   out->have_boot = 0;
   out->shells = isnan(c->shells0) ? 0 : (size_t) c->shells0;
   if (rc == CLI_EXIT_OK && shells != NULL) {
-    cli_shell_matrix ext;
-    rc = cli_shells_matrix(cmd, shells, c, "extension", &ext);
-    if (rc == CLI_EXIT_OK)
-      rc = cli_shells_check_strain(cmd, o->shells, c, &ext);
+    shellbd_curves_matrix ext;
+    shellbd_error read_err = { 0 };
+    status = shellbd_curves_shells_matrix(shells, c, "extension", &ext,
+                                          &read_err);
+    if (status == SHELLBD_OK)
+      status = shellbd_curves_check_strain(o->shells, c, &ext, &read_err);
+    rc = cli_input_status(cmd, status, &read_err);
     if (rc == CLI_EXIT_OK && ext.m < 2)
       rc = cli_usage_error(cmd, "%s: %s has %zu shell: the bootstrap needs at"
                            " least 2", o->shells, c->label, ext.m);
@@ -407,13 +410,13 @@ static int fit_branch(const fit_options *o, const shellbd_fit_params *p,
       out->shells = ext.m;
     free(length);
     shellbd_fit_bootstrap_free(b);
-    cli_shell_matrix_free(&ext);
+    shellbd_curves_matrix_free(&ext);
   }
   free(buffer);
   return rc;
 }
 
-static int print_branch(const fit_options *o, const cli_curve *c,
+static int print_branch(const fit_options *o, const shellbd_curve *c,
                         const branch_fit *b)
 {
   units_view v;
@@ -464,7 +467,7 @@ static int print_branch(const fit_options *o, const cli_curve *c,
   return CLI_EXIT_OK;
 }
 
-static void write_row(FILE *f, const cli_curve *c, const branch_fit *b)
+static void write_row(FILE *f, const shellbd_curve *c, const branch_fit *b)
 {
   const shellbd_fit_result *r = &b->fit;
   fprintf(f, "%.17g,%.17g,%.17g,%.17g,%s,%s,%.17g,%zu,%.17g,%.17g", c->beads,
@@ -496,7 +499,7 @@ static void write_row(FILE *f, const cli_curve *c, const branch_fit *b)
 
 static int write_header(FILE *f, const char *command, const fit_options *o,
                         const shellbd_fit_params *p,
-                        const cli_curve_set *set)
+                        const shellbd_curve_set *set)
 {
   shellbd_meta *meta = shellbd_meta_alloc();
   if (meta == NULL)
@@ -545,13 +548,19 @@ static int fit_curves(const fit_options *o, const char *command)
   p.scale_covariance = o->scale_errors;
   p.min_points_regime = o->min_points;
 
-  cli_curve_set *set = NULL;
-  int rc = cli_curves_read(cmd, o->input, CLI_CURVE_STRAIN, &set);
+  shellbd_curve_set *set = NULL;
+  shellbd_error read_err = { 0 };
+  int rc = cli_input_status(cmd, shellbd_curves_read(o->input,
+                                                     SHELLBD_CURVES_STRAIN,
+                                                     &set, &read_err),
+                            &read_err);
   if (rc != CLI_EXIT_OK)
     return rc;
   shellbd_table *shells = NULL;
   if (o->shells != NULL)
-    rc = cli_shells_read(cmd, o->shells, &shells);
+    rc = cli_input_status(cmd, shellbd_curves_shells_read(o->shells, &shells,
+                                                          &read_err),
+                          &read_err);
   shellbd_output *out = NULL;
   if (rc == CLI_EXIT_OK && o->output != NULL)
     rc = cli_open_output(cmd, "--output", o->output, &out);
@@ -628,7 +637,7 @@ static int fit_curves(const fit_options *o, const char *command)
     for (size_t k = 0; ok && k < set->n; k++) {
       if (!accepted[k] || fits[k].replicates == NULL)
         continue;
-      const cli_curve *c = &set->curve[k];
+      const shellbd_curve *c = &set->curve[k];
       for (size_t r = 0; ok && r < o->bootstrap; r++) {
         ok = fprintf(f, "%.17g,%.17g,%.17g,%.17g,%s,%s,%zu", c->beads,
                      c->radius, c->kbond, c->kT, c->preset,
@@ -660,7 +669,7 @@ static int fit_curves(const fit_options *o, const char *command)
   free(fits);
   free(accepted);
   shellbd_table_free(shells);
-  cli_curves_free(set);
+  shellbd_curves_free(set);
   return rc;
 }
 
@@ -692,7 +701,7 @@ static int experiment_read(const char *path, point **out, size_t *n_out)
   shellbd_error err = { 0 };
   int status = shellbd_table_read(path, SHELLBD_TABLE_HEADER_AUTO, &t, &err);
   if (status != SHELLBD_OK)
-    return cli_curves_input_error(cmd, status, &err);
+    return cli_input_error(cmd, status, &err);
   long xc = -1, yc = -1;
   const size_t columns = shellbd_table_columns(t);
   for (size_t c = 0; c < columns; c++) {

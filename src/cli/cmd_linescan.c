@@ -13,7 +13,6 @@
 #include <string.h>
 
 #include "common.h"
-#include "curves.h"
 
 static const char cmd[] = "linescan";
 
@@ -146,7 +145,7 @@ int shellbd_cli_linescan(int argc, char **argv)
     shellbd_linescan_profile *profile = NULL;
     int status = shellbd_linescan_read(path, &profile, &err);
     if (status != SHELLBD_OK) {
-      rc = cli_curves_input_error(cmd, status, &err);
+      rc = cli_input_error(cmd, status, &err);
       break;
     }
     shellbd_linescan_workspace *w = shellbd_linescan_alloc(profile->n);

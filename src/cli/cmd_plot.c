@@ -36,7 +36,6 @@
 #include <gsl/gsl_errno.h>
 
 #include "common.h"
-#include "curves.h"
 
 extern char **environ;
 
@@ -290,14 +289,17 @@ static void file_stem(const char *path, char *stem, size_t size)
  * that the key tells the files apart.  The merged set owns the branches'
  * arrays; its table and path are the first file's. */
 static int read_curve_inputs(const plot_options *o, unsigned what,
-                             cli_curve_set **out, size_t *first)
+                             shellbd_curve_set **out, size_t *first)
 {
-  cli_curve_set *sets[MAX_INPUTS] = { NULL };
+  shellbd_curve_set *sets[MAX_INPUTS] = { NULL };
   int rc = CLI_EXIT_OK;
   size_t total = 0;
   first[0] = 0;
   for (size_t k = 0; rc == CLI_EXIT_OK && k < o->n_inputs; k++) {
-    rc = cli_curves_read(cmd, o->inputs[k], what, &sets[k]);
+    shellbd_error read_err = { 0 };
+    rc = cli_input_status(cmd, shellbd_curves_read(o->inputs[k], what,
+                                                   &sets[k], &read_err),
+                          &read_err);
     if (rc == CLI_EXIT_OK) {
       total += sets[k]->n;
       first[k + 1] = total;
@@ -307,19 +309,20 @@ static int read_curve_inputs(const plot_options *o, unsigned what,
     *out = sets[0];
     return CLI_EXIT_OK;
   }
-  cli_curve *curve = rc == CLI_EXIT_OK ? malloc(total * sizeof *curve) : NULL;
+  shellbd_curve *curve = rc == CLI_EXIT_OK ? malloc(total * sizeof *curve)
+                                           : NULL;
   if (rc == CLI_EXIT_OK && curve == NULL)
     rc = cli_runtime_error(cmd, "out of memory");
   if (rc != CLI_EXIT_OK) {
     for (size_t k = 0; k < o->n_inputs; k++)
-      cli_curves_free(sets[k]);
+      shellbd_curves_free(sets[k]);
     return rc;
   }
   for (size_t k = 0; k < o->n_inputs; k++) {
     char stem[sizeof curve->label];
     file_stem(o->inputs[k], stem, sizeof stem);
     for (size_t b = 0; b < sets[k]->n; b++) {
-      cli_curve *c = &curve[first[k] + b];
+      shellbd_curve *c = &curve[first[k] + b];
       *c = sets[k]->curve[b];
       char title[sizeof c->label];
       /* a title cut short still names the file first */
@@ -331,7 +334,7 @@ static int read_curve_inputs(const plot_options *o, unsigned what,
     /* the arrays now belong to curve[]: the set gives up its branches */
     if (k > 0) {
       sets[k]->n = 0;
-      cli_curves_free(sets[k]);
+      shellbd_curves_free(sets[k]);
     }
   }
   free(sets[0]->curve);
@@ -455,7 +458,7 @@ static int render(const plot_options *o, const char *script)
 
 typedef struct {
   const plot_options *o;
-  const cli_curve_set *set;
+  const shellbd_curve_set *set;
   const int *fitted;
   const char *data, *fit, *zero;
 } curve_context;
@@ -503,7 +506,7 @@ static int read_zero_t(const char *path, shellbd_table **out)
   int status = shellbd_table_read(path, SHELLBD_TABLE_HEADER_REQUIRED, out,
                                   &err);
   if (status != SHELLBD_OK)
-    return cli_curves_input_error(cmd, status, &err);
+    return cli_input_error(cmd, status, &err);
   if (shellbd_table_find(*out, "force") < 0
       || (shellbd_table_find(*out, "strain") < 0
           && shellbd_table_find(*out, "extension") < 0)) {
@@ -551,9 +554,9 @@ static int zero_t_strains(const shellbd_table *zero, const char *path,
 
 static int plot_curve(const plot_options *o, plot_files *files)
 {
-  cli_curve_set *set = NULL;
+  shellbd_curve_set *set = NULL;
   size_t first[MAX_INPUTS + 1];
-  int rc = read_curve_inputs(o, CLI_CURVE_STRAIN, &set, first);
+  int rc = read_curve_inputs(o, SHELLBD_CURVES_STRAIN, &set, first);
   if (rc != CLI_EXIT_OK)
     return rc;
   shellbd_table *zero = NULL;
@@ -570,7 +573,7 @@ static int plot_curve(const plot_options *o, plot_files *files)
   shellbd_fit_params p;
   shellbd_fit_params_default(&p);
   for (size_t b = 0; rc == CLI_EXIT_OK && b < set->n; b++) {
-    const cli_curve *c = &set->curve[b];
+    const shellbd_curve *c = &set->curve[b];
     fprintf(data, "# %s\n# force strain strain_se\n", c->label);
     fprintf(fit, "# %s: Eq. 3\n", c->label);
     size_t n = 0;
@@ -637,7 +640,7 @@ static int plot_curve(const plot_options *o, plot_files *files)
   }
   free(fitted);
   shellbd_table_free(zero);
-  cli_curves_free(set);
+  shellbd_curves_free(set);
   return rc;
 }
 
@@ -645,10 +648,10 @@ static int plot_curve(const plot_options *o, plot_files *files)
 
 typedef struct {
   const char *data;
-  shellbd_fit_power_result res[CLI_LAWS];
+  shellbd_fit_power_result res[SHELLBD_CURVES_LAWS];
   /* the paper's law, A_p R^alpha_p: the paper gives the exponent only, so
    * the line is drawn through the geometric centre of our points */
-  double paper_prefactor[CLI_LAWS];
+  double paper_prefactor[SHELLBD_CURVES_LAWS];
 } scaling_context;
 
 static void law_line(FILE *f, const scaling_context *c, int q)
@@ -661,9 +664,10 @@ static void law_line(FILE *f, const scaling_context *c, int q)
            r->exponent_se);
   gp_string(f, title);
   fprintf(f, ", %.10g*x**(%.10g) with lines dt 2 lw 1.5 lc rgb 'black' "
-          "title ", c->paper_prefactor[q], cli_laws[q].paper_exponent);
+          "title ", c->paper_prefactor[q],
+          shellbd_curves_laws[q].paper_exponent);
   snprintf(title, sizeof title, "paper: R^(%g), drawn through ours",
-           cli_laws[q].paper_exponent);
+           shellbd_curves_laws[q].paper_exponent);
   gp_string(f, title);
 }
 
@@ -675,47 +679,50 @@ static void scaling_body(FILE *f, const void *context)
   fputs("set title 'B: crossover lengths'\nset ylabel 'l1, l2 (a)'\nplot ", f);
   gp_string(f, c->data);
   fputs(" using 1:2:3 with yerrorbars pt 7 lc 1 title 'l1', ", f);
-  law_line(f, c, CLI_LAW_L1);
+  law_line(f, c, SHELLBD_CURVES_LAW_L1);
   fputs(", \\\n     ", f);
   gp_string(f, c->data);
   fputs(" using 1:4:5 with yerrorbars pt 5 lc 2 title 'l2', ", f);
-  law_line(f, c, CLI_LAW_L2);
+  law_line(f, c, SHELLBD_CURVES_LAW_L2);
   fputs("\nset key top right\nset title 'C: k1/(sigma sqrt(kbond)) (Eq. 6)'\n"
         "set ylabel 'k1/(sigma sqrt(kbond))'\nplot ", f);
   gp_string(f, c->data);
   fputs(" using 1:6:7 with yerrorbars pt 7 lc 3 title 'fits', ", f);
-  law_line(f, c, CLI_LAW_K1);
+  law_line(f, c, SHELLBD_CURVES_LAW_K1);
   fputs("\nset title 'D: k2/kbond (Eq. 7)'\nset ylabel 'k2/kbond'\nplot ", f);
   gp_string(f, c->data);
   fputs(" using 1:8:9 with yerrorbars pt 7 lc 4 title 'fits', ", f);
-  law_line(f, c, CLI_LAW_K2);
+  law_line(f, c, SHELLBD_CURVES_LAW_K2);
   fputc('\n', f);
 }
 
 static int plot_scaling(const plot_options *o, plot_files *files)
 {
-  cli_fits *fits = NULL;
-  int rc = cli_fits_read(cmd, o->input, "up", &fits);
+  shellbd_curves_fits *fits = NULL;
+  shellbd_error read_err = { 0 };
+  int rc = cli_input_status(cmd, shellbd_curves_fits_read(o->input, "up",
+                                                          &fits, &read_err),
+                            &read_err);
   if (rc != CLI_EXIT_OK)
     return rc;
   scaling_context ctx;
   double *work = malloc(3 * fits->n * sizeof *work);
   if (work == NULL)
     rc = cli_runtime_error(cmd, "out of memory");
-  for (int q = 0; rc == CLI_EXIT_OK && q < CLI_LAWS; q++) {
+  for (int q = 0; rc == CLI_EXIT_OK && q < SHELLBD_CURVES_LAWS; q++) {
     shellbd_error err = { 0 };
     int status = shellbd_fit_power(fits->radius, fits->y[q], fits->y_se[q],
                                    fits->n, 0.95, work, &ctx.res[q], &err);
     if (status != SHELLBD_OK)
-      rc = cli_usage_error(cmd, "%s: %s: %s", o->input, cli_laws[q].name,
-                           err.message);
+      rc = cli_usage_error(cmd, "%s: %s: %s", o->input,
+                           shellbd_curves_laws[q].name, err.message);
     double mean_lnR = 0, mean_lny = 0;
     for (size_t i = 0; i < fits->n; i++) {
       mean_lnR += log(fits->radius[i]) / (double) fits->n;
       mean_lny += log(fits->y[q][i]) / (double) fits->n;
     }
     ctx.paper_prefactor[q] =
-        exp(mean_lny - cli_laws[q].paper_exponent * mean_lnR);
+        exp(mean_lny - shellbd_curves_laws[q].paper_exponent * mean_lnR);
   }
   FILE *data = NULL, *script = NULL;
   if (rc == CLI_EXIT_OK) rc = open_file(files, ".dat", &data);
@@ -725,7 +732,7 @@ static int plot_scaling(const plot_options *o, plot_files *files)
           "kbond kT\n", data);
     for (size_t i = 0; i < fits->n; i++) {
       fprintf(data, "%.17g", fits->radius[i]);
-      for (int q = 0; q < CLI_LAWS; q++)
+      for (int q = 0; q < SHELLBD_CURVES_LAWS; q++)
         fprintf(data, " %.17g %.17g", fits->y[q][i], fits->y_se[q][i]);
       fprintf(data, " %.17g %.17g %.17g\n", fits->beads[i], fits->kbond[i],
               fits->kT[i]);
@@ -734,14 +741,14 @@ static int plot_scaling(const plot_options *o, plot_files *files)
     write_script(script, o, 1500, 520, scaling_body, &ctx);
   }
   free(work);
-  cli_fits_free(fits);
+  shellbd_curves_fits_free(fits);
   return rc;
 }
 
 /* ---- buckling (Fig. 2 B, D; Fig. 4D) ----------------------------------------- */
 
 typedef struct {
-  const cli_curve_set *set;
+  const shellbd_curve_set *set;
   const size_t *shown;   /* the branch whose modes each file shows */
   size_t n_shown;
   double lo, hi;         /* several files: the modes panels' common range */
@@ -798,10 +805,10 @@ static void buckling_body(FILE *f, const void *context)
 
 static int plot_buckling(const plot_options *o, plot_files *files)
 {
-  cli_curve_set *set = NULL;
+  shellbd_curve_set *set = NULL;
   size_t first[MAX_INPUTS + 1];
-  int rc = read_curve_inputs(o, CLI_CURVE_STRAIN | CLI_CURVE_SHAPE, &set,
-                             first);
+  int rc = read_curve_inputs(o, SHELLBD_CURVES_STRAIN | SHELLBD_CURVES_SHAPE,
+                             &set, first);
   if (rc != CLI_EXIT_OK)
     return rc;
   size_t shown[MAX_INPUTS];
@@ -820,7 +827,7 @@ static int plot_buckling(const plot_options *o, plot_files *files)
                            NULL };
   size_t next = 0;   /* the file whose shown branch comes next */
   for (size_t b = 0; rc == CLI_EXIT_OK && b < set->n; b++) {
-    const cli_curve *c = &set->curve[b];
+    const shellbd_curve *c = &set->curve[b];
     fprintf(data, "# %s\n# force transverse_strain transverse_strain_se\n",
             c->label);
     for (size_t j = 0; j < c->n; j++)
@@ -877,7 +884,7 @@ static int plot_buckling(const plot_options *o, plot_files *files)
     write_script(script, o, 700 * (int) (1 + o->n_inputs), 600, buckling_body,
                  &ctx);
   }
-  cli_curves_free(set);
+  shellbd_curves_free(set);
   return rc;
 }
 
@@ -1007,7 +1014,7 @@ static int plot_experiment(const plot_options *o, plot_files *files)
   shellbd_error err = { 0 };
   int status = shellbd_table_read(o->input, SHELLBD_TABLE_HEADER_AUTO, &t, &err);
   if (status != SHELLBD_OK)
-    return cli_curves_input_error(cmd, status, &err);
+    return cli_input_error(cmd, status, &err);
   long xc = -1, yc = -1;
   for (size_t c = 0; c < shellbd_table_columns(t); c++) {
     const char *name = shellbd_table_column_name(t, c);
@@ -1119,7 +1126,7 @@ static int plot_spectrum(const plot_options *o, plot_files *files)
   int status = shellbd_table_read(o->input, SHELLBD_TABLE_HEADER_REQUIRED, &t,
                                   &err);
   if (status != SHELLBD_OK)
-    return cli_curves_input_error(cmd, status, &err);
+    return cli_input_error(cmd, status, &err);
   int rc = CLI_EXIT_OK;
   const long cb = shellbd_table_find(t, "beads");
   const long cs = shellbd_table_find(t, "state");

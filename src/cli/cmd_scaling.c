@@ -15,7 +15,6 @@
 #include <gsl/gsl_errno.h>
 
 #include "common.h"
-#include "curves.h"
 
 static const char cmd[] = "scaling";
 
@@ -150,9 +149,9 @@ static void physical_prefactor(int law, const shellbd_fit_power_result *r,
   const double a_um = u->length * 1e6, k_nN_um = u->stiffness * 1e3;
   double u_y;
   switch (law) {
-  case CLI_LAW_L1:
-  case CLI_LAW_L2: u_y = a_um; *unit = "um / um^alpha"; break;
-  case CLI_LAW_K1:
+  case SHELLBD_CURVES_LAW_L1:
+  case SHELLBD_CURVES_LAW_L2: u_y = a_um; *unit = "um / um^alpha"; break;
+  case SHELLBD_CURVES_LAW_K1:
     /* k1 [f0/a] / (sigma [1/a^2] sqrt(kbond [f0/a])) */
     u_y = sqrt(k_nN_um) * a_um * a_um;
     *unit = "(nN/um)^1/2 um^2 / um^alpha";
@@ -174,8 +173,11 @@ int shellbd_cli_scaling(int argc, char **argv)
     free(command);
     return rc < 0 ? CLI_EXIT_OK : rc;
   }
-  cli_fits *fits = NULL;
-  rc = cli_fits_read(cmd, o.input, o.direction, &fits);
+  shellbd_curves_fits *fits = NULL;
+  shellbd_error read_err = { 0 };
+  rc = cli_input_status(cmd, shellbd_curves_fits_read(o.input, o.direction,
+                                                      &fits, &read_err),
+                        &read_err);
   shellbd_units u;
   if (rc == CLI_EXIT_OK && o.physical) {
     shellbd_units_params p;
@@ -193,14 +195,14 @@ int shellbd_cli_scaling(int argc, char **argv)
   double *work = rc == CLI_EXIT_OK ? malloc(3 * fits->n * sizeof *work) : NULL;
   if (rc == CLI_EXIT_OK && work == NULL)
     rc = cli_runtime_error(cmd, "out of memory");
-  shellbd_fit_power_result res[CLI_LAWS];
-  for (int q = 0; rc == CLI_EXIT_OK && q < CLI_LAWS; q++) {
+  shellbd_fit_power_result res[SHELLBD_CURVES_LAWS];
+  for (int q = 0; rc == CLI_EXIT_OK && q < SHELLBD_CURVES_LAWS; q++) {
     shellbd_error err = { 0 };
     int status = shellbd_fit_power(fits->radius, fits->y[q], fits->y_se[q],
                                    fits->n, o.confidence, work, &res[q], &err);
     if (status != SHELLBD_OK)
-      rc = cli_usage_error(cmd, "%s: %s: %s", o.input, cli_laws[q].name,
-                           err.message);
+      rc = cli_usage_error(cmd, "%s: %s: %s", o.input,
+                           shellbd_curves_laws[q].name, err.message);
   }
   if (rc == CLI_EXIT_OK) {
     double rmin = fits->radius[0], rmax = fits->radius[0];
@@ -214,17 +216,17 @@ int shellbd_cli_scaling(int argc, char **argv)
     printf("%-24s %6s %9s %8s %21s %7s %6s %11s %9s  %s\n", "quantity",
            "points", "exponent", "se", "interval", "paper", "inside",
            "prefactor", "chi2/dof", "source");
-    for (int q = 0; q < CLI_LAWS; q++) {
+    for (int q = 0; q < SHELLBD_CURVES_LAWS; q++) {
       const shellbd_fit_power_result *r = &res[q];
-      const double paper = cli_laws[q].paper_exponent;
+      const double paper = shellbd_curves_laws[q].paper_exponent;
       int inside = paper >= r->ci_low && paper <= r->ci_high;
       char interval[64];
       snprintf(interval, sizeof interval, "[%.3f, %.3f]", r->ci_low,
                r->ci_high);
       printf("%-24s %6zu %9.4f %8.4f %21s %7.3g %6s %11.4g %9.3g  %s\n",
-             cli_laws[q].name, r->points, r->exponent, r->exponent_se,
-             interval, paper, inside ? "yes" : "no", r->prefactor,
-             r->chi2_dof, cli_laws[q].source);
+             shellbd_curves_laws[q].name, r->points, r->exponent,
+             r->exponent_se, interval, paper, inside ? "yes" : "no",
+             r->prefactor, r->chi2_dof, shellbd_curves_laws[q].source);
     }
     printf("intervals: %g%% (t, %zu dof); prefactor A of y = A R^alpha in "
            "simulation units (R in a)\n", 100.0 * o.confidence, res[0].dof);
@@ -232,11 +234,11 @@ int shellbd_cli_scaling(int argc, char **argv)
       printf("physical prefactors (a = %.4g um, f0 = %.4g pN, f0/a = %.4g "
              "nN/um; R in um):\n", u.length * 1e6, u.force * 1e12,
              u.stiffness * 1e3);
-      for (int q = 0; q < CLI_LAWS; q++) {
+      for (int q = 0; q < SHELLBD_CURVES_LAWS; q++) {
         double value;
         const char *unit;
         physical_prefactor(q, &res[q], &u, &value, &unit);
-        printf("  %-24s %.4g %s\n", cli_laws[q].name, value, unit);
+        printf("  %-24s %.4g %s\n", shellbd_curves_laws[q].name, value, unit);
       }
     }
   }
@@ -259,15 +261,16 @@ int shellbd_cli_scaling(int argc, char **argv)
     shellbd_meta_free(meta);
     if (status == SHELLBD_OK) {
       fprintf(f, "%s\n", columns);
-      for (int q = 0; q < CLI_LAWS; q++) {
+      for (int q = 0; q < SHELLBD_CURVES_LAWS; q++) {
         const shellbd_fit_power_result *r = &res[q];
-        const double paper = cli_laws[q].paper_exponent;
+        const double paper = shellbd_curves_laws[q].paper_exponent;
         fprintf(f, "%s,%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,"
-                "%.17g,%.17g,%.17g,%.17g,%.17g\n", cli_laws[q].key, r->points,
-                r->exponent, r->exponent_se, r->ci_low, r->ci_high,
-                r->confidence, paper, paper >= r->ci_low && paper <= r->ci_high,
-                r->prefactor, r->log_prefactor, r->log_prefactor_se,
-                r->covariance, r->chi2, r->chi2_dof);
+                "%.17g,%.17g,%.17g,%.17g,%.17g\n", shellbd_curves_laws[q].key,
+                r->points, r->exponent, r->exponent_se, r->ci_low,
+                r->ci_high, r->confidence, paper,
+                paper >= r->ci_low && paper <= r->ci_high, r->prefactor,
+                r->log_prefactor, r->log_prefactor_se, r->covariance, r->chi2,
+                r->chi2_dof);
       }
       shellbd_error err = { 0 };
       status = shellbd_output_commit(out, &err);
@@ -280,7 +283,7 @@ int shellbd_cli_scaling(int argc, char **argv)
   }
   shellbd_output_abort(out);
   free(work);
-  cli_fits_free(fits);
+  shellbd_curves_fits_free(fits);
   free(command);
   return rc;
 }

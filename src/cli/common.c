@@ -51,6 +51,27 @@ int cli_library_error(const char *cmd, int status, const shellbd_error *err)
   return cli_runtime_error(cmd, "%s", message);
 }
 
+int cli_input_error(const char *cmd, int status, const shellbd_error *err)
+{
+  const char *message = err->message[0] != '\0' ? err->message
+                                                : shellbd_strerror(status);
+  if (status == SHELLBD_ENOMEM)
+    return cli_runtime_error(cmd, "%s", message);
+  return cli_usage_error(cmd, "%s", message);
+}
+
+int cli_input_status(const char *cmd, int status, const shellbd_error *err)
+{
+  return status == SHELLBD_OK ? CLI_EXIT_OK
+                              : cli_input_error(cmd, status, err);
+}
+
+void cli_print_cell(FILE *f, double value)
+{
+  if (!isnan(value))
+    fprintf(f, "%.17g", value);
+}
+
 int cli_getopt_error(const char *cmd, int c, char **argv)
 {
   /* getopt_long leaves the offending element at argv[optind - 1] for long

@@ -56,6 +56,17 @@ int cli_runtime_error(const char *cmd, const char *fmt, ...)
  * EFORMAT are the user's input, everything else is a runtime failure). */
 int cli_library_error(const char *cmd, int status, const shellbd_error *err);
 
+/* The message of a failure to read an input file: exit 2 (the user's
+ * input: missing, unreadable or malformed), 1 only when out of memory. */
+int cli_input_error(const char *cmd, int status, const shellbd_error *err);
+/* CLI_EXIT_OK for SHELLBD_OK, else cli_input_error's message and status:
+ * wraps a call of a library reader, rc = cli_input_status(cmd,
+ * shellbd_curves_read(..., &err), &err). */
+int cli_input_status(const char *cmd, int status, const shellbd_error *err);
+
+/* Writes a double as %.17g, or nothing (an empty cell) when it is NaN. */
+void cli_print_cell(FILE *f, double value);
+
 /* The message for getopt_long's '?' (unknown option) or ':' (missing
  * value), given the option character c it returned.  Returns
  * CLI_EXIT_USAGE. */

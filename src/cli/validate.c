@@ -74,11 +74,3 @@ int cli_frame_spec(const char *cmd, const char *opt, const char *text,
   return CLI_EXIT_OK;
 }
 
-int cli_input_error(const char *cmd, int status, const shellbd_error *err)
-{
-  const char *message = err->message[0] != '\0' ? err->message
-                                                : shellbd_strerror(status);
-  if (status == SHELLBD_ENOMEM)
-    return cli_runtime_error(cmd, "%s", message);
-  return cli_usage_error(cmd, "%s", message);
-}

@@ -16,9 +16,6 @@ int cli_value_list(const char *cmd, const char *opt, const char *text,
  * when allow_all, "all" (CLI_FRAME_ALL). */
 #define CLI_FRAME_ALL (-2L)
 
-/* The message of a failure to read an input file: exit 2 (the user's
- * input: missing, unreadable or malformed), 1 only when out of memory. */
-int cli_input_error(const char *cmd, int status, const shellbd_error *err);
 int cli_frame_spec(const char *cmd, const char *opt, const char *text,
                    int allow_all, long *frame);
 
