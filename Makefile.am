@@ -275,15 +275,12 @@ PUBLIC_HEADER_FILES += src/shellbd/resources.h src/shellbd/stability.h
 # their seed corpora and every input that once crashed or hung them
 # (tests/fuzz-regressions/<name>/) with tests/check_fuzz_regressions.
 FUZZ_TARGETS = network table curves meta numbers linescan checkpoint plan
-FUZZ_CLI_SOURCES = src/cli/common.c
 CHECK_TESTS += tests/check_stability tests/check_fuzz_regressions
 tests_check_fuzz_regressions_SOURCES = tests/check_fuzz_regressions.c \
 	fuzz/fuzz.h fuzz/fuzz_common.c fuzz/fuzz_network.c fuzz/fuzz_table.c \
 	fuzz/fuzz_curves.c fuzz/fuzz_meta.c fuzz/fuzz_numbers.c \
-	fuzz/fuzz_linescan.c fuzz/fuzz_checkpoint.c fuzz/fuzz_plan.c \
-	$(FUZZ_CLI_SOURCES)
-tests_check_fuzz_regressions_CPPFLAGS = $(AM_CPPFLAGS) \
-	-I$(top_srcdir)/fuzz -I$(top_srcdir)/src/cli
+	fuzz/fuzz_linescan.c fuzz/fuzz_checkpoint.c fuzz/fuzz_plan.c
+tests_check_fuzz_regressions_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/fuzz
 SHELL_TESTS += tests/io_faults.sh tests/numeric_faults.sh
 EXTRA_DIST += fuzz/run.sh fuzz/corpus tests/fuzz-regressions \
 	tests/sanitize.sh tests/valgrind.sh
@@ -296,9 +293,9 @@ FUZZ_SECONDS = 60
 FUZZ_JOBS = 1
 fuzz-smoke:
 	FUZZ_CC='$(FUZZ_CC)' FUZZ_SECONDS='$(FUZZ_SECONDS)' FUZZ_JOBS='$(FUZZ_JOBS)' \
-	FUZZ_CPPFLAGS='$(DEFS) $(DEFAULT_INCLUDES) $(AM_CPPFLAGS) $(CPPFLAGS) -I$(top_srcdir)/fuzz -I$(top_srcdir)/src/cli' \
+	FUZZ_CPPFLAGS='$(DEFS) $(DEFAULT_INCLUDES) $(AM_CPPFLAGS) $(CPPFLAGS) -I$(top_srcdir)/fuzz' \
 	FUZZ_LIBS='$(GSL_LIBS) $(SUNDIALS_LDFLAGS) $(SUNDIALS_LIBS) $(LIBS) $(LIBM)' \
-	FUZZ_LIB_SOURCES='$(LIB_SOURCES)' FUZZ_CLI_SOURCES='$(FUZZ_CLI_SOURCES)' \
+	FUZZ_LIB_SOURCES='$(LIB_SOURCES)' \
 	FUZZ_TARGETS='$(FUZZ_TARGETS)' srcdir='$(srcdir)' \
 	$(SHELL) $(srcdir)/fuzz/run.sh
 fuzz-clean:

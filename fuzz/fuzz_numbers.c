@@ -1,14 +1,15 @@
 /* fuzz/fuzz_numbers.c: the strict number parsers behind every numeric
- * field and argument (shellbd_parse_double, _long, _size, _ulong), the
- * option parsers of the commands built on them (cli_positive_size, ...,
- * cli_step_count) and shellbd_units_parse.  Each input line is one text.
+ * field and argument (shellbd_parse_double, _long, _size, _ulong; the
+ * CLI's option parsers add a range check to them), the step count of a
+ * duration (shellbd_trajectory_steps, behind `run --time`) and
+ * shellbd_units_parse.  Each input line is one text.
  *
  * Promises checked against the C library as reference: an accepted double
  * is finite, decimal (no 'x': hexadecimal is refused) and is strtod's
  * value; an accepted integer is strtol's or
  * strtoull's and its text (blanks aside) is digits only, with a sign only
- * for _long; a refused text leaves the output untouched; the cli_* range
- * checks hold for what they accept. */
+ * for _long; a refused text leaves the output untouched; a step count is
+ * between 1 and 2^53. */
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -16,9 +17,7 @@
 #include <string.h>
 
 #include "fuzz.h"
-#include "common.h"
-
-static const char cmd[] = "fuzz";
+#include "shellbd.h"
 
 /* The text without surrounding blanks is [sign] digits. */
 static int integer_text(const char *text, int sign_allowed)
@@ -83,34 +82,21 @@ static void library_parsers(const char *text)
   }
 }
 
-static void cli_parsers(const char *text)
+/* A positive duration against the default step, as `run --time` counts
+ * it. */
+static void step_count(const char *text)
 {
-  size_t z;
-  if (cli_positive_size(cmd, "--n", text, &z) == CLI_EXIT_OK && z == 0)
-    fuzz_fail("numbers", "cli_positive_size accepted 0");
-  int i;
-  if (cli_positive_int(cmd, "--n", text, &i) == CLI_EXIT_OK && i <= 0)
-    fuzz_fail("numbers", "cli_positive_int accepted a value <= 0");
-  unsigned long u;
-  if (cli_positive_ulong(cmd, "--n", text, &u) == CLI_EXIT_OK && u == 0)
-    fuzz_fail("numbers", "cli_positive_ulong accepted 0");
-  double d;
-  if (cli_positive_double(cmd, "--x", text, &d) == CLI_EXIT_OK
-      && !(d > 0 && isfinite(d)))
-    fuzz_fail("numbers", "cli_positive_double accepted a value <= 0");
-  if (cli_nonnegative_double(cmd, "--x", text, &d) == CLI_EXIT_OK
-      && !(d >= 0 && isfinite(d)))
-    fuzz_fail("numbers", "cli_nonnegative_double accepted a value < 0");
-  if (cli_finite_double(cmd, "--x", text, &d) == CLI_EXIT_OK && !isfinite(d))
-    fuzz_fail("numbers", "cli_finite_double accepted a non-finite value");
-  /* a duration against the default step, as `run --time` does */
   double t;
-  if (cli_positive_double(cmd, "--time", text, &t) == CLI_EXIT_OK) {
-    unsigned long long steps;
-    if (cli_step_count(cmd, "--time", t, SHELLBD_DT_DEFAULT, 0, &steps)
-            == CLI_EXIT_OK
-        && (steps < 1 || (double) steps > 9007199254740992.0))
-      fuzz_fail("numbers", "cli_step_count returned an impossible count");
+  if (shellbd_parse_double(text, &t) != SHELLBD_OK || !(t > 0))
+    return;
+  unsigned long long steps = 7;
+  shellbd_error err = { 0 };
+  if (shellbd_trajectory_steps(t, SHELLBD_DT_DEFAULT, 0, &steps, &err)
+      == SHELLBD_OK) {
+    if (steps < 1 || (double) steps > 9007199254740992.0)
+      fuzz_fail("numbers", "trajectory_steps returned an impossible count");
+  } else if (steps != 7) {
+    fuzz_fail("numbers", "trajectory_steps changed *steps on failure");
   }
 }
 
@@ -127,7 +113,7 @@ static int fuzz_numbers(const uint8_t *data, size_t size)
       end++;
     *end = '\0';
     library_parsers(line);
-    cli_parsers(line);
+    step_count(line);
     line = end + 1;
   }
   free(text);

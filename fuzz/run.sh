@@ -13,7 +13,7 @@
 # then store it under tests/fuzz-regressions/<name>/ (docs/robustness.md).
 #
 # Set by the Makefile (make fuzz-smoke): FUZZ_CC, FUZZ_CPPFLAGS, FUZZ_LIBS,
-# FUZZ_LIB_SOURCES, FUZZ_CLI_SOURCES, FUZZ_TARGETS, srcdir.  Optional:
+# FUZZ_LIB_SOURCES, FUZZ_TARGETS, srcdir.  Optional:
 # FUZZ_SECONDS, FUZZ_JOBS (targets run at the same time, default 1; the
 # whole run takes about the compilation plus
 # FUZZ_SECONDS * ceil(targets / FUZZ_JOBS)), FUZZ_FLAGS (more libFuzzer
@@ -41,9 +41,9 @@ fi
 
 mkdir -p "$out/obj" "$out/bin" "$out/crashes" "$out/corpus" || exit 1
 
-# The library and the CLI files the targets use, instrumented for coverage.
+# The library, instrumented for coverage (the targets link no CLI file).
 objects=""
-for s in $FUZZ_LIB_SOURCES $FUZZ_CLI_SOURCES fuzz/fuzz_common.c; do
+for s in $FUZZ_LIB_SOURCES fuzz/fuzz_common.c; do
   case $s in *.c) ;; *) continue ;; esac
   o="$out/obj/$(echo "$s" | tr '/' '_' | sed 's/\.c$/.o/')"
   if [ ! -f "$o" ] || [ "$srcdir/$s" -nt "$o" ]; then

@@ -3,7 +3,29 @@
  * sample_steps steps.  The steps and the samples alternate in one fixed
  * order (sample, step, sample, ...), so a trajectory's bits depend only on
  * the workspace's noise and the parameters, never on the caller. */
+#include <math.h>
+
 #include "shellbd/trajectory.h"
+
+int shellbd_trajectory_steps(double duration, double dt,
+                             unsigned long long minimum,
+                             unsigned long long *steps, shellbd_error *err)
+{
+  const double largest = 9007199254740992.0;   /* 2^53 */
+  double count = floor(duration / dt + 0.5);
+  if (!(count <= largest))
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "%g / dt = %g steps is too many", duration,
+                             duration / dt);
+  if (count < (double) minimum)
+    count = (double) minimum;
+  if (count < 1.0)
+    return shellbd_error_set(err, SHELLBD_EINVAL,
+                             "%g is shorter than half a time step (dt = %g)",
+                             duration, dt);
+  *steps = (unsigned long long) count;
+  return SHELLBD_OK;
+}
 
 unsigned long long shellbd_trajectory_sample_count(unsigned long long steps,
                                                    unsigned long long sample_steps)

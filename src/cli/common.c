@@ -230,19 +230,10 @@ int cli_step_count(const char *cmd, const char *opt, double duration,
                    double dt, unsigned long long minimum,
                    unsigned long long *steps)
 {
-  /* Beyond 2^53 consecutive step counts are no longer distinct doubles, so
-   * step * dt would stop naming the sample times. */
-  const double largest = 9007199254740992.0;
-  double count = floor(duration / dt + 0.5);
-  if (!(count <= largest))
-    return cli_usage_error(cmd, "%s: %g / dt = %g steps is too many", opt,
-                           duration, duration / dt);
-  if (count < (double) minimum)
-    count = (double) minimum;
-  if (count < 1.0)
-    return cli_usage_error(cmd, "%s: %g is shorter than half a time step "
-                           "(dt = %g)", opt, duration, dt);
-  *steps = (unsigned long long) count;
+  shellbd_error err = { 0 };
+  if (shellbd_trajectory_steps(duration, dt, minimum, steps, &err)
+      != SHELLBD_OK)
+    return cli_usage_error(cmd, "%s: %s", opt, err.message);
   return CLI_EXIT_OK;
 }
 

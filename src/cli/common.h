@@ -104,8 +104,9 @@ int cli_skin(const char *cmd, const char *opt, const char *text, double *out);
 /* The message for a required option that was not given. */
 int cli_missing(const char *cmd, const char *opt);
 
-/* A whole number of steps of dt closest to duration, at least `minimum`;
- * refuses counts too large to represent exactly. */
+/* A whole number of steps of dt closest to duration, at least `minimum`
+ * (shellbd_trajectory_steps); refuses counts too large to represent
+ * exactly, blaming opt. */
 int cli_step_count(const char *cmd, const char *opt, double duration,
                    double dt, unsigned long long minimum,
                    unsigned long long *steps);

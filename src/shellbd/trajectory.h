@@ -55,6 +55,16 @@ int shellbd_trajectory_run(shellbd_bd *bd, const shellbd_network *net,
                            unsigned long long *steps_done,
                            shellbd_error *err);
 
+/* The whole number of steps of dt closest to duration (tau), at least
+ * minimum, into *steps: floor(duration / dt + 1/2).  SHELLBD_EINVAL when
+ * that exceeds 2^53 (beyond it consecutive counts are no longer distinct
+ * doubles, so step * dt would stop naming the sample times) or when the
+ * count is 0 (duration shorter than half a step); *steps is then left as
+ * it was. */
+int shellbd_trajectory_steps(double duration, double dt,
+                             unsigned long long minimum,
+                             unsigned long long *steps, shellbd_error *err);
+
 /* Samples a segment of `steps` steps from step 0 with sample_first yields:
  * steps / sample_steps + 1 (0 for sample_steps = 0). */
 unsigned long long shellbd_trajectory_sample_count(unsigned long long steps,
