@@ -150,6 +150,7 @@ CHECK_TESTS = \
 	tests/check_units \
 	tests/check_buckling \
 	tests/check_bd \
+	tests/check_trajectory \
 	tests/check_polymer \
 	tests/check_preset \
 	tests/check_neighbours
