@@ -127,10 +127,13 @@ bin_PROGRAMS = shellbd
 shellbd_SOURCES = src/cli/main.c $(CLI_SOURCES)
 shellbd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 
-# The MPI sweep driver: the CLI's sweep code with its own main().
+# The MPI sweep driver: its own main() on the library and on the two CLI
+# files that give it the sweep's command line (options, messages, exit
+# statuses, the work directory and the merge), no other subcommand.
+MPI_CLI_SOURCES = src/cli/common.c src/cli/common.h src/cli/cmd_sweep.c
 if WITH_MPI
 bin_PROGRAMS += shellbd-mpi
-shellbd_mpi_SOURCES = src/mpi/shellbd_mpi.c $(CLI_SOURCES)
+shellbd_mpi_SOURCES = src/mpi/shellbd_mpi.c $(MPI_CLI_SOURCES)
 shellbd_mpi_CFLAGS = $(AM_CFLAGS) $(MPI_CFLAGS)
 shellbd_mpi_LDADD = libshellbd.la $(MPI_LIBS) $(GSL_LIBS) $(LIBM)
 SHELLBD_MPI_PROGRAM = $(abs_top_builddir)/shellbd-mpi
