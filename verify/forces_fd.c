@@ -247,11 +247,11 @@ static int loaded_state(const shellbd_network *net, double F, double *r,
   shellbd_bd *bd = shellbd_bd_alloc(net, "mt19937", 1, 0.3, err);
   if (bd == NULL)
     return SHELLBD_ENOMEM;
-  const shellbd_bd_params p = { .dt = SHELLBD_DT_DEFAULT, .drag = 1.0,
-                                .kT = 0.0, .tension = F };
-  int status = SHELLBD_OK;
-  for (int s = 0; s < 4000 && status == SHELLBD_OK; s++)
-    status = shellbd_bd_step(bd, net, r, &p, err);
+  const shellbd_trajectory_params tp = {
+    .bd = { .dt = SHELLBD_DT_DEFAULT, .drag = 1.0, .kT = 0.0, .tension = F },
+    .steps = 4000, .sample_steps = 1
+  };
+  int status = shellbd_trajectory_run(bd, net, r, &tp, NULL, NULL, NULL, err);
   shellbd_bd_free(bd);
   return status;
 }

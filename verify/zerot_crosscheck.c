@@ -110,10 +110,12 @@ static void euler(const shellbd_network *net, double *r, double tension,
   shellbd_bd *bd = shellbd_bd_alloc(net, SHELLBD_RNG_DEFAULT, 1, 0.3, &err);
   if (bd == NULL)
     die("Euler workspace", &err);
-  shellbd_bd_params p = { dt, 1.0, 0.0, tension };
-  for (unsigned long long k = 0; k < steps; k++)
-    if (shellbd_bd_step(bd, net, r, &p, &err) != SHELLBD_OK)
-      die("Euler step", &err);
+  const shellbd_trajectory_params tp = {
+    .bd = { dt, 1.0, 0.0, tension }, .steps = steps, .sample_steps = 1
+  };
+  if (shellbd_trajectory_run(bd, net, r, &tp, NULL, NULL, NULL, &err)
+      != SHELLBD_OK)
+    die("Euler step", &err);
   shellbd_bd_free(bd);
 }
 
