@@ -27,9 +27,11 @@ LIB_SOURCES = \
 	src/preset.c \
 	src/build.c \
 	src/bd.c \
+	src/trajectory.c \
 	src/observe.c \
 	src/stats.c \
 	src/table.c \
+	src/curves.c \
 	src/units.c \
 	src/fit.c \
 	src/linescan.c \
@@ -76,9 +78,11 @@ PUBLIC_HEADER_FILES = \
 	src/shellbd/preset.h \
 	src/shellbd/build.h \
 	src/shellbd/bd.h \
+	src/shellbd/trajectory.h \
 	src/shellbd/observe.h \
 	src/shellbd/stats.h \
 	src/shellbd/table.h \
+	src/shellbd/curves.h \
 	src/shellbd/units.h \
 	src/shellbd/fit.h \
 	src/shellbd/linescan.h \
@@ -112,8 +116,6 @@ CLI_SOURCES = \
 	src/cli/cmd_run.c \
 	src/cli/cmd_sweep.c \
 	src/cli/cmd_demo.c \
-	src/cli/curves.c \
-	src/cli/curves.h \
 	src/cli/cmd_fit.c \
 	src/cli/cmd_scaling.c \
 	src/cli/cmd_units.c \
@@ -125,10 +127,13 @@ bin_PROGRAMS = shellbd
 shellbd_SOURCES = src/cli/main.c $(CLI_SOURCES)
 shellbd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 
-# The MPI sweep driver: the CLI's sweep code with its own main().
+# The MPI sweep driver: its own main() on the library and on the two CLI
+# files that give it the sweep's command line (options, messages, exit
+# statuses, the work directory and the merge), no other subcommand.
+MPI_CLI_SOURCES = src/cli/common.c src/cli/common.h src/cli/cmd_sweep.c
 if WITH_MPI
 bin_PROGRAMS += shellbd-mpi
-shellbd_mpi_SOURCES = src/mpi/shellbd_mpi.c $(CLI_SOURCES)
+shellbd_mpi_SOURCES = src/mpi/shellbd_mpi.c $(MPI_CLI_SOURCES)
 shellbd_mpi_CFLAGS = $(AM_CFLAGS) $(MPI_CFLAGS)
 shellbd_mpi_LDADD = libshellbd.la $(MPI_LIBS) $(GSL_LIBS) $(LIBM)
 SHELLBD_MPI_PROGRAM = $(abs_top_builddir)/shellbd-mpi
@@ -149,6 +154,7 @@ CHECK_TESTS = \
 	tests/check_units \
 	tests/check_buckling \
 	tests/check_bd \
+	tests/check_trajectory \
 	tests/check_polymer \
 	tests/check_preset \
 	tests/check_neighbours
@@ -274,15 +280,12 @@ PUBLIC_HEADER_FILES += src/shellbd/resources.h src/shellbd/stability.h
 # their seed corpora and every input that once crashed or hung them
 # (tests/fuzz-regressions/<name>/) with tests/check_fuzz_regressions.
 FUZZ_TARGETS = network table curves meta numbers linescan checkpoint plan
-FUZZ_CLI_SOURCES = src/cli/common.c src/cli/curves.c
 CHECK_TESTS += tests/check_stability tests/check_fuzz_regressions
 tests_check_fuzz_regressions_SOURCES = tests/check_fuzz_regressions.c \
 	fuzz/fuzz.h fuzz/fuzz_common.c fuzz/fuzz_network.c fuzz/fuzz_table.c \
 	fuzz/fuzz_curves.c fuzz/fuzz_meta.c fuzz/fuzz_numbers.c \
-	fuzz/fuzz_linescan.c fuzz/fuzz_checkpoint.c fuzz/fuzz_plan.c \
-	$(FUZZ_CLI_SOURCES)
-tests_check_fuzz_regressions_CPPFLAGS = $(AM_CPPFLAGS) \
-	-I$(top_srcdir)/fuzz -I$(top_srcdir)/src/cli
+	fuzz/fuzz_linescan.c fuzz/fuzz_checkpoint.c fuzz/fuzz_plan.c
+tests_check_fuzz_regressions_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/fuzz
 SHELL_TESTS += tests/io_faults.sh tests/numeric_faults.sh
 EXTRA_DIST += fuzz/run.sh fuzz/corpus tests/fuzz-regressions \
 	tests/sanitize.sh tests/valgrind.sh
@@ -295,9 +298,9 @@ FUZZ_SECONDS = 60
 FUZZ_JOBS = 1
 fuzz-smoke:
 	FUZZ_CC='$(FUZZ_CC)' FUZZ_SECONDS='$(FUZZ_SECONDS)' FUZZ_JOBS='$(FUZZ_JOBS)' \
-	FUZZ_CPPFLAGS='$(DEFS) $(DEFAULT_INCLUDES) $(AM_CPPFLAGS) $(CPPFLAGS) -I$(top_srcdir)/fuzz -I$(top_srcdir)/src/cli' \
+	FUZZ_CPPFLAGS='$(DEFS) $(DEFAULT_INCLUDES) $(AM_CPPFLAGS) $(CPPFLAGS) -I$(top_srcdir)/fuzz' \
 	FUZZ_LIBS='$(GSL_LIBS) $(SUNDIALS_LDFLAGS) $(SUNDIALS_LIBS) $(LIBS) $(LIBM)' \
-	FUZZ_LIB_SOURCES='$(LIB_SOURCES)' FUZZ_CLI_SOURCES='$(FUZZ_CLI_SOURCES)' \
+	FUZZ_LIB_SOURCES='$(LIB_SOURCES)' \
 	FUZZ_TARGETS='$(FUZZ_TARGETS)' srcdir='$(srcdir)' \
 	$(SHELL) $(srcdir)/fuzz/run.sh
 fuzz-clean:

@@ -1,7 +1,8 @@
 /* cli/common.c: helpers shared by the shellbd subcommands (cli/common.h):
  * one-line error messages, strict option values with range checks, output
  * probes, provenance metadata, network summaries, the nucleus options of
- * `build` and `sweep`, and the sampled BD loop.
+ * `build` and `sweep`, and the samples of a BD run (observables and
+ * energy) taken along the library's loop (shellbd/trajectory.h).
  * No physics here: every number about the model comes from the library. */
 #include <getopt.h>
 #include <limits.h>
@@ -48,6 +49,27 @@ int cli_library_error(const char *cmd, int status, const shellbd_error *err)
   if (status == SHELLBD_EINVAL || status == SHELLBD_EFORMAT)
     return cli_usage_error(cmd, "%s", message);
   return cli_runtime_error(cmd, "%s", message);
+}
+
+int cli_input_error(const char *cmd, int status, const shellbd_error *err)
+{
+  const char *message = err->message[0] != '\0' ? err->message
+                                                : shellbd_strerror(status);
+  if (status == SHELLBD_ENOMEM)
+    return cli_runtime_error(cmd, "%s", message);
+  return cli_usage_error(cmd, "%s", message);
+}
+
+int cli_input_status(const char *cmd, int status, const shellbd_error *err)
+{
+  return status == SHELLBD_OK ? CLI_EXIT_OK
+                              : cli_input_error(cmd, status, err);
+}
+
+void cli_print_cell(FILE *f, double value)
+{
+  if (!isnan(value))
+    fprintf(f, "%.17g", value);
 }
 
 int cli_getopt_error(const char *cmd, int c, char **argv)
@@ -208,19 +230,10 @@ int cli_step_count(const char *cmd, const char *opt, double duration,
                    double dt, unsigned long long minimum,
                    unsigned long long *steps)
 {
-  /* Beyond 2^53 consecutive step counts are no longer distinct doubles, so
-   * step * dt would stop naming the sample times. */
-  const double largest = 9007199254740992.0;
-  double count = floor(duration / dt + 0.5);
-  if (!(count <= largest))
-    return cli_usage_error(cmd, "%s: %g / dt = %g steps is too many", opt,
-                           duration, duration / dt);
-  if (count < (double) minimum)
-    count = (double) minimum;
-  if (count < 1.0)
-    return cli_usage_error(cmd, "%s: %g is shorter than half a time step "
-                           "(dt = %g)", opt, duration, dt);
-  *steps = (unsigned long long) count;
+  shellbd_error err = { 0 };
+  if (shellbd_trajectory_steps(duration, dt, minimum, steps, &err)
+      != SHELLBD_OK)
+    return cli_usage_error(cmd, "%s: %s", opt, err.message);
   return CLI_EXIT_OK;
 }
 
@@ -475,27 +488,39 @@ int cli_auto_descent(const shellbd_network *net)
 
 unsigned long long cli_sample_count(const cli_trajectory_params *p)
 {
-  return p->steps / p->sample_steps + 1;
+  return shellbd_trajectory_sample_count(p->steps, p->sample_steps);
 }
 
-static int take_sample(const shellbd_network *net, const double *r,
-                       unsigned long long step, const cli_trajectory_params *p,
-                       shellbd_neighbours *nl, cli_sample *sample,
+/* What the library's loop hands each sample to: the run's parameters, the
+ * samples' own neighbour list and the subcommand's callback. */
+typedef struct {
+  const cli_trajectory_params *p;
+  shellbd_neighbours *nl;
+  cli_sample_fn on_sample;
+  void *context;
+} sampler;
+
+/* The observables (Eq. 9's extension, the modes) and the energy at the
+ * run's tension of the state after `step` steps, for the callback. */
+static int take_sample(void *data, const shellbd_network *net,
+                       const double *r, unsigned long long step,
                        shellbd_error *err)
 {
-  sample->step = step;
-  sample->time = (double) step * p->bd.dt;
-  sample->r = r;
-  int status = shellbd_observe(net, r, &sample->obs);
+  const sampler *s = data;
+  cli_sample sample;
+  sample.step = step;
+  sample.time = (double) step * s->p->bd.dt;
+  sample.r = r;
+  int status = shellbd_observe(net, r, &sample.obs);
   if (status != SHELLBD_OK)
     return shellbd_error_set(err, status, "no shell bead to observe");
-  status = shellbd_forces_compute(net, r, p->bd.tension, nl, NULL,
-                                  &sample->energy);
+  status = shellbd_forces_compute(net, r, s->p->bd.tension, s->nl, NULL,
+                                  &sample.energy);
   if (status != SHELLBD_OK)
     return shellbd_error_set(err, status,
                              "energy at step %llu: %s", step,
                              shellbd_strerror(status));
-  return SHELLBD_OK;
+  return s->on_sample(s->context, net, &sample, err);
 }
 
 int cli_trajectory(const shellbd_network *net, double *r,
@@ -514,22 +539,13 @@ int cli_trajectory(const shellbd_network *net, double *r,
     return shellbd_error_set(err, SHELLBD_ENOMEM,
                              "out of memory for a neighbour list");
   }
-  int status = SHELLBD_OK;
-  for (unsigned long long step = 0;; step++) {
-    if (step % p->sample_steps == 0) {
-      cli_sample sample;
-      status = take_sample(net, r, step, p, nl, &sample, err);
-      if (status == SHELLBD_OK)
-        status = on_sample(context, net, &sample, err);
-      if (status != SHELLBD_OK)
-        break;
-    }
-    if (step == p->steps)
-      break;
-    status = shellbd_bd_step(bd, net, r, &p->bd, err);
-    if (status != SHELLBD_OK)
-      break;
-  }
+  const shellbd_trajectory_params tp = {
+    .bd = p->bd, .first_step = 0, .steps = p->steps,
+    .sample_steps = p->sample_steps, .sample_first = 1
+  };
+  sampler s = { .p = p, .nl = nl, .on_sample = on_sample, .context = context };
+  int status = shellbd_trajectory_run(bd, net, r, &tp, take_sample, &s, NULL,
+                                      err);
   shellbd_neighbours_free(nl);
   shellbd_bd_free(bd);
   return status;

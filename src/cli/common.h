@@ -1,7 +1,8 @@
 /* cli/common.h: what the shellbd subcommands share: their entry points, the
  * exit statuses, one-line error reporting, strict option parsing with range
- * checks, provenance metadata, and the sampled Brownian-dynamics loop that
- * both `run` and `demo` drive.
+ * checks, provenance metadata, and the samples (observables and energy)
+ * that both `run` and `demo` take along the library's trajectory loop
+ * (shellbd/trajectory.h).
  *
  * Conventions of every cli_* function that can fail on user input: it prints
  * exactly one line "shellbd <command>: <option or file:line>: <problem>" on
@@ -55,6 +56,17 @@ int cli_runtime_error(const char *cmd, const char *fmt, ...)
  * EFORMAT are the user's input, everything else is a runtime failure). */
 int cli_library_error(const char *cmd, int status, const shellbd_error *err);
 
+/* The message of a failure to read an input file: exit 2 (the user's
+ * input: missing, unreadable or malformed), 1 only when out of memory. */
+int cli_input_error(const char *cmd, int status, const shellbd_error *err);
+/* CLI_EXIT_OK for SHELLBD_OK, else cli_input_error's message and status:
+ * wraps a call of a library reader, rc = cli_input_status(cmd,
+ * shellbd_curves_read(..., &err), &err). */
+int cli_input_status(const char *cmd, int status, const shellbd_error *err);
+
+/* Writes a double as %.17g, or nothing (an empty cell) when it is NaN. */
+void cli_print_cell(FILE *f, double value);
+
 /* The message for getopt_long's '?' (unknown option) or ':' (missing
  * value), given the option character c it returned.  Returns
  * CLI_EXIT_USAGE. */
@@ -92,8 +104,9 @@ int cli_skin(const char *cmd, const char *opt, const char *text, double *out);
 /* The message for a required option that was not given. */
 int cli_missing(const char *cmd, const char *opt);
 
-/* A whole number of steps of dt closest to duration, at least `minimum`;
- * refuses counts too large to represent exactly. */
+/* A whole number of steps of dt closest to duration, at least `minimum`
+ * (shellbd_trajectory_steps); refuses counts too large to represent
+ * exactly, blaming opt. */
 int cli_step_count(const char *cmd, const char *opt, double duration,
                    double dt, unsigned long long minimum,
                    unsigned long long *steps);
@@ -178,7 +191,7 @@ int cli_build_network(const char *cmd, const shellbd_build_params *p,
  * else the flow. */
 int cli_auto_descent(const shellbd_network *net);
 
-/* ---- the sampled BD loop -------------------------------------------------- */
+/* ---- samples of a BD run (the loop: shellbd/trajectory.h) ---------------- */
 
 /* One sample: the state after `step` steps (time = step * dt). */
 typedef struct {
@@ -204,7 +217,7 @@ typedef struct {
 } cli_trajectory_params;
 
 /* Integrates r (3N, updated in place; starts at the network's state or any
- * other) for p->steps steps with shellbd_bd_step, sampling every
+ * other) for p->steps steps with shellbd_trajectory_run, sampling every
  * p->sample_steps steps and at step 0.  Returns the first failing status
  * (SHELLBD_EBLOWUP with the library's message, or the callback's). */
 int cli_trajectory(const shellbd_network *net, double *r,
