@@ -54,6 +54,21 @@ double shellbd_protocol_textbook_step(const shellbd_protocol_params *p,
   return interval / (m < 1 ? 1 : m);
 }
 
+void shellbd_protocol_stage_steps(const shellbd_protocol_params *p,
+                                  size_t k, double tension, double *dt,
+                                  unsigned long long *sample_steps)
+{
+  const shellbd_stage_spec *s = &p->stage[k];
+  /* a textbook stage samples at the same times of the stage as given:
+   * every sample_every * time_scale of t' */
+  double interval = p->sample_every * s->time_scale;
+  *dt = s->textbook ? shellbd_protocol_textbook_step(p, tension, interval)
+                    : p->dt;
+  *sample_steps = (unsigned long long) llround(interval / *dt);
+  if (*sample_steps < 1)
+    *sample_steps = 1;
+}
+
 double shellbd_protocol_spec_initial_kT(const shellbd_protocol_spec *s)
 {
   return s->tau_transient > 0 ? s->kT_transient : s->kT;
@@ -244,15 +259,9 @@ shellbd_protocol *shellbd_protocol_alloc(const shellbd_network *net,
   size_t capacity = 0;
   for (size_t k = 0; k < p->n_stages; k++) {
     const shellbd_stage_spec *s = &p->stage[k];
-    /* a textbook stage samples at the same times of the stage as given:
-     * every sample_every * time_scale of t' */
-    double interval = p->sample_every * s->time_scale;
-    double dt = s->textbook ? shellbd_protocol_textbook_step(p, tension, interval)
-                            : p->dt;
+    double dt;
+    shellbd_protocol_stage_steps(p, k, tension, &dt, &run->sample_steps[k]);
     run->stage_dt[k] = dt;
-    run->sample_steps[k] = (unsigned long long) llround(interval / dt);
-    if (run->sample_steps[k] < 1)
-      run->sample_steps[k] = 1;
     if (!s->solver && s->duration / dt > 1e15) {
       shellbd_error_set(err, SHELLBD_EINVAL, "stage %s: too many steps", s->name);
       shellbd_protocol_free(run);

@@ -339,9 +339,9 @@ static int obtain_shell(const shellbd_sweep_plan *plan,
   return shellbd_network_read(path, out, err);
 }
 
-static int protocol_for(const shellbd_sweep_plan *plan,
-                        const shellbd_sweep_task *task, int continuing,
-                        shellbd_protocol_params *pp, shellbd_error *err)
+int shellbd_sweep_protocol(const shellbd_sweep_plan *plan,
+                           const shellbd_sweep_task *task, int continuing,
+                           shellbd_protocol_params *pp, shellbd_error *err)
 {
   shellbd_protocol_spec spec = plan->spec;
   spec.kT = task->kT;
@@ -511,7 +511,7 @@ int shellbd_sweep_run_task(const shellbd_sweep_plan *plan, const char *workdir,
   unsigned long long total = 0, done_before = 0;
   for (size_t k = 0; k < length && status == SHELLBD_OK; k++) {
     shellbd_protocol_params pp;
-    status = protocol_for(plan, &task, k > 0, &pp, err);
+    status = shellbd_sweep_protocol(plan, &task, k > 0, &pp, err);
     if (status != SHELLBD_OK)
       break;
     unsigned long long steps = 0;
@@ -526,7 +526,7 @@ int shellbd_sweep_run_task(const shellbd_sweep_plan *plan, const char *workdir,
     double force = chain_force(plan, &task, k, &down);
     path_name(result, sizeof result, workdir, "result-t%zu-k%zu.csv", index, k);
     shellbd_protocol_params pp;
-    status = protocol_for(plan, &task, k > 0, &pp, err);
+    status = shellbd_sweep_protocol(plan, &task, k > 0, &pp, err);
     if (status != SHELLBD_OK)
       break;
     char key[320];
@@ -584,7 +584,7 @@ int shellbd_sweep_run_task(const shellbd_sweep_plan *plan, const char *workdir,
         shellbd_protocol_params next;
         int down_next;
         double next_force = chain_force(plan, &task, k + 1, &down_next);
-        status = protocol_for(plan, &task, 1, &next, err);
+        status = shellbd_sweep_protocol(plan, &task, 1, &next, err);
         if (status == SHELLBD_OK) {
           snprintf(key, sizeof key, "run/%s/shell=%zu/force=%.17g/%s",
                    task.point_key, task.shell, next_force,

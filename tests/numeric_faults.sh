@@ -172,7 +172,21 @@ expect 2 "run --time 0.2 (--sample-every 1)" "--time: 0.2 is shorter than the sa
 expect 2 "sweep --window 1 (one sample)" "--window: 1 tau gives 1 sample at --sample-every 1" \
   "$SHELLBD" sweep --beads 40 --radius 1.414 --force 0,1 --shells 1 \
   --tau-build 1 --tau-zero 1 --tau-sim 1 --window 1 --quiet -o "$work/i31/o.csv"
+# a textbook stage's window is counted in its own time t' = kT t, with the
+# step and sampling interval the protocol takes there
+expect 2 "sweep --textbook-time --window 1 (one sample)" "--window: 1 tau gives 1 sample at --sample-every 1" \
+  "$SHELLBD" sweep --preset authors-code --kT 0.01 --textbook-time --beads 40 \
+  --radius 1.414 --force 0,1 --shells 1 --tau-build 1 --tau-zero 1 --tau-sim 1 \
+  --window 1 --quiet -o "$work/i31/o.csv"
 empty_dir "issue 31 refusals (no o.csv.work, no output)" "$work/i31"
+if "$SHELLBD" sweep --preset authors-code --kT 0.01 --textbook-time --beads 40 \
+     --radius 1.414 --force 0,1 --shells 1 --tau-build 1 --tau-zero 1 \
+     --tau-sim 1 --window 2 --quiet -o "$work/tb.csv" >"$work/stdout" 2>"$work/stderr" \
+   && [ "$(grep -v '^#' "$work/tb.csv" | awk 'END { print NR }')" -eq 3 ]; then
+  pass
+else
+  fail "sweep --textbook-time --window 2 (two samples in t'): $(cat "$work/stderr")"
+fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -567,12 +567,10 @@ static int sweep_feasible(const cli_sweep_options *o)
   shellbd_error err = { 0 };
   for (size_t p = 0; p < shellbd_sweep_points(plan); p++) {
     shellbd_sweep_task task;
-    shellbd_protocol_spec spec = plan->spec;
     shellbd_protocol_params pp;
     if (shellbd_sweep_task_describe(plan, p * stride, &task) != SHELLBD_OK)
       continue; /* shellbd_sweep_plan_finish has refused such a plan */
-    spec.kT = task.kT;
-    if (shellbd_protocol_params_from_spec(&spec, &pp, &err) != SHELLBD_OK)
+    if (shellbd_sweep_protocol(plan, &task, 0, &pp, &err) != SHELLBD_OK)
       return cli_library_error(cmd, err.status, &err);
     size_t beads = task.beads + (plan->nucleus ? plan->polymer.beads : 0);
     if (beads > largest)
@@ -643,26 +641,28 @@ static int sweep_sensible(const cli_sweep_options *o)
   const shellbd_sweep_plan *plan = &o->plan;
   const size_t stride = plan->shells * (plan->path == SHELLBD_PATH_INDEPENDENT
                                             ? plan->n_forces : 1);
-  unsigned long long sample_steps = (unsigned long long) llround(plan->sample_every / plan->dt);
-  if (sample_steps < 1)
-    sample_steps = 1;
   shellbd_error err = { 0 };
   for (size_t p = 0; p < shellbd_sweep_points(plan); p++) {
     shellbd_sweep_task task;
-    shellbd_protocol_spec spec = plan->spec;
     shellbd_protocol_params pp;
     if (shellbd_sweep_task_describe(plan, p * stride, &task) != SHELLBD_OK)
       continue; /* shellbd_sweep_plan_finish has refused such a plan */
-    spec.kT = task.kT;
-    if (shellbd_protocol_params_from_spec(&spec, &pp, &err) != SHELLBD_OK)
+    if (shellbd_sweep_protocol(plan, &task, 0, &pp, &err) != SHELLBD_OK)
       return cli_library_error(cmd, err.status, &err);
     unsigned long long sample_count = 0;
     for (size_t k = 0; k < pp.n_stages; k++) {
       const shellbd_stage_spec *st = &pp.stage[k];
       if (st->solver)
         continue;
-      if (st->measure)
-        sample_count += (unsigned long long) llround(st->duration / plan->dt) / sample_steps;
+      if (st->measure) {
+        /* the protocol's own steps: a textbook stage's duration and
+         * sampling interval are in t' (protocol.h) */
+        double dt;
+        unsigned long long sample_steps;
+        shellbd_protocol_stage_steps(&pp, k, plan->forces[0], &dt,
+                                     &sample_steps);
+        sample_count += (unsigned long long) llround(st->duration / dt) / sample_steps;
+      }
       char what[64];
       snprintf(what, sizeof what, "--kT (stage %s)", st->name);
       int rc = cli_thermal_step_check(cmd, what, st->kT, plan->dt, st->drag);

@@ -62,6 +62,12 @@ typedef struct {
  * textbook_drift / |F|)). */
 double shellbd_protocol_textbook_step(const shellbd_protocol_params *p,
                                       double tension, double interval);
+/* The step (dt, tau or a textbook stage's tau') and the steps between two
+ * samples of stage k at tension F, as a run of p takes them; a measured
+ * stage of duration d holds llround(d / dt) / sample_steps samples. */
+void shellbd_protocol_stage_steps(const shellbd_protocol_params *p,
+                                  size_t k, double tension, double *dt,
+                                  unsigned long long *sample_steps);
 
 
 /* The standard protocol: zero stage (tau_zero at the preset's zero stage;

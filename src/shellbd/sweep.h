@@ -102,6 +102,13 @@ typedef struct {
 } shellbd_sweep_task;
 int shellbd_sweep_task_describe(const shellbd_sweep_plan *plan, size_t index,
                                 shellbd_sweep_task *task);
+/* The protocol of a task (its point's kT, the plan's dt, sampling, skin,
+ * textbook step and generator); continuing: a tension reached from the
+ * previous one on a path, which repeats only the finite-T stage and the
+ * window. */
+int shellbd_sweep_protocol(const shellbd_sweep_plan *plan,
+                           const shellbd_sweep_task *task, int continuing,
+                           shellbd_protocol_params *pp, shellbd_error *err);
 
 /* Progress and stop control between chunks of steps. */
 typedef struct {
