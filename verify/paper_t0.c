@@ -55,7 +55,9 @@
  * honestly).  full (make verify): N = 250, 500, 1000, 2000, 4000, 11
  * shells, the paper preset (SHELLBD_VERIFY_PRESETS="paper authors-code"
  * adds the other), SHELLBD_VERIFY_SHELLS and SHELLBD_VERIFY_RADII override
- * the shells and the radii. */
+ * the shells and the radii, SHELLBD_VERIFY_RADII_PAPER and
+ * SHELLBD_VERIFY_RADII_AUTHORS_CODE the radii of one preset (the claims of
+ * each construction on the radii it has finished). */
 #include <errno.h>
 #include <fcntl.h>
 #include <dirent.h>
@@ -955,10 +957,11 @@ static int estimate(const radius_result *rr, size_t nr, size_t **pick,
 static int parse_list(const char *text, double *v, size_t max)
 {
   size_t n = 0;
-  char buffer[512];
+  char buffer[512], *state = NULL;
   snprintf(buffer, sizeof buffer, "%s", text);
-  for (char *t = strtok(buffer, ", "); t != NULL && n < max;
-       t = strtok(NULL, ", "))
+  /* strtok_r: a caller may be inside a strtok loop of its own */
+  for (char *t = strtok_r(buffer, ", ", &state); t != NULL && n < max;
+       t = strtok_r(NULL, ", ", &state))
     if (shellbd_parse_double(t, &v[n]) == SHELLBD_OK && v[n] > 0)
       n++;
   return (int) n;
@@ -1759,7 +1762,29 @@ int main(void)
       failed = 1;
       continue;
     }
-    failed |= run_preset(run, preset, radii, nr, shells, table, spectrum,
+    /* SHELLBD_VERIFY_RADII_<PRESET> (PAPER, AUTHORS_CODE): this preset's
+     * radii, when its tasks have finished on other radii than another's */
+    char name[64] = "SHELLBD_VERIFY_RADII_";
+    size_t at = strlen(name);
+    for (const char *c = p; *c && at + 1 < sizeof name; c++, at++)
+      name[at] = *c == '-' ? '_' : (char) (*c >= 'a' && *c <= 'z'
+                                           ? *c - 'a' + 'A' : *c);
+    name[at] = '\0';
+    double own[MAX_RADII];
+    size_t n_own = nr;
+    memcpy(own, radii, nr * sizeof *own);
+    env = getenv(name);
+    if (env != NULL && *env) {
+      int n = parse_list(env, own, MAX_RADII);
+      if (n < 1) {
+        verify_error(run, "paper-t0-radii", "-", "SHELLBD_VERIFY_RADII_<PRESET>: "
+                     "expected a comma-separated list of radii");
+        failed = 1;
+        continue;
+      }
+      n_own = (size_t) n;
+    }
+    failed |= run_preset(run, preset, own, n_own, shells, table, spectrum,
                          curve, follow, work, parts_on, jobs);
   }
   if (scratch && remove_tree(work) != 0)
