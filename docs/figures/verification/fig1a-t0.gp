@@ -15,7 +15,8 @@ plot 'fig1a-t0.dat' index 0 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 1 title '
      'fig1a-t0.dat' index 1 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 2 title 'N=500 R=5 kbond=100 kT=0 paper', \
      'fig1a-t0-fit.dat' index 1 using 1:2 with lines lw 2 lc 2 notitle, \
      'fig1a-t0.dat' index 2 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 3 title 'N=1000 R=7.07107 kbond=100 kT=0 paper', \
-     'fig1a-t0-fit.dat' index 2 using 1:2 with lines lw 2 lc 3 notitle
+     'fig1a-t0-fit.dat' index 2 using 1:2 with lines lw 2 lc 3 notitle, \
+     'fig1a-t0.dat' index 3 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 4 title 'N=2000 R=10 kbond=100 kT=0 paper'
 unset multiplot
 set output
 
@@ -33,6 +34,7 @@ plot 'fig1a-t0.dat' index 0 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 1 title '
      'fig1a-t0.dat' index 1 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 2 title 'N=500 R=5 kbond=100 kT=0 paper', \
      'fig1a-t0-fit.dat' index 1 using 1:2 with lines lw 2 lc 2 notitle, \
      'fig1a-t0.dat' index 2 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 3 title 'N=1000 R=7.07107 kbond=100 kT=0 paper', \
-     'fig1a-t0-fit.dat' index 2 using 1:2 with lines lw 2 lc 3 notitle
+     'fig1a-t0-fit.dat' index 2 using 1:2 with lines lw 2 lc 3 notitle, \
+     'fig1a-t0.dat' index 3 using 1:2:3 with yerrorbars pt 7 ps 0.8 lc 4 title 'N=2000 R=10 kbond=100 kT=0 paper'
 unset multiplot
 set output
