@@ -48,21 +48,21 @@ force=10
 common="--preset authors-code --kT $kT --beads 80 --radius 2 --force $force \
   --shells $shells --tau-zero 0 --tau-sim $tau_sim --window $window --quiet"
 
-run() {  # name extra-options
-  name=$1
-  shift
+run() {  # name common-options extra-options
+  name=$1 opts=$2
+  shift 2
   # shellcheck disable=SC2086 # option lists: split on purpose
-  verify_sweep $common "$@" --workdir "$tmp/$name.work" -o "$tmp/$name.csv" \
+  verify_sweep $opts "$@" --workdir "$tmp/$name.work" -o "$tmp/$name.csv" \
     --shells-output "$tmp/$name-shells.csv" > "$tmp/out" 2> "$tmp/err" \
     || verify_die "sweep $name"
 }
-run code
+run code "$common"
 for name in textbook half; do
   mkdir -p "$tmp/$name.work" && cp "$tmp"/code.work/shell-*.net "$tmp/$name.work/" \
     || verify_die "sharing the shells"
 done
-run textbook --textbook-time
-run half --textbook-time --textbook-dt 2.5e-4
+run textbook "$common" --textbook-time
+run half "$common" --textbook-time --textbook-dt 2.5e-4
 grep -q '^# textbook_time = 1' "$tmp/textbook.csv" \
   || verify_die "the textbook run's table does not record textbook_time"
 
@@ -140,26 +140,18 @@ fi
 zcommon="--preset authors-code --kT 1e-3 --beads $zbeads --radius $zradius \
   --force $zforces --shells $zshells --tau-build 100 --tau-zero 1000 \
   --tau-sim 7500 --window 2500 --textbook-time --quiet"
-zrun() {  # name extra-options
-  name=$1
-  shift
-  # shellcheck disable=SC2086 # option lists: split on purpose
-  verify_sweep $zcommon "$@" --workdir "$tmp/$name.work" -o "$tmp/$name.csv" \
-    --shells-output "$tmp/$name-shells.csv" > "$tmp/out" 2> "$tmp/err" \
-    || verify_die "sweep $name"
-}
-zrun zero-euler
+run zero-euler "$zcommon"
 mkdir -p "$tmp/zero-solver.work" \
   && cp "$tmp"/zero-euler.work/shell-*.net "$tmp/zero-solver.work/" \
   || verify_die "sharing the shells"
-zrun zero-solver --zero-t-stage solver
+run zero-solver "$zcommon" --zero-t-stage solver
 if [ "$verify_tier" = full ]; then
   # D0: D's Euler zero stage without its noise (--kT-zero 0): whether a
   # difference of E from D is the stage's noise or its finite length
   mkdir -p "$tmp/zero-quiet.work" \
     && cp "$tmp"/zero-euler.work/shell-*.net "$tmp/zero-quiet.work/" \
     || verify_die "sharing the shells"
-  zrun zero-quiet --kT-zero 0
+  run zero-quiet "$zcommon" --kT-zero 0
 fi
 # the per-shell table's rows: force shell extension
 zrows() {
