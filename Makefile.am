@@ -381,6 +381,8 @@ VERIFY_TESTS = verify/zerot_crosscheck verify/em_exact verify/weak_order \
 VERIFY_SHELL_TESTS = verify/units.sh verify/tzero_limit.sh \
 	verify/paper_claims.sh verify/textbook_time.sh
 VERIFY_COMMON = verify/verify.c verify/verify.h
+# the work directory of a resumable group (plan.txt, result files)
+VERIFY_WORKDIR = verify/workdir.c verify/workdir.h
 # The verdict rule of a claim of the paper, in C and in sh, on one table.
 CHECK_TESTS += tests/check_verdict
 tests_check_verdict_SOURCES = tests/check_verdict.c $(VERIFY_COMMON)
@@ -402,14 +404,15 @@ verify_tzero_quench_SOURCES = verify/tzero_quench.c $(VERIFY_COMMON)
 verify_tzero_quench_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 # The paper's empty-shell claims at T = 0 over radii and shells (issue 26).
 VERIFY_TESTS += verify/paper_t0
-verify_paper_t0_SOURCES = verify/paper_t0.c $(VERIFY_COMMON)
+verify_paper_t0_SOURCES = verify/paper_t0.c $(VERIFY_WORKDIR) $(VERIFY_COMMON)
 verify_paper_t0_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 # Its work directory: one result per task, resumed bit for bit, damaged
 # results and other studies' plans refused.
 SHELL_TESTS += tests/paper_t0_resume.sh
 # Fig. 4 B at T = 0 over several nuclei: the secants filled against empty.
 VERIFY_TESTS += verify/nucleus_compare
-verify_nucleus_compare_SOURCES = verify/nucleus_compare.c $(VERIFY_COMMON)
+verify_nucleus_compare_SOURCES = verify/nucleus_compare.c $(VERIFY_WORKDIR) \
+	$(VERIFY_COMMON)
 verify_nucleus_compare_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 SHELL_TESTS += $(VERIFY_SHELL_TESTS)
 AM_TESTS_ENVIRONMENT += \

@@ -36,17 +36,30 @@
  *   small-tension ratio >= 1.5   ("markedly stiffer": at least 1.5 times,
  *                                 as nucleus_t0.c's Hessian k1 check);
  *   large-tension ratio in [0.8, 1.25]  ("similar slopes": within a
- *                                 quarter either way, symmetric in log). */
+ *                                 quarter either way, symmetric in log).
+ *
+ * Resumable (a paper-size curve takes minutes to tens of minutes): with
+ * SHELLBD_VERIFY_WORK set, each finished curve is kept in
+ * WORK/nucleus_compare/ (workdir.h: plan.txt, then one
+ * result-<preset>-n<k>-<empty|filled>.csv per curve with L at the four
+ * tensions in %.17g), a later run reads it instead of computing it again,
+ * and verify/partial.sh archives the directory.  SHELLBD_VERIFY_PRESETS
+ * (default: both in the full tier, paper in the fast one) picks the
+ * presets, so that two processes can run one each. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#include <unistd.h>
 
 #include <gsl/gsl_cdf.h>
 
 #include "shellbd.h"
 #include "shellbd/zerot.h"
 #include "verify.h"
+#include "workdir.h"
 
 enum { N_TENSIONS = 4, MAX_NUCLEI = 8 };
 /* 0, F_s, F_a, F_b (f0) */
@@ -91,6 +104,121 @@ done:
   return status;
 }
 
+/* What every curve of this run computes (workdir.h): a result is reused
+ * only by a run with the same plan. */
+static int write_plan(char *buf, size_t size, int full)
+{
+  shellbd_zerot_params p;
+  shellbd_zerot_params_default(&p);
+  FILE *f = fmemopen(buf, size, "w");
+  if (f == NULL)
+    return -1;
+  fprintf(f, "# nucleus_compare work directory (verify/nucleus_compare.c): "
+          "one result file per curve, L(F) of a nucleus or its empty shell\n"
+          "format = 1\ntier = %s\nnuclei = %d\n"
+          "seed = derive(1, \"nucleus-compare/<preset>/nucleus=<k>\")\n"
+          "tensions = %.17g,%.17g,%.17g,%.17g\n", full ? "full" : "fast",
+          full ? 5 : 3, tensions[0], tensions[1], tensions[2], tensions[3]);
+  int bad = fprintf(f, "zerot.drag = %.17g\nzerot.force_tol = %.17g\n"
+                    "zerot.skin = %.17g\nzerot.max_move = %.17g\n"
+                    "zerot.max_minimize = %ld\nzerot.descent = %d\n",
+                    p.drag, p.force_tol, p.skin, p.max_move, p.max_minimize,
+                    SHELLBD_ZEROT_DESCENT_MINIMIZE) < 0;
+  if (fclose(f) != 0)
+    bad = 1;
+  return bad ? -1 : 0;
+}
+
+static void result_path(char *path, size_t size, const char *work,
+                        const char *preset, int k, int filled)
+{
+  snprintf(path, size, "%s/result-%s-n%d-%s.csv", work, preset, k,
+           filled ? "filled" : "empty");
+}
+
+/* A finished curve: 1 read into L and steps, 0 absent, -1 bad (msg). */
+static int read_curve(const char *path, unsigned long seed, double *L,
+                      long *steps, char *msg, size_t size)
+{
+  FILE *f = fopen(path, "r");
+  if (f == NULL) {
+    if (errno == ENOENT)
+      return 0;
+    snprintf(msg, size, "%s: cannot read: %s", path, strerror(errno));
+    return -1;
+  }
+  char line[1024];
+  int lineno = 0, bad = 0, have_L = 0, have_steps = 0, have_seed = 0;
+  const char *field = "";
+  while (!bad && fgets(line, sizeof line, f) != NULL) {
+    lineno++;
+    if (line[0] == '#')
+      continue;
+    char *sp = strchr(line, ','), *end;
+    if (sp == NULL || strchr(line, '\n') == NULL) {
+      bad = 1;
+      field = "not a key,value line";
+      break;
+    }
+    *sp = '\0';
+    field = line;
+    if (strcmp(line, "format") == 0)
+      bad = strcmp(sp + 1, "1\n") != 0;
+    else if (strcmp(line, "seed") == 0) {
+      bad = have_seed++ || strtoul(sp + 1, &end, 10) != seed || *end != '\n';
+    } else if (strcmp(line, "cpu") == 0) {
+      strtod(sp + 1, &end);
+      bad = end == sp + 1 || *end != '\n';
+    } else if (strcmp(line, "minimiser_steps") == 0) {
+      double v;
+      bad = have_steps++ || verify_workdir_get_values(sp + 1, 1, &v, NULL)
+            != 0;
+      *steps = (long) v;
+    } else if (strcmp(line, "L") == 0)
+      bad = have_L++
+            || verify_workdir_get_values(sp + 1, N_TENSIONS, L, NULL) != 0;
+    else
+      bad = 1;
+  }
+  if ((ferror(f) | (fclose(f) != 0)) && !bad) {
+    bad = 1;
+    field = "read error";
+  }
+  if (!bad && !(have_L && have_steps && have_seed)) {
+    bad = 1;
+    field = !have_seed ? "seed" : !have_L ? "L" : "minimiser_steps";
+  }
+  if (bad) {
+    snprintf(msg, size, "%s:%d: %.40s: not a result of this curve (remove "
+             "the file to compute it again)", path, lineno, field);
+    return -1;
+  }
+  return 1;
+}
+
+static int write_curve(const char *path, unsigned long seed, const double *L,
+                       long steps, double cpu, char *msg, size_t size)
+{
+  char tmp[1200];
+  snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long) getpid());
+  FILE *f = fopen(tmp, "w");
+  if (f == NULL) {
+    snprintf(msg, size, "%s: cannot write: %s", tmp, strerror(errno));
+    return -1;
+  }
+  double s = (double) steps;
+  fprintf(f, "# nucleus_compare curve (verify/nucleus_compare.c)\nformat,1\n"
+          "seed,%lu\ncpu,%.17g\n", seed, cpu);
+  verify_workdir_put_values(f, "minimiser_steps", &s, 1);
+  verify_workdir_put_values(f, "L", L, N_TENSIONS);
+  if (ferror(f) | (fclose(f) != 0) || rename(tmp, path) != 0) {
+    snprintf(msg, size, "%s: cannot write", path);
+    remove(tmp);
+    return -1;
+  }
+  return 0;
+}
+
 /* exp of the mean of log x over n values, and exp of its 95 % t interval;
  * NAN bounds below 2 values or for a value <= 0. */
 static void log_t_interval(const double *x, int n, double *mean, double *lo,
@@ -121,10 +249,38 @@ int main(void)
   int full = verify_tier_get() == VERIFY_TIER_FULL;
   static const int presets[] = { SHELLBD_PRESET_PAPER,
                                  SHELLBD_PRESET_AUTHORS_CODE };
-  const int n_presets = full ? 2 : 1, n_nuclei = full ? 5 : 3;
-  for (int q = 0; q < n_presets; q++) {
+  const int n_nuclei = full ? 5 : 3;
+  /* SHELLBD_VERIFY_PRESETS: the presets to run (words), by default both
+   * in the full tier and the paper preset in the fast one */
+  const char *chosen = getenv("SHELLBD_VERIFY_PRESETS");
+  if (chosen == NULL || !*chosen)
+    chosen = full ? "paper authors-code" : "paper";
+  /* the work directory (header): kept curves */
+  char work[900] = "", plan[2048], msg[1400];
+  const char *wenv = getenv("SHELLBD_VERIFY_WORK");
+  if (wenv != NULL && *wenv) {
+    snprintf(work, sizeof work, "%s/nucleus_compare", wenv);
+    if (write_plan(plan, sizeof plan, full) != 0) {
+      verify_error(run, "nucleus-compare-work", "12", "cannot make the "
+                   "plan text");
+      return verify_end(run);
+    }
+    if (verify_workdir_open(work, plan, msg, sizeof msg) != 0) {
+      verify_error(run, "nucleus-compare-work", "12", msg);
+      return verify_end(run);
+    }
+  }
+  for (int q = 0; q < 2; q++) {
     int preset = presets[q];
     const char *name = shellbd_preset_name(preset);
+    size_t len = strlen(name);
+    const char *hit = chosen;
+    while ((hit = strstr(hit, name)) != NULL
+           && !((hit == chosen || hit[-1] == ' ')
+                && (hit[len] == '\0' || hit[len] == ' ')))
+      hit += len;
+    if (hit == NULL)
+      continue;
     double small[MAX_NUCLEI], large[MAX_NUCLEI];
     int done = 0;
     for (int k = 0; k < n_nuclei; k++) {
@@ -150,6 +306,23 @@ int main(void)
       long steps[2] = { 0, 0 };
       int ok = 1;
       for (int filled = 0; filled < 2 && ok; filled++) {
+        char id[96], path[1100];
+        snprintf(id, sizeof id, "nucleus-compare-%s-%d-%s", name, k,
+                 filled ? "filled" : "empty");
+        int got = 0;
+        if (work[0]) {
+          result_path(path, sizeof path, work, name, k, filled);
+          got = read_curve(path, np.shell.seed, L[filled], &steps[filled],
+                           msg, sizeof msg);
+          if (got < 0) {
+            verify_error(run, id, "12", msg);
+            ok = 0;
+            break;
+          }
+        }
+        if (got == 1)
+          continue;
+        double t0 = (double) clock() / CLOCKS_PER_SEC;
         shellbd_network *net = NULL;
         shellbd_error err = { 0 };
         int status = filled ? shellbd_build_nucleus(&np, &net, &err)
@@ -158,12 +331,22 @@ int main(void)
           status = curve(net, L[filled], &steps[filled], &err);
         shellbd_network_free(net);
         if (status != SHELLBD_OK) {
-          char id[96];
-          snprintf(id, sizeof id, "nucleus-compare-%s-%d-%s", name, k,
-                   filled ? "filled" : "empty");
           verify_error(run, id, "12", err.message[0] ? err.message
                                                      : shellbd_strerror(status));
           ok = 0;
+          break;
+        }
+        double cpu = (double) clock() / CLOCKS_PER_SEC - t0;
+        if (work[0]) {
+          if (write_curve(path, np.shell.seed, L[filled], steps[filled], cpu,
+                          msg, sizeof msg) != 0) {
+            verify_error(run, id, "12", msg);
+            ok = 0;
+            break;
+          }
+          printf("INFO %s nucleus %d %s: curve done, %.1f CPU s\n", name, k,
+                 filled ? "filled" : "empty", cpu);
+          fflush(stdout);
         }
       }
       if (!ok)

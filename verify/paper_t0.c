@@ -79,6 +79,7 @@
 #include "shellbd/sweep.h"
 #include "shellbd/zerot.h"
 #include "verify.h"
+#include "workdir.h"
 
 static const double tensions[] = { 0, 1, 2, 3, 4, 6, 8, 10, 13, 16, 20, 25,
                                    30, 40, 50, 60, 80, 100 };
@@ -367,52 +368,12 @@ static int write_plan_text(FILE *f, const char *pname, const point_dir *p,
                  zp.max_move, zp.max_minimize, zp.linear) < 0 ? -1 : 0;
 }
 
-/* The whole of a small file in buf (NUL-terminated); -1 if absent, -2 if
- * unreadable or larger than the buffer. */
-static int slurp(const char *path, char *buf, size_t size)
-{
-  FILE *f = fopen(path, "r");
-  if (f == NULL)
-    return errno == ENOENT ? -1 : -2;
-  size_t n = fread(buf, 1, size - 1, f);
-  int bad = ferror(f) || !feof(f);
-  if (!bad && n == size - 1) {
-    int c = fgetc(f);
-    bad = c != EOF;
-  }
-  buf[n] = '\0';
-  if (fclose(f) != 0)
-    bad = 1;
-  return bad ? -2 : 0;
-}
-
-/* Two plans are the same study when their lines other than comments are
- * the same: a comment is prose. */
-static int same_plan(const char *a, const char *b)
-{
-  for (;;) {
-    while (*a == '#')
-      a = strchr(a, '\n') ? strchr(a, '\n') + 1 : a + strlen(a);
-    while (*b == '#')
-      b = strchr(b, '\n') ? strchr(b, '\n') + 1 : b + strlen(b);
-    if (*a == '\0' || *b == '\0')
-      return *a == *b;
-    const char *ea = strchr(a, '\n'), *eb = strchr(b, '\n');
-    size_t la = ea ? (size_t) (ea - a) + 1 : strlen(a);
-    size_t lb = eb ? (size_t) (eb - b) + 1 : strlen(b);
-    if (la != lb || memcmp(a, b, la) != 0)
-      return 0;
-    a += la;
-    b += lb;
-  }
-}
-
 /* Make the directory and its plan.txt, or check that the plan there is
  * this run's.  0, or -1 with a message in msg. */
 static int open_point_dir(const char *pname, const point_dir *p,
                           unsigned long master_seed, char *msg, size_t size)
 {
-  char path[1100], want[4096], have[4096];
+  char want[4096];
   FILE *m = fmemopen(want, sizeof want, "w");
   int written = m != NULL && write_plan_text(m, pname, p, master_seed) == 0;
   if (m != NULL && fclose(m) != 0)
@@ -421,35 +382,7 @@ static int open_point_dir(const char *pname, const point_dir *p,
     snprintf(msg, size, "%s: cannot make the plan text", p->dir);
     return -1;
   }
-  if (mkdir(p->dir, 0777) != 0 && errno != EEXIST) {
-    snprintf(msg, size, "%s: cannot create: %s", p->dir, strerror(errno));
-    return -1;
-  }
-  snprintf(path, sizeof path, "%s/plan.txt", p->dir);
-  int got = slurp(path, have, sizeof have);
-  if (got == 0) {
-    if (!same_plan(have, want)) {
-      snprintf(msg, size, "%s: plan.txt is another study's (other shells, "
-               "tensions or solver parameters); remove the directory to "
-               "start afresh", p->dir);
-      return -1;
-    }
-    return 0;
-  }
-  if (got == -2) {
-    snprintf(msg, size, "%s: cannot read", path);
-    return -1;
-  }
-  char tmp[1200];  /* this process's own: another run may write its plan */
-  snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long) getpid());
-  FILE *f = fopen(tmp, "w");
-  if (f == NULL || fputs(want, f) == EOF || fclose(f) != 0
-      || rename(tmp, path) != 0) {
-    snprintf(msg, size, "%s: cannot write", path);
-    remove(tmp);
-    return -1;
-  }
-  return 0;
+  return verify_workdir_open(p->dir, want, msg, size);
 }
 
 static void result_path(char *path, size_t size, const point_dir *p,
@@ -457,22 +390,6 @@ static void result_path(char *path, size_t size, const point_dir *p,
 {
   snprintf(path, size, "%s/result-%s-s%zu.csv", p->dir, part_names[part],
            shell);
-}
-
-static void write_values(FILE *f, const char *key, const double *v, size_t n)
-{
-  fprintf(f, "%s,%zu", key, n);
-  for (size_t i = 0; i < n; i++)
-    fprintf(f, ",%.17g", v[i]);
-  fputc('\n', f);
-}
-
-static void write_flags(FILE *f, const char *key, const int *v, size_t n)
-{
-  fprintf(f, "%s,%zu", key, n);
-  for (size_t i = 0; i < n; i++)
-    fprintf(f, ",%d", v[i]);
-  fputc('\n', f);
 }
 
 /* A finished task's result, written whole. */
@@ -492,21 +409,21 @@ static int write_result(const point_dir *p, int part, size_t shell,
           shell, s->seed, s->cpu[part]);
   switch (part) {
   case PART_CURVE:
-    write_values(f, "L_ind", s->L_ind, NF);
-    write_values(f, "fn0", s->fn0, NM);
+    verify_workdir_put_values(f, "L_ind", s->L_ind, NF);
+    verify_workdir_put_values(f, "fn0", s->fn0, NM);
     break;
   case PART_K1:
-    write_values(f, "k1_hessian", &s->k1_hessian, 1);
+    verify_workdir_put_values(f, "k1_hessian", &s->k1_hessian, 1);
     break;
   case PART_SPECTRUM:
-    write_values(f, "fn_built", s->fn_built, NS);
-    write_values(f, "fn_relaxed", s->fn_relaxed, NS);
+    verify_workdir_put_values(f, "fn_built", s->fn_built, NS);
+    verify_workdir_put_values(f, "fn_relaxed", s->fn_relaxed, NS);
     break;
   default:
-    write_values(f, "L_up", s->L_up, NF);
-    write_values(f, "L_down", s->L_down, NF);
-    write_flags(f, "snap_up", s->snap_up, NF);
-    write_flags(f, "snap_down", s->snap_down, NF);
+    verify_workdir_put_values(f, "L_up", s->L_up, NF);
+    verify_workdir_put_values(f, "L_down", s->L_down, NF);
+    verify_workdir_put_flags(f, "snap_up", s->snap_up, NF);
+    verify_workdir_put_flags(f, "snap_down", s->snap_down, NF);
     break;
   }
   if (ferror(f) | (fclose(f) != 0) || rename(tmp, path) != 0) {
@@ -515,32 +432,6 @@ static int write_result(const point_dir *p, int part, size_t shell,
     return -1;
   }
   return 0;
-}
-
-/* KEY,n,v1,..,vn on a line: n must be want; doubles or ints. */
-static int parse_values(char *rest, size_t want, double *d, int *iv)
-{
-  char *end;
-  errno = 0;
-  unsigned long n = strtoul(rest, &end, 10);
-  if (end == rest || errno != 0 || n != want)
-    return -1;
-  for (size_t i = 0; i < want; i++) {
-    if (*end != ',')
-      return -1;
-    rest = end + 1;
-    if (d != NULL)
-      d[i] = strtod(rest, &end);
-    else {
-      long v = strtol(rest, &end, 10);
-      if (v != 0 && v != 1)
-        return -1;
-      iv[i] = (int) v;
-    }
-    if (end == rest)
-      return -1;
-  }
-  return strcmp(end, "\n") == 0 ? 0 : -1;
 }
 
 /* Read a finished task's result into *s: 1 read, 0 absent, -1 bad (msg:
@@ -612,15 +503,33 @@ static int read_result(const point_dir *p, int part, size_t shell,
       s->cpu[part] = strtod(rest, &end);
       bad = end == rest || *end != '\n';
       break;
-    case 5: bad = parse_values(rest, NF, s->L_ind, NULL) != 0; break;
-    case 6: bad = parse_values(rest, NM, s->fn0, NULL) != 0; break;
-    case 7: bad = parse_values(rest, 1, &s->k1_hessian, NULL) != 0; break;
-    case 8: bad = parse_values(rest, NF, s->L_up, NULL) != 0; break;
-    case 9: bad = parse_values(rest, NF, s->L_down, NULL) != 0; break;
-    case 10: bad = parse_values(rest, NF, NULL, s->snap_up) != 0; break;
-    case 11: bad = parse_values(rest, NF, NULL, s->snap_down) != 0; break;
-    case 12: bad = parse_values(rest, NS, s->fn_built, NULL) != 0; break;
-    default: bad = parse_values(rest, NS, s->fn_relaxed, NULL) != 0; break;
+    case 5:
+      bad = verify_workdir_get_values(rest, NF, s->L_ind, NULL) != 0;
+      break;
+    case 6:
+      bad = verify_workdir_get_values(rest, NM, s->fn0, NULL) != 0;
+      break;
+    case 7:
+      bad = verify_workdir_get_values(rest, 1, &s->k1_hessian, NULL) != 0;
+      break;
+    case 8:
+      bad = verify_workdir_get_values(rest, NF, s->L_up, NULL) != 0;
+      break;
+    case 9:
+      bad = verify_workdir_get_values(rest, NF, s->L_down, NULL) != 0;
+      break;
+    case 10:
+      bad = verify_workdir_get_values(rest, NF, NULL, s->snap_up) != 0;
+      break;
+    case 11:
+      bad = verify_workdir_get_values(rest, NF, NULL, s->snap_down) != 0;
+      break;
+    case 12:
+      bad = verify_workdir_get_values(rest, NS, s->fn_built, NULL) != 0;
+      break;
+    default:
+      bad = verify_workdir_get_values(rest, NS, s->fn_relaxed, NULL) != 0;
+      break;
     }
   }
   if ((ferror(f) | (fclose(f) != 0)) && !bad) {
@@ -761,7 +670,7 @@ static int work_tasks(const shellbd_sweep_plan *plan, int preset,
 static int claim_alive(const char *path)
 {
   char text[32];
-  if (slurp(path, text, sizeof text) != 0)
+  if (verify_workdir_slurp(path, text, sizeof text) != 0)
     return 0;
   char *end;
   errno = 0;
