@@ -26,6 +26,8 @@ LIB_SOURCES = \
 	src/forces_merged.c \
 	src/preset.c \
 	src/build.c \
+	src/integrator.c \
+	src/integrator_euler.c \
 	src/bd.c \
 	src/trajectory.c \
 	src/observe.c \
@@ -77,6 +79,7 @@ PUBLIC_HEADER_FILES = \
 	src/shellbd/forces.h \
 	src/shellbd/preset.h \
 	src/shellbd/build.h \
+	src/shellbd/integrator.h \
 	src/shellbd/bd.h \
 	src/shellbd/trajectory.h \
 	src/shellbd/observe.h \
@@ -394,7 +397,10 @@ verify_zerot_crosscheck_SOURCES = verify/zerot_crosscheck.c $(VERIFY_COMMON)
 verify_zerot_crosscheck_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 verify_em_exact_SOURCES = verify/em_exact.c $(VERIFY_COMMON)
 verify_em_exact_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
-verify_weak_order_SOURCES = verify/weak_order.c $(VERIFY_COMMON)
+# the second scheme of the weak-order check is the Heun example's step type
+verify_weak_order_SOURCES = verify/weak_order.c docs/examples/heun.c \
+	$(VERIFY_COMMON)
+verify_weak_order_CPPFLAGS = $(AM_CPPFLAGS) -DSHELLBD_EXAMPLE_NO_MAIN
 verify_weak_order_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 verify_forces_fd_SOURCES = verify/forces_fd.c $(VERIFY_COMMON)
 verify_forces_fd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
@@ -524,7 +530,7 @@ clean-verify:
 # copies whole.
 dist_man_MANS = man/shellbd.1
 TEACHING_EXAMPLES = tests/example_degree_histogram tests/example_trajectory \
-	tests/example_zero_t tests/example_fit_eq3
+	tests/example_zero_t tests/example_fit_eq3 tests/example_heun
 check_PROGRAMS += $(TEACHING_EXAMPLES)
 tests_example_degree_histogram_SOURCES = docs/examples/degree_histogram.c
 tests_example_degree_histogram_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
@@ -534,6 +540,8 @@ tests_example_zero_t_SOURCES = docs/examples/zero_t.c
 tests_example_zero_t_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 tests_example_fit_eq3_SOURCES = docs/examples/fit_eq3.c
 tests_example_fit_eq3_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+tests_example_heun_SOURCES = docs/examples/heun.c
+tests_example_heun_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 SHELL_TESTS += tests/tutorial.sh tests/man_check.sh tests/examples.sh
 EXTRA_DIST += man/mkman.sh
 

@@ -1,5 +1,6 @@
-/* bd.c: Euler-Maruyama integration of Eq. 2 (shellbd/bd.h),
- *   r(t + dt) = r(t) + (f(r) / zeta) dt + sqrt(2 kT dt / zeta) xi,
+/* bd.c: the Brownian-dynamics step of Eq. 2 (shellbd/bd.h) by the
+ * workspace's step type (integrator.h; Euler-Maruyama by default,
+ *   r(t + dt) = r(t) + (f(r) / zeta) dt + sqrt(2 kT dt / zeta) xi),
  * xi the step's standard Gaussians (x of every bead, then y, then z) from
  * the workspace's generator (noise.h): under Philox those of (seed, stage,
  * step, bead, axis) for the workspace's counter (shellbd_bd_seek), under a
@@ -16,16 +17,19 @@
 #include <string.h>
 
 #include "shellbd/bd.h"
+#include "shellbd/integrator.h"
 #include "shellbd/noise.h"
 #include "forces_merged.h"
 #include "shellbd/streams.h"
 
 struct shellbd_bd {
   size_t n;
+  const shellbd_integrator_type *type;
   shellbd_noise *noise;
   uint64_t stage, step; /* the counter of the next step's noise */
   shellbd_forces_merged *eval; /* the force evaluation, with its neighbour list */
   double *force;   /* 3n, at start */
+  double *stage_force[SHELLBD_INTEGRATOR_MAX_STAGES]; /* [0] = force */
   double *start;   /* 3n: r at the start of the last step */
   double *xi;      /* 3n: the last step's standard Gaussians */
   /* of the last step, for its energy: the network, F, and whether energy
@@ -41,6 +45,17 @@ shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
                              unsigned long seed, double skin,
                              shellbd_error *err)
 {
+  return shellbd_bd_alloc_with(net, shellbd_integrator_euler_maruyama,
+                               rng_name, seed, skin, err);
+}
+
+shellbd_bd *shellbd_bd_alloc_with(const shellbd_network *net,
+                                  const shellbd_integrator_type *type,
+                                  const char *rng_name, unsigned long seed,
+                                  double skin, shellbd_error *err)
+{
+  if (shellbd_integrator_check(type, err) != SHELLBD_OK)
+    return NULL;
   if (!(skin >= 0) || !isfinite(skin)) {
     shellbd_error_set(err, SHELLBD_EINVAL, "skin: must be >= 0");
     return NULL;
@@ -51,6 +66,7 @@ shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
     return NULL;
   }
   bd->n = net->n_beads;
+  bd->type = type;
   bd->stage = SHELLBD_STAGE_PLAIN;
   bd->noise = shellbd_noise_alloc(rng_name, seed, err);
   if (bd->noise == NULL) {
@@ -65,8 +81,13 @@ shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
   bd->force = malloc(3 * bd->n * sizeof *bd->force);
   bd->start = malloc(3 * bd->n * sizeof *bd->start);
   bd->xi = malloc(3 * bd->n * sizeof *bd->xi);
-  if (bd->force == NULL || bd->start == NULL
-      || bd->xi == NULL) {
+  bd->stage_force[0] = bd->force;
+  int missing = bd->force == NULL || bd->start == NULL || bd->xi == NULL;
+  for (unsigned k = 1; k < type->stages; k++) {
+    bd->stage_force[k] = malloc(3 * bd->n * sizeof *bd->stage_force[k]);
+    missing |= bd->stage_force[k] == NULL;
+  }
+  if (missing) {
     shellbd_bd_free(bd);
     shellbd_error_set(err, SHELLBD_ENOMEM, "BD workspace: out of memory");
     return NULL;
@@ -81,6 +102,8 @@ void shellbd_bd_free(shellbd_bd *bd)
   shellbd_noise_free(bd->noise);
   shellbd_forces_merged_free(bd->eval);
   free(bd->force);
+  for (unsigned k = 1; k < SHELLBD_INTEGRATOR_MAX_STAGES; k++)
+    free(bd->stage_force[k]);
   free(bd->start);
   free(bd->xi);
   free(bd);
@@ -122,25 +145,34 @@ int shellbd_bd_step(shellbd_bd *bd, const shellbd_network *net, double *r,
   bd->net = net;
   bd->tension = p->tension;
   bd->energy_known = 0;
-  int status = shellbd_forces_merged_compute(bd->eval, net, start,
-                                             p->tension, bd->force, NULL);
-  if (status != SHELLBD_OK)
-    return shellbd_error_set(err, status, "step %llu: %s", bd->steps + 1,
-                             status == SHELLBD_EBLOWUP
-                                 ? "non-finite coordinate"
-                                 : shellbd_strerror(status));
   double mobility_dt = p->dt / p->drag;
   double noise = sqrt(2 * p->kT * p->dt / p->drag);
-  const double *force = bd->force;
-  if (noise > 0) {
-    const double *xi = bd->xi;
-    shellbd_noise_gaussians(bd->noise, bd->stage, bd->step, n, bd->xi);
-    for (size_t k = 0; k < 3 * n; k++)
-      r[k] = start[k] + force[k] * mobility_dt + noise * xi[k];
-  } else {
-    for (size_t k = 0; k < 3 * n; k++)
-      r[k] = start[k] + force[k] * mobility_dt;
+  const double *xi = NULL;
+  /* the step type's stages (integrator.h): f at start, then at each
+   * stage's positions, the same Gaussians throughout (drawn once the
+   * forces at start are known: a step that fails there draws none) */
+  const shellbd_integrator_type *type = bd->type;
+  for (unsigned k = 0; k < type->stages; k++) {
+    int status = shellbd_forces_merged_compute(bd->eval, net,
+                                               k == 0 ? start : r,
+                                               p->tension,
+                                               bd->stage_force[k], NULL);
+    if (status != SHELLBD_OK) {
+      if (k > 0)
+        memcpy(r, start, 3 * n * sizeof *r);
+      return shellbd_error_set(err, status, "step %llu: %s", bd->steps + 1,
+                               status == SHELLBD_EBLOWUP
+                                   ? "non-finite coordinate"
+                                   : shellbd_strerror(status));
+    }
+    if (k == 0 && noise > 0) {
+      shellbd_noise_gaussians(bd->noise, bd->stage, bd->step, n, bd->xi);
+      xi = bd->xi;
+    }
+    type->stage(k, 3 * n, start, (const double *const *) bd->stage_force,
+                xi, mobility_dt, noise, r);
   }
+  const double *force = bd->force;
   const double limit2 = SHELLBD_BD_MAX_DISPLACEMENT * SHELLBD_BD_MAX_DISPLACEMENT;
   for (size_t i = 0; i < n; i++) {
     double dx = r[i] - start[i], dy = r[n + i] - start[n + i],
@@ -182,6 +214,11 @@ gsl_rng *shellbd_bd_rng(shellbd_bd *bd)
 const char *shellbd_bd_rng_name(const shellbd_bd *bd)
 {
   return shellbd_noise_name(bd->noise);
+}
+
+const shellbd_integrator_type *shellbd_bd_integrator(const shellbd_bd *bd)
+{
+  return bd->type;
 }
 
 const double *shellbd_bd_forces(const shellbd_bd *bd)

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "shellbd/bd.h"
+#include "shellbd/integrator.h"
 #include "shellbd/meta.h"
 #include "shellbd/noise.h"
 #include "shellbd/parse.h"
@@ -40,6 +41,7 @@ void shellbd_protocol_params_init(shellbd_protocol_params *p)
   p->sample_every = 1.0;
   p->skin = SHELLBD_SKIN_AUTO;
   strcpy(p->rng, SHELLBD_NOISE_DEFAULT);
+  strcpy(p->integrator, SHELLBD_INTEGRATOR_DEFAULT);
   p->textbook_dt = 5e-4;
   p->textbook_drift = 0.05;
 }
@@ -174,6 +176,8 @@ int shellbd_protocol_params_check(const shellbd_protocol_params *p,
     return shellbd_error_set(err, SHELLBD_EINVAL, "skin: must be >= 0 or auto");
   if (shellbd_noise_name_check(p->rng, err) != SHELLBD_OK)
     return err ? err->status : SHELLBD_EINVAL;
+  if (shellbd_integrator_lookup(p->integrator, err) == NULL)
+    return SHELLBD_EINVAL;
   if (!(p->textbook_dt > 0) || !isfinite(p->textbook_dt)
       || !(p->textbook_drift > 0) || !isfinite(p->textbook_drift))
     return shellbd_error_set(err, SHELLBD_EINVAL,
@@ -251,7 +255,9 @@ shellbd_protocol *shellbd_protocol_alloc(const shellbd_network *net,
     return NULL;
   }
   memcpy(run->r, r0 != NULL ? r0 : net->r, 3 * n * sizeof *run->r);
-  run->bd = shellbd_bd_alloc(net, p->rng, seed, run->p.skin, err);
+  run->bd = shellbd_bd_alloc_with(net,
+                                  shellbd_integrator_lookup(p->integrator, err),
+                                  p->rng, seed, run->p.skin, err);
   if (run->bd == NULL) {
     shellbd_protocol_free(run);
     return NULL;
@@ -484,9 +490,11 @@ int shellbd_protocol_checkpoint_write(const shellbd_protocol *run,
   failed |= fprintf(stream,
                     "# shellbd checkpoint\nformat = shellbd-checkpoint 2\n"
                     "beads = %zu\ntension = %.17g\nseed = %lu\nrng = %s\n"
+                    "integrator = %s\n"
                     "stages = %zu\nstage = %zu\nstage_step = %llu\n"
                     "steps_done = %llu\nsamples = %zu\n",
-                    n, run->tension, run->seed, run->p.rng, run->p.n_stages,
+                    n, run->tension, run->seed, run->p.rng,
+                    run->p.integrator, run->p.n_stages,
                     run->stage, run->stage_step, run->steps_done,
                     run->samples) < 0;
   /* the names of the [samples] columns (observe.h's table) */
@@ -704,6 +712,13 @@ int shellbd_protocol_checkpoint_read(shellbd_protocol *run, FILE *stream,
   if ((status = expect_value(&lr, h, "seed", buffer, err))
       || (status = expect_value(&lr, h, "rng", run->p.rng, err)))
     goto done;
+  /* absent: a checkpoint written before the step type was recorded, all
+   * of them by Euler-Maruyama */
+  if (shellbd_meta_get(h, "integrator") != NULL
+      || strcmp(run->p.integrator, SHELLBD_INTEGRATOR_DEFAULT) != 0)
+    if ((status = expect_value(&lr, h, "integrator", run->p.integrator,
+                               err)))
+      goto done;
   snprintf(buffer, sizeof buffer, "%zu", run->p.n_stages);
   if ((status = expect_value(&lr, h, "stages", buffer, err))
       || (status = expect_observables(shellbd_meta_get(h, "observables"), name,

@@ -13,6 +13,7 @@
 #include "shellbd/build.h"
 #include "shellbd/noise.h"
 #include "shellbd/streams.h"
+#include "shellbd/integrator.h"
 #include "shellbd/bd.h"
 #include "shellbd/trajectory.h"
 #include "shellbd/observe.h"

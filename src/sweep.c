@@ -20,6 +20,7 @@
 #include "shellbd/output.h"
 #include "shellbd/parse.h"
 #include "shellbd/preset.h"
+#include "shellbd/integrator.h"
 #include "shellbd/rng.h"
 #include "shellbd/stats.h"
 #include "shellbd/sweep.h"
@@ -47,6 +48,7 @@ void shellbd_sweep_plan_default(shellbd_sweep_plan *plan)
   plan->textbook_dt = 5e-4;
   plan->textbook_drift = 0.05;
   strcpy(plan->rng, SHELLBD_NOISE_DEFAULT);
+  strcpy(plan->integrator, SHELLBD_INTEGRATOR_DEFAULT);
   plan->nucleus = 0;
   shellbd_nucleus_params_default(&plan->polymer, SHELLBD_PRESET_PAPER);
 }
@@ -361,6 +363,7 @@ int shellbd_sweep_protocol(const shellbd_sweep_plan *plan,
   pp->textbook_dt = plan->textbook_dt;
   pp->textbook_drift = plan->textbook_drift;
   snprintf(pp->rng, sizeof pp->rng, "%s", plan->rng);
+  snprintf(pp->integrator, sizeof pp->integrator, "%s", plan->integrator);
   return SHELLBD_OK;
 }
 
@@ -800,6 +803,10 @@ int shellbd_sweep_merge(const shellbd_sweep_plan *plan,
             plan->spec.drag, plan->spec.drag_zero, plan->spec.kT_zero, plan->dt,
             plan->sample_every, plan->rng, skin_text, plan->build.z, plan->build.z_max,
             plan->build.k_exc, plan->density);
+    /* the step type: named when it is not Euler-Maruyama, the scheme of
+     * every output written without the line (the stored references) */
+    if (strcmp(plan->integrator, SHELLBD_INTEGRATOR_DEFAULT) != 0)
+      fprintf(f, "# integrator = %s\n", plan->integrator);
     if (plan->spec.textbook_time)
       fprintf(f, "# textbook_time = 1 (finite-T stages at drag 1 in t' = t / zeta)\n"
               "# textbook_dt = %.17g\n# textbook_drift = %.17g\n",
@@ -997,6 +1004,7 @@ int shellbd_sweep_plan_save(const char *path, const shellbd_sweep_plan *plan,
   st |= shellbd_meta_set_double(m, "sample_every", plan->sample_every);
   st |= shellbd_meta_set_double(m, "skin", plan->skin);
   st |= shellbd_meta_set(m, "rng", plan->rng);
+  st |= shellbd_meta_set(m, "integrator", plan->integrator);
   st |= shellbd_meta_setf(m, "nucleus", "%d", plan->nucleus ? 1 : 0);
   if (s->textbook_time) { /* absent: off (plans written before it existed) */
     st |= shellbd_meta_set(m, "textbook_time", "1");
@@ -1161,6 +1169,17 @@ int shellbd_sweep_plan_load(const char *path, shellbd_sweep_plan *plan,
     status = shellbd_error_set(err, SHELLBD_EFORMAT, "%s: rng: missing", path);
   if (status == SHELLBD_OK)
     strcpy(plan->rng, rng);
+  /* "integrator" absent: a plan written before the step type was
+   * recorded, run by Euler-Maruyama */
+  const char *integrator = shellbd_meta_get(m, "integrator");
+  if (status == SHELLBD_OK && integrator != NULL) {
+    if (strlen(integrator) >= sizeof plan->integrator
+        || shellbd_integrator_lookup(integrator, NULL) == NULL)
+      status = shellbd_error_set(err, SHELLBD_EFORMAT, "%s: integrator: "
+                                 "unknown '%s'", path, integrator);
+    else
+      strcpy(plan->integrator, integrator);
+  }
   /* "nucleus" absent: a plan of an empty-shelled study */
   if (status == SHELLBD_OK && shellbd_meta_get(m, "nucleus") != NULL)
     status = get_int(m, "nucleus", &plan->nucleus, path, err);

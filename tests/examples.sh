@@ -19,7 +19,7 @@
 
 srcdir=${srcdir:-.}
 builddir=${abs_top_builddir:-.}
-EXAMPLES=${EXAMPLES:-"degree_histogram trajectory zero_t fit_eq3"}
+EXAMPLES=${EXAMPLES:-"degree_histogram trajectory zero_t fit_eq3 heun"}
 
 passed=0
 failed=0

@@ -1,5 +1,6 @@
-/* verify/weak_order.c: Euler-Maruyama is of first weak order in dt
- * (issue 7, check 3).
+/* verify/weak_order.c: Euler-Maruyama is of first weak order in dt, the
+ * stochastic Heun scheme of docs/examples/heun.c (a step type written
+ * against integrator.h outside the library) of second order (check 3).
  *
  * System: two beads joined by a bond of rest length l and stiffness k, no
  * repulsion, no load; the observable is the mean extension <|q|>, q = r_1 -
@@ -26,7 +27,13 @@
  *     scheme of zeroth weak order would fail the intercept, one of second
  *     order would leave c1 insignificant);
  *   - the model fits: chi^2 with 1 degree of freedom at most 10.8 (its
- *     p = 0.001 point). */
+ *     p = 0.001 point).
+ * The same four dt by the Heun scheme (same seeds), weak order 2 for the
+ * additive noise of Eq. 2 (Kloeden & Platen 1992, sec. 15.1): its intercept
+ * is the Boltzmann mean within 4 SE, its chi^2 at most 10.8, its linear
+ * coefficient zero within 4 SE (a first-order scheme fails this), and
+ * Euler's |c1| exceeds Heun's by more than 4 SE of the difference (so that
+ * the zero is resolved, not noise: more noise makes this fail). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -38,6 +45,9 @@
 
 #include "shellbd.h"
 #include "verify.h"
+
+/* docs/examples/heun.c */
+extern const shellbd_integrator_type example_heun;
 
 static const double k_bond = 100.0, rest = 0.01, kT = 0.01, zeta = 1.0;
 
@@ -89,9 +99,11 @@ static int add_length(void *data, const shellbd_network *net,
   return SHELLBD_OK;
 }
 
-/* <|q|> at time step dt over `blocks` blocks of 0.1 tau. */
-static int mean_extension(double dt, size_t blocks, unsigned long seed,
-                          double *mean, double *se, shellbd_error *err)
+/* <|q|> by step type `type` at time step dt over `blocks` blocks of 0.1
+ * tau. */
+static int mean_extension(const shellbd_integrator_type *type, double dt,
+                          size_t blocks, unsigned long seed, double *mean,
+                          double *se, shellbd_error *err)
 {
   shellbd_network *net = shellbd_network_alloc(2);
   if (net == NULL)
@@ -105,7 +117,8 @@ static int mean_extension(double dt, size_t blocks, unsigned long seed,
                                         SHELLBD_BOND_HARMONIC,
                                         SHELLBD_ORIGIN_SHELL);
   shellbd_bd *bd = status == SHELLBD_OK
-                     ? shellbd_bd_alloc(net, "mt19937", seed, 0.3, err)
+                     ? shellbd_bd_alloc_with(net, type, "mt19937", seed, 0.3,
+                                             err)
                      : NULL;
   double *block = malloc(blocks * sizeof *block);
   if (bd == NULL || block == NULL) {
@@ -183,6 +196,46 @@ static int fit_quadratic(const double *x, const double *y, const double *se,
   return ok;
 }
 
+/* The four means of scheme `type` and their quadratic fit; 0, or -1
+ * after reporting the error. */
+typedef struct {
+  double mean[4], se[4], c0, c1, c2, se0, se1, chi2;
+} scheme_fit;
+
+static const double dts[4] = { 2.5e-4, 5e-4, 1e-3, 2e-3 };
+
+static int measure(verify_run *run, const shellbd_integrator_type *type,
+                   size_t blocks, const char *id, scheme_fit *out)
+{
+  for (int i = 0; i < 4; i++) {
+    shellbd_error err = { 0 };
+    char key[32];
+    /* the same seeds for both schemes: the same Gaussians (mt19937 draws
+     * them in the same order, one set a step) */
+    snprintf(key, sizeof key, "weak-order-%d", i);
+    int status = mean_extension(type, dts[i], blocks,
+                                shellbd_seed_derive(1, key), &out->mean[i],
+                                &out->se[i], &err);
+    if (status != SHELLBD_OK) {
+      verify_error(run, id, "3",
+                   err.message[0] ? err.message : shellbd_strerror(status));
+      return -1;
+    }
+    verify_info(run, "%s: dt = %g (a = 2 k dt / zeta = %.2f): <|q|> = %.7f "
+                "+- %.2g a", type->name, dts[i], 2 * k_bond * dts[i] / zeta,
+                out->mean[i], out->se[i]);
+  }
+  if (!fit_quadratic(dts, out->mean, out->se, &out->c0, &out->c1, &out->c2,
+                     &out->se0, &out->se1, &out->chi2)) {
+    verify_error(run, id, "3", "the fit failed");
+    return -1;
+  }
+  verify_info(run, "%s fit: c0 = %.8f +- %.2g a, c1 = %.4g +- %.2g a/tau, "
+              "c2 = %.4g a/tau^2", type->name, out->c0, out->se0, out->c1,
+              out->se1, out->c2);
+  return 0;
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -191,37 +244,23 @@ int main(void)
     return 1;
   const int full = verify_tier_get() == VERIFY_TIER_FULL;
   const size_t blocks = full ? 1000000 : 100000;
-  double dt[4] = { 2.5e-4, 5e-4, 1e-3, 2e-3 }, mean[4], se[4];
-  for (int i = 0; i < 4; i++) {
-    shellbd_error err = { 0 };
-    char key[32];
-    snprintf(key, sizeof key, "weak-order-%d", i);
-    int status = mean_extension(dt[i], blocks, shellbd_seed_derive(1, key),
-                                &mean[i], &se[i], &err);
-    if (status != SHELLBD_OK) {
-      verify_error(run, "weak-order-limit", "3",
-                   err.message[0] ? err.message : shellbd_strerror(status));
-      return verify_end(run);
-    }
-    verify_info(run, "dt = %g (a = 2 k dt / zeta = %.2f): <|q|> = %.7f +- "
-                "%.2g a", dt[i], 2 * k_bond * dt[i] / zeta, mean[i], se[i]);
-  }
-  double c0, c1, c2, se0, se1, chi2;
-  if (!fit_quadratic(dt, mean, se, &c0, &c1, &c2, &se0, &se1, &chi2)) {
-    verify_error(run, "weak-order-limit", "3", "the fit failed");
-    return verify_end(run);
-  }
-  verify_info(run, "fit: c0 = %.8f +- %.2g a, c1 = %.4g +- %.2g a/tau, "
-              "c2 = %.4g a/tau^2", c0, se0, c1, se1, c2);
   double exact, quad_error;
   if (!exact_mean(&exact, &quad_error)) {
     verify_error(run, "weak-order-limit", "3", "quadrature failed");
     return verify_end(run);
   }
-  char method[240];
+  scheme_fit em, heun;
+  if (measure(run, shellbd_integrator_euler_maruyama, blocks,
+              "weak-order-limit", &em) != 0
+      || measure(run, &example_heun, blocks, "heun-weak-order-limit",
+                 &heun) != 0)
+    return verify_end(run);
+  char method[240], heun_method[240];
   snprintf(method, sizeof method, "dimer k = %g, l = %g, kT = %g, zeta = %g;"
            " <|q|> at dt = 2.5e-4 ... 2e-3 over %g tau each; weighted "
            "quadratic in dt", k_bond, rest, kT, zeta, 0.1 * blocks);
+  snprintf(heun_method, sizeof heun_method, "the same by the Heun step type "
+           "of docs/examples/heun.c, the same seeds");
   verify_report(run, &(verify_check) {
     .id = "weak-order-limit", .item = "3", .kind = VERIFY_CORRECTNESS,
     .compare = VERIFY_WITHIN,
@@ -230,8 +269,8 @@ int main(void)
     .method = method,
     .source = "quadrature of the Boltzmann law of the dimer",
     .derivation = "4 SE of the intercept + the quadrature error",
-    .unit = "a", .expected = exact, .tolerance = 4 * se0 + quad_error,
-    .measured = c0, .se = se0 });
+    .unit = "a", .expected = exact, .tolerance = 4 * em.se0 + quad_error,
+    .measured = em.c0, .se = em.se0 });
   verify_report(run, &(verify_check) {
     .id = "weak-order-slope", .item = "3", .kind = VERIFY_CORRECTNESS,
     .compare = VERIFY_ABOVE,
@@ -239,14 +278,51 @@ int main(void)
              "resolved",
     .method = method, .source = "first weak order: |slope| > 0",
     .derivation = "4 SE of the slope", .unit = "a/tau",
-    .expected = 0.0, .tolerance = 4 * se1, .measured = fabs(c1), .se = se1 });
+    .expected = 0.0, .tolerance = 4 * em.se1, .measured = fabs(em.c1),
+    .se = em.se1 });
   verify_report(run, &(verify_check) {
     .id = "weak-order-line", .item = "3", .kind = VERIFY_CORRECTNESS,
     .compare = VERIFY_WITHIN,
     .claim = "the four means follow c0 + c1 dt + c2 dt^2",
     .method = method, .source = "chi^2 of the weighted fit, 1 dof",
     .derivation = "chi^2 <= 10.8, the p = 0.001 point of chi^2(1)",
-    .unit = "", .expected = 0.0, .tolerance = 10.8, .measured = chi2,
+    .unit = "", .expected = 0.0, .tolerance = 10.8, .measured = em.chi2,
     .se = NAN });
+  verify_report(run, &(verify_check) {
+    .id = "heun-weak-order-limit", .item = "3", .kind = VERIFY_CORRECTNESS,
+    .compare = VERIFY_WITHIN,
+    .claim = "Heun: the dt -> 0 extrapolation of the mean extension is the "
+             "Boltzmann mean",
+    .method = heun_method,
+    .source = "quadrature of the Boltzmann law of the dimer",
+    .derivation = "4 SE of the intercept + the quadrature error",
+    .unit = "a", .expected = exact, .tolerance = 4 * heun.se0 + quad_error,
+    .measured = heun.c0, .se = heun.se0 });
+  verify_report(run, &(verify_check) {
+    .id = "heun-weak-order-line", .item = "3", .kind = VERIFY_CORRECTNESS,
+    .compare = VERIFY_WITHIN,
+    .claim = "Heun: the four means follow c0 + c1 dt + c2 dt^2",
+    .method = heun_method, .source = "chi^2 of the weighted fit, 1 dof",
+    .derivation = "chi^2 <= 10.8, the p = 0.001 point of chi^2(1)",
+    .unit = "", .expected = 0.0, .tolerance = 10.8, .measured = heun.chi2,
+    .se = NAN });
+  verify_report(run, &(verify_check) {
+    .id = "heun-weak-order-slope", .item = "3", .kind = VERIFY_CORRECTNESS,
+    .compare = VERIFY_WITHIN,
+    .claim = "Heun: the bias has no first-order term (second weak order)",
+    .method = heun_method,
+    .source = "weak order 2 for additive noise (Kloeden & Platen 15.1)",
+    .derivation = "4 SE of the slope", .unit = "a/tau", .expected = 0.0,
+    .tolerance = 4 * heun.se1, .measured = heun.c1, .se = heun.se1 });
+  double se_diff = sqrt(em.se1 * em.se1 + heun.se1 * heun.se1);
+  verify_report(run, &(verify_check) {
+    .id = "heun-weak-order-resolved", .item = "3",
+    .kind = VERIFY_CORRECTNESS, .compare = VERIFY_ABOVE,
+    .claim = "Euler-Maruyama's first-order term exceeds Heun's, resolved",
+    .method = "|c1| of Euler-Maruyama minus |c1| of Heun, the fits above",
+    .source = "first against second weak order",
+    .derivation = "4 SE of the difference (the two SEs in quadrature)",
+    .unit = "a/tau", .expected = 0.0, .tolerance = 4 * se_diff,
+    .measured = fabs(em.c1) - fabs(heun.c1), .se = se_diff });
   return verify_end(run);
 }

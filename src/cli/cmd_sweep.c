@@ -429,8 +429,10 @@ static int run_tasks(const cli_sweep_options *o, const char *workdir, int job,
     if (t % o->slice_count == o->slice && (t / o->slice_count) % jobs == (size_t) job)
       mine++;
   progress_state ps = { now_seconds(), 0, 0, mine ? mine : 1, job };
-  shellbd_sweep_control control = { &stop_requested, o->checkpoint_seconds,
-                                    o->progress ? report_progress : NULL, &ps };
+  shellbd_sweep_control control = {
+    .stop = &stop_requested, .checkpoint_seconds = o->checkpoint_seconds,
+    .progress = o->progress ? report_progress : NULL, .context = &ps
+  };
   for (size_t t = 0; t < total; t++) {
     if (t % o->slice_count != o->slice || (t / o->slice_count) % jobs != (size_t) job)
       continue;
@@ -539,7 +541,9 @@ int cli_sweep_prepare(const cli_sweep_options *o, const char *workdir,
         || mine.dt != saved.dt || mine.sample_every != saved.sample_every
         || mine.textbook_dt != saved.textbook_dt
         || mine.textbook_drift != saved.textbook_drift
-        || strcmp(mine.rng, saved.rng) != 0 || !same_interior(&mine, &saved))
+        || strcmp(mine.rng, saved.rng) != 0
+        || strcmp(mine.integrator, saved.integrator) != 0
+        || !same_interior(&mine, &saved))
       return cli_usage_error(cmd, "%s: holds a different study (plan.txt differs); "
                                   "use another --workdir", workdir);
     if (!o->resume)

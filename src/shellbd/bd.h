@@ -1,9 +1,11 @@
-/* shellbd/bd.h: Brownian dynamics, the Euler-Maruyama integration of Eq. 2,
+/* shellbd/bd.h: Brownian dynamics, the integration of Eq. 2,
  *   zeta dr/dt = -grad U + eta(t),   <eta eta> = 2 zeta kT delta(t - t'),
- * in textbook form, one step of dt:
+ * by a step type (integrator.h), by default Euler-Maruyama, in textbook
+ * form one step of dt:
  *   r <- r + (f(r) / zeta) dt + sqrt(2 kT dt / zeta) xi,   xi ~ N(0, 1)^3N.
- * The workspace owns the generator, the force array, the force evaluation
- * with its neighbour list, and the step's starting positions;
+ * The workspace owns the generator, the force arrays, the force evaluation
+ * with its neighbour list, and the step's starting positions: it computes
+ * the forces, the step type moves the beads from them;
  * shellbd_bd_step does no I/O and allocates nothing, unless the network's
  * bonds changed since the last step (its bonded pairs are then made again)
  * or the neighbour list outgrows its storage. */
@@ -13,6 +15,7 @@
 #include <stdint.h>
 #include <gsl/gsl_rng.h>
 #include "shellbd/forces.h"
+#include "shellbd/integrator.h"
 #include "shellbd/network.h"
 #include "shellbd/status.h"
 
@@ -42,6 +45,13 @@ typedef struct shellbd_bd shellbd_bd;
 shellbd_bd *shellbd_bd_alloc(const shellbd_network *net, const char *rng_name,
                              unsigned long seed, double skin,
                              shellbd_error *err);
+/* The same with step type `type` (integrator.h; shellbd_bd_alloc uses
+ * shellbd_integrator_euler_maruyama); the table must outlive the
+ * workspace. */
+shellbd_bd *shellbd_bd_alloc_with(const shellbd_network *net,
+                                  const shellbd_integrator_type *type,
+                                  const char *rng_name, unsigned long seed,
+                                  double skin, shellbd_error *err);
 /* Frees the workspace (its generator, forces and neighbour list, never the
  * network); NULL is a no-op. */
 void shellbd_bd_free(shellbd_bd *bd);
@@ -58,7 +68,7 @@ double shellbd_bd_skin_auto(double dt, double kT, double drag);
 /* SHELLBD_EINVAL for dt <= 0, drag <= 0, kT < 0 or non-finite values. */
 int shellbd_bd_params_check(const shellbd_bd_params *p, shellbd_error *err);
 
-/* One Euler-Maruyama step of r (3N, updated in place).  On a non-finite
+/* One step of r (3N, updated in place) by the workspace's step type.  On a non-finite
  * coordinate or a displacement above SHELLBD_BD_MAX_DISPLACEMENT it returns
  * SHELLBD_EBLOWUP naming the step and the bead, and leaves r as it was
  * before the step. */
@@ -76,6 +86,8 @@ void shellbd_bd_seek(shellbd_bd *bd, uint64_t stage, uint64_t step);
 unsigned long long shellbd_bd_steps(const shellbd_bd *bd);
 gsl_rng *shellbd_bd_rng(shellbd_bd *bd);
 const char *shellbd_bd_rng_name(const shellbd_bd *bd);
+/* The workspace's step type. */
+const shellbd_integrator_type *shellbd_bd_integrator(const shellbd_bd *bd);
 /* Forces and energy of the last step's starting point.  The step computes
  * forces only: the energy is computed on the first call after a step (one
  * more evaluation at that point), from the network the step was given,

@@ -51,6 +51,8 @@ typedef struct {
   double sample_every;  /* tau between samples in measured stages (1.0) */
   double skin;          /* neighbour-list skin, a (SHELLBD_SKIN_AUTO) */
   char rng[32];         /* generator (noise.h; SHELLBD_NOISE_DEFAULT) */
+  char integrator[32];  /* step type of every BD stage (integrator.h:
+                           the library's, by name; SHELLBD_INTEGRATOR_DEFAULT) */
   /* the step of textbook stages: the largest dt' <= textbook_dt with
    * |F| dt' <= textbook_drift that divides the stage's sampling interval */
   double textbook_dt;     /* tau' (5e-4, the zero stage's dt at drag 1) */

@@ -57,6 +57,7 @@ typedef struct {
   /* textbook time (spec.textbook_time; protocol.h): the step's bounds */
   double textbook_dt, textbook_drift;
   char rng[32];
+  char integrator[32];     /* step type (integrator.h; the library's name) */
   int nucleus;                     /* 1: every shell a nucleus (polymer.h) */
   shellbd_polymer_params polymer;  /* used when nucleus; polymer.shell is
                                       ignored (the shell's parameters are
