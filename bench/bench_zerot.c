@@ -111,7 +111,8 @@ int main(int argc, char **argv)
 
   memcpy(r_eu, net->r, dim * sizeof *r_eu);
   shellbd_bd *bd = shellbd_bd_alloc(net, SHELLBD_RNG_DEFAULT, 1, 0.3, &err);
-  shellbd_bd_params p = { SHELLBD_DT_DEFAULT, 1.0, 0.0, tension };
+  shellbd_bd_params p = { .dt = SHELLBD_DT_DEFAULT, .drag = 1.0, .kT = 0.0,
+                          .tension = tension };
   unsigned long long n_steps = (unsigned long long) steps;
   int st_e = bd != NULL ? SHELLBD_OK : SHELLBD_ENOMEM;
   t0 = cpu_seconds();

@@ -130,7 +130,8 @@ static double euler(const shellbd_network *net, int *ok)
     return NAN;
   }
   memcpy(r, net->r, dim * sizeof *r);
-  shellbd_bd_params p = { SHELLBD_DT_DEFAULT, 1.0, 0.0, 10.0 };
+  shellbd_bd_params p = { .dt = SHELLBD_DT_DEFAULT, .drag = 1.0, .kT = 0.0,
+                          .tension = 10.0 };
   long steps = (long) llround(100.0 / p.dt);
   int status = SHELLBD_OK;
   double t0 = cpu_seconds();

@@ -117,7 +117,8 @@ static void compute(const shellbd_network *net)
   shellbd_error err = { 0 };
   shellbd_bd *bd = shellbd_bd_alloc(net, "mt19937", 1, 0.3, &err);
   if (bd != NULL) {
-    shellbd_bd_params p = { 5e-4, 1.0, 1e-3, 1.5 };
+    shellbd_bd_params p = { .dt = 5e-4, .drag = 1.0, .kT = 1e-3,
+                            .tension = 1.5 };
     memcpy(r, net->r, 3 * n * sizeof *r);
     int status = shellbd_bd_step(bd, net, r, &p, &err);
     if (status != SHELLBD_OK

@@ -33,7 +33,7 @@ const char *shellbd_preset_name(int preset)
 
 shellbd_stage shellbd_preset_sim_stage(int preset, double kT)
 {
-  shellbd_stage stage = { 1.0, kT };
+  shellbd_stage stage = { .drag = 1.0, .kT = kT };
   if (preset == SHELLBD_PRESET_AUTHORS_CODE) {
     stage.drag = 1.0 / kT;
     stage.kT = 1.0;
@@ -43,7 +43,7 @@ shellbd_stage shellbd_preset_sim_stage(int preset, double kT)
 
 shellbd_stage shellbd_preset_zero_stage(int preset, double kT)
 {
-  shellbd_stage stage = { 1.0, 0.0 };
+  shellbd_stage stage = { .drag = 1.0, .kT = 0.0 };
   if (preset == SHELLBD_PRESET_AUTHORS_CODE)
     stage.kT = kT;
   return stage;

@@ -141,8 +141,9 @@ double shellbd_stability_estimate(int z_max, double k_bond, double k_exc,
 {
   size_t springs = z_max > 0 ? (size_t) z_max : 0;
   double k = (double) springs * (k_bond + k_exc);
-  shellbd_stability s = { k, SIZE_MAX, springs, springs,
-                          k > 0 ? 2.0 * drag / k : INFINITY };
+  shellbd_stability s = { .k_eff = k, .bead = SIZE_MAX, .bonds = springs,
+                          .contacts = springs,
+                          .dt_max = k > 0 ? 2.0 * drag / k : INFINITY };
   if (out != NULL)
     *out = s;
   return s.dt_max;

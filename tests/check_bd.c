@@ -89,7 +89,7 @@ START_TEST(test_dimer_variance) {
   const double v_euler = (kT / k) / (1 - c), v_cont = kT / k;
   shellbd_network *net = dimer(k);
   shellbd_bd *bd = bd_for(net, 2385);
-  shellbd_bd_params p = {dt, zeta, kT, 0.0};
+  shellbd_bd_params p = { .dt = dt, .drag = zeta, .kT = kT, .tension = 0.0 };
   double r[6];
   memcpy(r, net->r, sizeof r);
   for (int s = 0; s < 200; s++) step_ok(bd, net, r, &p);  /* a^200 ~ 1e-19 */
@@ -152,7 +152,7 @@ START_TEST(test_dimer_midpoint) {
   const double zeta = 1.7, k = 2.385, dt = 0.0713, kT = 0.0241;
   shellbd_network *net = dimer(k);
   shellbd_bd *bd = bd_for(net, 57);
-  shellbd_bd_params p = {dt, zeta, kT, 0.0};
+  shellbd_bd_params p = { .dt = dt, .drag = zeta, .kT = kT, .tension = 0.0 };
   double r[6];
   memcpy(r, net->r, sizeof r);
   enum { W = 4000, LAG = 100 };
@@ -206,7 +206,7 @@ START_TEST(test_free_noise) {
   net->pole_max = 1;
   const double zeta = 0.73, kT = 0.0385, dt = 0.0123;
   shellbd_bd *bd = bd_for(net, 99);
-  shellbd_bd_params p = {dt, zeta, kT, 0.0};
+  shellbd_bd_params p = { .dt = dt, .drag = zeta, .kT = kT, .tension = 0.0 };
   double r[6], before[6];
   memcpy(r, net->r, sizeof r);
   enum { n = 300000 };
@@ -250,7 +250,7 @@ START_TEST(test_drift) {
   net->pole_max = 1;
   const double F = 2.385, dt = 5e-4, zeta = 1.7;
   shellbd_bd *bd = bd_for(net, 3);
-  shellbd_bd_params p = {dt, zeta, 0.0, F};
+  shellbd_bd_params p = { .dt = dt, .drag = zeta, .kT = 0.0, .tension = F };
   double r[6];
   memcpy(r, net->r, sizeof r);
   step_ok(bd, net, r, &p);
@@ -285,7 +285,7 @@ START_TEST(test_dimer_contraction) {
   const double k = 2.385, zeta = 1.7, dt = 0.0713;
   shellbd_network *net = dimer(k);
   shellbd_bd *bd = bd_for(net, 1);
-  shellbd_bd_params p = {dt, zeta, 0.0, 0.0};
+  shellbd_bd_params p = { .dt = dt, .drag = zeta, .kT = 0.0, .tension = 0.0 };
   double r[6];
   memcpy(r, net->r, sizeof r);
   const double a = 1 - 2 * k * dt / zeta;
@@ -331,7 +331,8 @@ START_TEST(test_determinism) {
   shellbd_network *net = small_shell();
   const size_t n3 = 3 * net->n_beads;
   double *a = malloc(n3 * sizeof *a), *b = malloc(n3 * sizeof *b);
-  shellbd_bd_params p = {5e-4, 1.0, 0.3, 2.385};
+  shellbd_bd_params p = { .dt = 5e-4, .drag = 1.0, .kT = 0.3,
+                          .tension = 2.385 };
   run(net, 7, &p, 300, a);
   run(net, 7, &p, 300, b);
   ck_assert(memcmp(a, b, n3 * sizeof *a) == 0);
@@ -378,7 +379,8 @@ START_TEST(test_step_forces) {
   ck_assert_ptr_nonnull(shellbd_bd_rng(bd));
   ck_assert_str_eq(gsl_rng_name(shellbd_bd_rng(bd)), SHELLBD_RNG_DEFAULT);
   ck_assert_uint_eq(shellbd_bd_steps(bd), 0);
-  shellbd_bd_params p = {5e-4, 1.0, 0.1, 2.385};
+  shellbd_bd_params p = { .dt = 5e-4, .drag = 1.0, .kT = 0.1,
+                          .tension = 2.385 };
   for (int s = 0; s < 20; s++) {
     memcpy(r0, r, n3 * sizeof *r);
     step_ok(bd, net, r, &p);
@@ -432,7 +434,8 @@ START_TEST(test_blowup) {
   shellbd_bd *bd = bd_for(net, 1);
   double r[39], saved[39];
   memcpy(r, net->r, sizeof r);
-  shellbd_bd_params p = {5e-4, 1.0, 1e-4, 1.0};
+  shellbd_bd_params p = { .dt = 5e-4, .drag = 1.0, .kT = 1e-4,
+                          .tension = 1.0 };
   for (int s = 0; s < 17; s++) step_ok(bd, net, r, &p);
   memcpy(saved, r, sizeof r);
   p.tension = 2000.0;
@@ -652,7 +655,8 @@ START_TEST(test_seek_resume) {
   const size_t n3 = 3 * net->n_beads;
   double *a = malloc(n3 * sizeof *a), *b = malloc(n3 * sizeof *b);
   double *c = malloc(n3 * sizeof *c);
-  shellbd_bd_params p = {5e-4, 1.0, 0.3, 2.385};
+  shellbd_bd_params p = { .dt = 5e-4, .drag = 1.0, .kT = 0.3,
+                          .tension = 2.385 };
   generator = SHELLBD_NOISE_PHILOX;
   run(net, 7, &p, 300, a);
   shellbd_bd *bd = bd_for(net, 7);

@@ -658,7 +658,7 @@ START_TEST(test_box_poles) {
   ck_assert_ptr_nonnull(net);
   for (size_t i = 0; i < 4; i++)
     for (int d = 0; d < 3; d++) net->r[(size_t)d * 4 + i] = xyz[i][d];
-  shellbd_build_box box = {4.0, 4.0};
+  shellbd_build_box box = { .lx = 4.0, .ly = 4.0 };
   size_t lo, hi;
   shellbd_build_box_poles(net, &box, &lo, &hi);
   ck_assert_uint_eq(lo, 1); /* 1.1^2 = 1.21 < 1^2 + 0.81 */

@@ -63,7 +63,8 @@ static void deform(shellbd_network *net, double tension, int steps)
   shellbd_error err = { 0 };
   shellbd_bd *bd = shellbd_bd_alloc(net, SHELLBD_RNG_DEFAULT, 1, 0.3, &err);
   ck_assert_ptr_nonnull(bd);
-  shellbd_bd_params p = { 5e-4, 1.0, 0.0, tension };
+  shellbd_bd_params p = { .dt = 5e-4, .drag = 1.0, .kT = 0.0,
+                          .tension = tension };
   for (int k = 0; k < steps; k++)
     ck_assert_msg(shellbd_bd_step(bd, net, net->r, &p, &err) == SHELLBD_OK,
                   "%s", err.message);

@@ -371,7 +371,8 @@ START_TEST(test_bd_schedule) {
   shellbd_network *net = tu_short_shell(250, 5);
   const size_t n = net->n_beads;
   static const double skins[] = {0.0, 0.1, 0.3, 1.0};
-  const shellbd_bd_params p = {5e-4, 1.0, 0.3, 2.385};
+  const shellbd_bd_params p = { .dt = 5e-4, .drag = 1.0, .kT = 0.3,
+                                .tension = 2.385 };
   double *r[4];
   size_t rebuilds[4];
   for (int s = 0; s < 4; s++) {

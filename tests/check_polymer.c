@@ -385,8 +385,9 @@ START_TEST(test_tether_by_hand) {
   gsl_rng_set(rng, 97);
   shellbd_error err = {0};
   /* margin 1 around radius 5: beads 6, 7, 8 eligible, 9 (|r| = 4.2) not */
-  shellbd_link_params link = {SHELLBD_BOND_PULL, 213.7, SHELLBD_REST_FIXED,
-                              0.9};
+  shellbd_link_params link = { .kind = SHELLBD_BOND_PULL, .stiffness = 213.7,
+                                .rest_rule = SHELLBD_REST_FIXED,
+                                .rest_length = 0.9 };
   shellbd_network *net = tether_network();
   ck_assert_int_eq(shellbd_polymer_tether(net, 3, 5.0, 1.0, &link, rng, &err),
                    SHELLBD_OK);

@@ -176,7 +176,7 @@ START_TEST(test_dimer_limits)
   shellbd_error err = { 0 };
   shellbd_bd *bd = shellbd_bd_alloc(net, SHELLBD_RNG_DEFAULT, 1, 0.3, &err);
   ck_assert_ptr_nonnull(bd);
-  shellbd_bd_params p = { dt, zeta, 0.0, 0.0 };
+  shellbd_bd_params p = { .dt = dt, .drag = zeta, .kT = 0.0, .tension = 0.0 };
   double r[6];
   memcpy(r, net->r, sizeof r);
   int status = SHELLBD_OK;

@@ -194,7 +194,8 @@ static int run_kt(const shellbd_network *net, shellbd_zerot *z,
     goto done;
   }
   memcpy(r, start, dim * sizeof *r);
-  shellbd_bd_params p = { SHELLBD_DT_DEFAULT, 1.0, kT, tension };
+  shellbd_bd_params p = { .dt = SHELLBD_DT_DEFAULT, .drag = 1.0, .kT = kT,
+                          .tension = tension };
   out->worst_residual = 0;
   out->first_off = NAN;
   out->energy_shift = 0;

@@ -671,7 +671,8 @@ static int run_bd(int argc, char **argv, const char *command)
   if (o.noise_output != NULL && strcmp(o.noise_output, o.output) == 0)
     return cli_usage_error(cmd, "--noise-output: '%s' is also the -o file",
                            o.output);
-  shellbd_bd_params bp = { o.dt, o.drag, o.kT, o.tension };
+  shellbd_bd_params bp = { .dt = o.dt, .drag = o.drag, .kT = o.kT,
+                           .tension = o.tension };
   shellbd_error err = { 0 };
   if (shellbd_bd_params_check(&bp, &err) != SHELLBD_OK)
     return cli_usage_error(cmd, "%s", err.message);
