@@ -503,12 +503,12 @@ int shellbd_build_connect(shellbd_network *net, double k_bond, size_t *added,
   return SHELLBD_OK;
 }
 
-static int record(shellbd_network *net, const shellbd_build_params *p)
+int shellbd_build_record(shellbd_meta *m, const shellbd_build_params *p,
+                         const char *model)
 {
-  shellbd_meta *m = net->meta;
   int status = SHELLBD_OK;
   status |= shellbd_meta_setf(m, "library", "shellbd %s", shellbd_version());
-  status |= shellbd_meta_set(m, "model", "shell");
+  status |= shellbd_meta_set(m, "model", model);
   status |= shellbd_meta_setf(m, "build.beads", "%zu", p->beads);
   status |= shellbd_meta_set_double(m, "radius", p->radius);
   status |= shellbd_meta_setf(m, "build.z", "%d", p->z);
@@ -614,7 +614,7 @@ int shellbd_build_shell(const shellbd_build_params *p, shellbd_network **out,
       shellbd_build_box_poles(net, &box, &net->pole_min, &net->pole_max);
     else
       shellbd_network_find_poles(net, net->r, &net->pole_min, &net->pole_max);
-    status = record(net, p);
+    status = shellbd_build_record(net->meta, p, "shell");
     if (status == SHELLBD_OK)
       status = record_code(net, p, &box);
     if (status == SHELLBD_OK)

@@ -728,26 +728,15 @@ static int record(shellbd_network *net, const shellbd_polymer_params *p,
                   size_t connect_bonds)
 {
   shellbd_meta *m = net->meta;
-  const shellbd_build_params *b = &p->shell;
-  int status = SHELLBD_OK;
-  status |= shellbd_meta_setf(m, "library", "shellbd %s", shellbd_version());
-  status |= shellbd_meta_set(m, "model", "nucleus");
-  status |= shellbd_meta_setf(m, "build.beads", "%zu", b->beads);
-  status |= shellbd_meta_set_double(m, "radius", b->radius);
-  status |= shellbd_meta_setf(m, "build.z", "%d", b->z);
-  status |= shellbd_meta_setf(m, "build.zmax", "%d", b->z_max);
-  status |= shellbd_meta_set_double(m, "build.kbond", b->k_bond);
-  status |= shellbd_meta_set_double(m, "build.kexc", b->k_exc);
-  status |= shellbd_meta_set_double(m, "build.tau_build", b->tau_build);
-  status |= shellbd_meta_set_double(m, "build.dt", b->dt);
-  status |= shellbd_meta_set_double(m, "build.annulus_start", b->annulus_start);
-  status |= shellbd_meta_set_double(m, "build.annulus_step", b->annulus_step);
-  status |= shellbd_meta_setf(m, "seed", "%lu", b->seed);
-  status |= shellbd_meta_set(m, "rng", b->rng ? b->rng : SHELLBD_RNG_DEFAULT);
-  status |= shellbd_meta_setf(m, "build.connectivity_bonds", "%zu",
-                              connect_bonds);
+  /* the shell's construction, then the interior's (the same keys as an
+   * empty shell's file) */
+  int status = shellbd_build_record(m, &p->shell, "nucleus");
+  if (status == SHELLBD_OK
+      && shellbd_meta_setf(m, "build.connectivity_bonds", "%zu",
+                           connect_bonds) != SHELLBD_OK)
+    status = SHELLBD_ENOMEM;
   if (status != SHELLBD_OK)
-    return SHELLBD_ENOMEM;
+    return status;
   return shellbd_nucleus_params_record(m, p);
 }
 

@@ -11,49 +11,24 @@
  *           run is left as it was.
  *
  * The run: an octahedron of 6 beads, its 12 edges bonded (the run of
- * fuzz/fuzz_checkpoint.c), 20 unsampled steps then 40 sampled every 10,
+ * fuzz/fuzz_checkpoint.c, defined in fuzz/checkpoint_run.h), 20 unsampled
+ * steps then 40 sampled every 10,
  * tension 1.5, seed 7, mt19937 (a generator whose state the checkpoint
  * carries).  Stopped after 35 steps: in the sampled stage, 1 sample. */
 #define _GNU_SOURCE /* open_memstream, fmemopen */
 #include "shellbd.h"
 #include "testutil.h"
+#include "../fuzz/checkpoint_run.h"
 
 static shellbd_network *octahedron(void) {
-  static const double vertex[6][3] = { { 1, 0, 0 },  { -1, 0, 0 },
-                                       { 0, 1, 0 },  { 0, -1, 0 },
-                                       { 0, 0, 1 },  { 0, 0, -1 } };
-  shellbd_network *net = shellbd_network_alloc(6);
+  shellbd_network *net = checkpoint_run_network();
   ck_assert_ptr_nonnull(net);
-  for (size_t i = 0; i < 6; i++)
-    for (size_t c = 0; c < 3; c++) net->r[c * 6 + i] = vertex[i][c];
-  for (size_t i = 0; i < 6; i++)
-    for (size_t j = i + 1; j < 6; j++)
-      if (!(j == i + 1 && i % 2 == 0))
-        ck_assert_int_eq(shellbd_network_add_bond(net, i, j, sqrt(2.0), 10.0,
-                                                  SHELLBD_BOND_HARMONIC,
-                                                  SHELLBD_ORIGIN_SHELL),
-                         SHELLBD_OK);
-  net->pole_max = 0;
-  net->pole_min = 1;
   return net;
 }
 
 static shellbd_protocol *fixed_run(const shellbd_network *net) {
-  shellbd_protocol_params p;
-  shellbd_protocol_params_init(&p);
-  p.n_stages = 2;
-  p.stage[0] = (shellbd_stage_spec) { .name = "sim", .duration = 0.01,
-                                      .drag = 1.0, .kT = 1e-3,
-                                      .time_scale = 1.0 };
-  p.stage[1] = (shellbd_stage_spec) { .name = "window", .duration = 0.02,
-                                      .drag = 1.0, .kT = 1e-3, .measure = 1,
-                                      .time_scale = 1.0 };
-  p.dt = 5e-4;
-  p.sample_every = 5e-3;
-  p.skin = 0.3;
-  snprintf(p.rng, sizeof p.rng, "%s", "mt19937");
   shellbd_error err = { 0 };
-  shellbd_protocol *run = shellbd_protocol_alloc(net, NULL, &p, 1.5, 7, &err);
+  shellbd_protocol *run = checkpoint_run_alloc(net, &err);
   ck_assert_msg(run != NULL, "%s", err.message);
   return run;
 }

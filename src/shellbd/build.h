@@ -37,6 +37,7 @@
 #define SHELLBD_BUILD_H
 
 #include <gsl/gsl_rng.h>
+#include "shellbd/meta.h"
 #include "shellbd/network.h"
 #include "shellbd/status.h"
 
@@ -113,6 +114,11 @@ int shellbd_build_relax_confined(shellbd_network *net, size_t confined,
 int shellbd_build_settle(shellbd_network *net, unsigned long steps,
                          double dt, double drag,
                          const shellbd_build_box *box, shellbd_error *err);
+/* The construction's record in m: library, model (the network's kind,
+ * "shell" or "nucleus"), the build.* parameters of p, radius, seed, rng,
+ * in that order.  SHELLBD_OK or SHELLBD_ENOMEM. */
+int shellbd_build_record(shellbd_meta *m, const shellbd_build_params *p,
+                         const char *model);
 /* The poles of the box rule: the shell beads nearest to (-lx/2, 0, 0) and
  * (lx/2, 0, 0). */
 void shellbd_build_box_poles(const shellbd_network *net,
