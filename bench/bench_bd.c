@@ -284,9 +284,9 @@ static int measure_rng(const shellbd_network *net, const char *config,
   }
   shellbd_bd *bd = shellbd_bd_alloc(net, rng_name, 1, skin, &err);
   shellbd_noise *floor_rng = shellbd_noise_alloc(rng_name, 2, &err);
-  shellbd_neighbours *twin = shellbd_forces_neighbours_alloc(net, skin);
+  shellbd_neighbours *twin = shellbd_forces_neighbours_alloc(net, skin, NULL);
   shellbd_forces_merged *merged = shellbd_forces_merged_alloc(net, skin, &err);
-  shellbd_neighbours *all = shellbd_forces_neighbours_alloc(net, skin);
+  shellbd_neighbours *all = shellbd_forces_neighbours_alloc(net, skin, NULL);
   double *r = malloc(3 * n * sizeof *r), *buf = malloc(3 * n * sizeof *buf);
   int status = 1;
   shellbd_neighbours *nl =

@@ -98,7 +98,7 @@ static void compute(const shellbd_network *net)
 
   double *f = malloc(3 * n * sizeof *f);
   double *r = malloc(3 * n * sizeof *r);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3, NULL);
   if (f == NULL || r == NULL || nl == NULL)
     goto done;
   shellbd_energy e_cells, e_pairs;

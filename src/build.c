@@ -258,11 +258,15 @@ int shellbd_build_relax_confined(shellbd_network *net, size_t confined,
                              "relaxation: box checks need a box");
   size_t n = net->n_beads;
   double *f = malloc(3 * n * sizeof *f);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  shellbd_error nl_err = { 0 };
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3, &nl_err);
   if (f == NULL || nl == NULL) {
     free(f);
     shellbd_neighbours_free(nl);
-    return shellbd_error_set(err, SHELLBD_ENOMEM, "relaxation: out of memory");
+    return nl == NULL ? shellbd_error_set(err, nl_err.status, "relaxation: "
+                                          "%s", nl_err.message)
+                      : shellbd_error_set(err, SHELLBD_ENOMEM,
+                                          "relaxation: out of memory");
   }
   unsigned long steps = (unsigned long) llround(tau / dt);
   double half = 0.5 * tau;
@@ -307,12 +311,15 @@ int shellbd_build_settle(shellbd_network *net, unsigned long steps,
                              "post-bond steps: drag and dt must be > 0");
   size_t n = net->n_beads;
   double *f = malloc(3 * n * sizeof *f);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  shellbd_error nl_err = { 0 };
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3, &nl_err);
   if (f == NULL || nl == NULL) {
     free(f);
     shellbd_neighbours_free(nl);
-    return shellbd_error_set(err, SHELLBD_ENOMEM,
-                             "post-bond steps: out of memory");
+    return nl == NULL ? shellbd_error_set(err, nl_err.status, "post-bond "
+                                          "steps: %s", nl_err.message)
+                      : shellbd_error_set(err, SHELLBD_ENOMEM,
+                                          "post-bond steps: out of memory");
   }
   double mobility_dt = dt / drag;
   int status = SHELLBD_OK;

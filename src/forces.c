@@ -215,12 +215,13 @@ int shellbd_forces_compute(const shellbd_network *net, const double *r,
 }
 
 shellbd_neighbours *shellbd_forces_neighbours_alloc(const shellbd_network *net,
-                                                    double skin)
+                                                    double skin,
+                                                    shellbd_error *err)
 {
   double cutoff = shellbd_network_max_contact(net);
   if (!(cutoff > 0))
     cutoff = 1.0; /* no repulsion at all: any positive cutoff is correct */
-  return shellbd_neighbours_alloc(net->n_beads, cutoff, skin);
+  return shellbd_neighbours_alloc(net->n_beads, cutoff, skin, err);
 }
 
 double shellbd_forces_max_norm(size_t n_beads, const double *f)

@@ -171,9 +171,14 @@ shellbd_forces_merged *shellbd_forces_merged_alloc(const shellbd_network *net,
     return NULL;
   }
   m->n = net->n_beads;
-  m->nl = shellbd_forces_neighbours_alloc(net, skin);
+  m->nl = shellbd_forces_neighbours_alloc(net, skin, err);
+  if (m->nl == NULL) {
+    shellbd_forces_merged_free(m);
+    shellbd_error_prefix(err, "forces");
+    return NULL;
+  }
   m->bonded_start = malloc((m->n + 1) * sizeof *m->bonded_start);
-  if (m->nl == NULL || m->bonded_start == NULL) {
+  if (m->bonded_start == NULL) {
     shellbd_forces_merged_free(m);
     shellbd_error_set(err, SHELLBD_ENOMEM, "forces: out of memory");
     return NULL;

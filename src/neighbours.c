@@ -47,14 +47,28 @@ struct shellbd_neighbours {
 };
 
 shellbd_neighbours *shellbd_neighbours_alloc(size_t n_beads, double cutoff,
-                                             double skin)
+                                             double skin, shellbd_error *err)
 {
-  if (n_beads == 0 || !(cutoff > 0) || !(skin >= 0) || !isfinite(cutoff)
-      || !isfinite(skin))
+  if (n_beads == 0) {
+    shellbd_error_set(err, SHELLBD_EINVAL, "neighbour list: no beads");
     return NULL;
+  }
+  if (!(cutoff > 0) || !isfinite(cutoff)) {
+    shellbd_error_set(err, SHELLBD_EINVAL, "neighbour list: cutoff must be "
+                      "> 0 and finite, got %g", cutoff);
+    return NULL;
+  }
+  if (!(skin >= 0) || !isfinite(skin)) {
+    shellbd_error_set(err, SHELLBD_EINVAL, "neighbour list: skin must be "
+                      ">= 0 and finite, got %g", skin);
+    return NULL;
+  }
   shellbd_neighbours *nl = calloc(1, sizeof *nl);
-  if (nl == NULL)
+  if (nl == NULL) {
+    shellbd_error_set(err, SHELLBD_ENOMEM, "neighbour list: %zu beads: out "
+                      "of memory", n_beads);
     return NULL;
+  }
   nl->n = n_beads;
   nl->cutoff = cutoff;
   nl->skin = skin;
@@ -73,6 +87,8 @@ shellbd_neighbours *shellbd_neighbours_alloc(size_t n_beads, double cutoff,
       || nl->cell_beads == NULL || nl->cell_r == NULL || nl->run_start == NULL
       || nl->first == NULL || nl->second == NULL || nl->scratch == NULL) {
     shellbd_neighbours_free(nl);
+    shellbd_error_set(err, SHELLBD_ENOMEM, "neighbour list: %zu beads: out "
+                      "of memory", n_beads);
     return NULL;
   }
   return nl;

@@ -456,12 +456,16 @@ static int relax_ramp(shellbd_network *net, int origin, double k_full,
   if (steps == 0)
     return SHELLBD_OK;
   double *f = malloc(3 * n * sizeof *f);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, RELAX_SKIN);
+  shellbd_error nl_err = { 0 };
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, RELAX_SKIN,
+                                                           &nl_err);
   if (f == NULL || nl == NULL) {
     free(f);
     shellbd_neighbours_free(nl);
-    return shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory",
-                             stage);
+    return nl == NULL ? shellbd_error_set(err, nl_err.status, "%s: %s", stage,
+                                          nl_err.message)
+                      : shellbd_error_set(err, SHELLBD_ENOMEM,
+                                          "%s: out of memory", stage);
   }
   int status = SHELLBD_OK;
   for (unsigned long s = 1; s <= steps; s++) {

@@ -57,9 +57,13 @@ int shellbd_stability_bound(const shellbd_network *net, const double *r,
   double *k_eff = calloc(n, sizeof *k_eff);
   size_t *bonds = calloc(n, sizeof *bonds);
   size_t *contacts = calloc(n, sizeof *contacts);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.0);
+  shellbd_error nl_err = { 0 };
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.0, &nl_err);
   int status = SHELLBD_OK;
-  if (k_eff == NULL || bonds == NULL || contacts == NULL || nl == NULL)
+  if (nl == NULL)
+    status = shellbd_error_set(err, nl_err.status, "stability: %s",
+                               nl_err.message);
+  else if (k_eff == NULL || bonds == NULL || contacts == NULL)
     status = shellbd_error_set(err, SHELLBD_ENOMEM,
                                "stability: %zu beads: out of memory", n);
   if (status == SHELLBD_OK) {

@@ -419,7 +419,7 @@ START_TEST(test_cells_two_species) {
   shellbd_network_find_poles(net, net->r, &net->pole_min, &net->pole_max);
   /* (1.37 + 1.37) / 2 is exact; 4 eps allows another evaluation */
   ck_assert_close(shellbd_network_max_contact(net), 1.37, 4 * DBL_EPSILON);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.2);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.2, NULL);
   ck_assert_ptr_nonnull(nl);
   double *r = malloc(3 * n * sizeof *r);
   memcpy(r, net->r, 3 * n * sizeof *r);
@@ -445,7 +445,7 @@ START_TEST(test_cells_match_all_pairs) {
   ck_assert_int_eq(shellbd_forces_compute(net, net->r, 0.0, NULL, NULL, &e),
                    SHELLBD_OK);
   ck_assert_double_gt(e.repulsion, 0.0);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, skin);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, skin, NULL);
   ck_assert_ptr_nonnull(nl);
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 1000 + (unsigned long)_i);
@@ -479,7 +479,7 @@ END_TEST
 START_TEST(test_skin_keeps_list) {
   shellbd_network *net = tu_short_shell(250, 91);
   const size_t n = net->n_beads;
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3, NULL);
   ck_assert_ptr_nonnull(nl);
   double *r = malloc(3 * n * sizeof *r), *dir = malloc(3 * n * sizeof *dir);
   memcpy(r, net->r, 3 * n * sizeof *r);
@@ -533,7 +533,7 @@ START_TEST(test_skin_adversarial) {
   set_bead(net, 3, 0.0, 4.0, 1.29);    /* D */
   set_bead(net, 4, 6.0, -3.0, 5.0);    /* far away: a large bounding box */
   set_bead(net, 5, -4.0, 7.0, -2.0);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3, NULL);
   ck_assert_ptr_nonnull(nl);
   double r[18], f[18];
   memcpy(r, net->r, sizeof r);
@@ -612,7 +612,7 @@ START_TEST(test_neighbours_brute_force) {
     }
     for (int pass = 0; pass < 2; pass++) {
       const double cutoff = 1.1, skin = pass ? 0.25 : 0.0;
-      shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin);
+      shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin, NULL);
       ck_assert_ptr_nonnull(nl);
       ck_assert_int_eq(shellbd_neighbours_update(nl, r), SHELLBD_OK);
       ck_assert_uint_eq(shellbd_neighbours_rebuilds(nl), 1);
@@ -628,7 +628,7 @@ START_TEST(test_neighbours_rebuilds) {
   enum { n = 50 };
   double r[3 * n];
   for (size_t k = 0; k < 3 * n; k++) r[k] = 0.137 * (double)((k * 7919) % 31);
-  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, 1.0, 0.0);
+  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, 1.0, 0.0, NULL);
   ck_assert_ptr_nonnull(nl);
   ck_assert_uint_eq(shellbd_neighbours_rebuilds(nl), 0);
   for (int k = 1; k <= 5; k++) {
@@ -636,7 +636,7 @@ START_TEST(test_neighbours_rebuilds) {
     ck_assert_uint_eq(shellbd_neighbours_rebuilds(nl), (size_t)k);
   }
   shellbd_neighbours_free(nl);
-  nl = shellbd_neighbours_alloc(n, 1.0, 0.4);
+  nl = shellbd_neighbours_alloc(n, 1.0, 0.4, NULL);
   ck_assert_ptr_nonnull(nl);
   ck_assert_int_eq(shellbd_neighbours_update(nl, r), SHELLBD_OK);
   ck_assert_int_eq(shellbd_neighbours_update(nl, r), SHELLBD_OK);
@@ -660,13 +660,13 @@ START_TEST(test_neighbours_rebuilds) {
 END_TEST
 
 START_TEST(test_neighbours_bad_args) {
-  ck_assert_ptr_null(shellbd_neighbours_alloc(10, 0.0, 0.3));
-  ck_assert_ptr_null(shellbd_neighbours_alloc(10, -1.0, 0.3));
-  ck_assert_ptr_null(shellbd_neighbours_alloc(10, NAN, 0.3));
-  ck_assert_ptr_null(shellbd_neighbours_alloc(10, INFINITY, 0.3));
-  ck_assert_ptr_null(shellbd_neighbours_alloc(10, 1.0, -0.1));
-  ck_assert_ptr_null(shellbd_neighbours_alloc(10, 1.0, NAN));
-  shellbd_neighbours *nl = shellbd_neighbours_alloc(10, 1.0, 0.0);
+  ck_assert_ptr_null(shellbd_neighbours_alloc(10, 0.0, 0.3, NULL));
+  ck_assert_ptr_null(shellbd_neighbours_alloc(10, -1.0, 0.3, NULL));
+  ck_assert_ptr_null(shellbd_neighbours_alloc(10, NAN, 0.3, NULL));
+  ck_assert_ptr_null(shellbd_neighbours_alloc(10, INFINITY, 0.3, NULL));
+  ck_assert_ptr_null(shellbd_neighbours_alloc(10, 1.0, -0.1, NULL));
+  ck_assert_ptr_null(shellbd_neighbours_alloc(10, 1.0, NAN, NULL));
+  shellbd_neighbours *nl = shellbd_neighbours_alloc(10, 1.0, 0.0, NULL);
   ck_assert_ptr_nonnull(nl);
   shellbd_neighbours_free(nl);
   /* forces over a neighbour list see a non-finite coordinate */
@@ -674,13 +674,23 @@ START_TEST(test_neighbours_bad_args) {
   set_bead(net, 0, 0.1, 0.2, 0.3);
   set_bead(net, 1, 0.5, 0.2, 0.3);
   set_bead(net, 2, NAN, 0.2, 0.3);
-  nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  nl = shellbd_forces_neighbours_alloc(net, 0.3, NULL);
   ck_assert_ptr_nonnull(nl);
   double f[9];
   ck_assert_int_eq(shellbd_forces_compute(net, net->r, 0.0, nl, f, NULL),
                    SHELLBD_EBLOWUP);
   shellbd_neighbours_free(nl);
-  ck_assert_ptr_null(shellbd_forces_neighbours_alloc(net, -0.3));
+  ck_assert_ptr_null(shellbd_forces_neighbours_alloc(net, -0.3, NULL));
+  /* the reason is named (the _alloc convention, status.h), not reported
+   * as a lack of memory */
+  shellbd_error err = { 0 };
+  ck_assert_ptr_null(shellbd_forces_neighbours_alloc(net, -0.3, &err));
+  ck_assert_int_eq(err.status, SHELLBD_EINVAL);
+  ck_assert_msg(strstr(err.message, "skin") != NULL, "%s", err.message);
+  err = (shellbd_error) { 0 };
+  ck_assert_ptr_null(shellbd_neighbours_alloc(10, NAN, 0.3, &err));
+  ck_assert_int_eq(err.status, SHELLBD_EINVAL);
+  ck_assert_msg(strstr(err.message, "cutoff") != NULL, "%s", err.message);
   shellbd_network_free(net);
 }
 END_TEST

@@ -225,7 +225,7 @@ START_TEST(test_follows_bonds) {
   shellbd_network *net = tu_short_shell(250, 77);
   const size_t n = net->n_beads;
   shellbd_forces_merged *m = merged_alloc(net, 0.3);
-  shellbd_neighbours *plain = shellbd_forces_neighbours_alloc(net, 0.3);
+  shellbd_neighbours *plain = shellbd_forces_neighbours_alloc(net, 0.3, NULL);
   ck_assert_ptr_nonnull(plain);
   assert_same_as_all_pairs(net, net->r, 0.0, m, "as built", 0);
   /* two non-bonded pairs in contact */

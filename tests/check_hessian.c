@@ -308,7 +308,7 @@ START_TEST(test_neighbour_list_identical)
 {
   shellbd_network *net = built_shell(80, 9);
   deform(net, 12.5, 500);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3, NULL);
   shellbd_hessian *a = shellbd_hessian_alloc(net->n_beads);
   shellbd_hessian *b = shellbd_hessian_alloc(net->n_beads);
   ck_assert_int_eq(shellbd_hessian_compute(a, net, net->r, NULL, NULL),
@@ -672,7 +672,7 @@ START_TEST(test_errors)
   ck_assert_int_eq(shellbd_hessian_compute(h, net, net->r, NULL, &err),
                    SHELLBD_OK);
   /* A neighbour list that cannot update (a non-finite position). */
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3, NULL);
   net->r[5] = NAN;
   ck_assert_int_eq(shellbd_hessian_compute(h, net, net->r, nl, &err),
                    SHELLBD_EBLOWUP);

@@ -142,7 +142,7 @@ START_TEST(test_walk_shell) {
   shellbd_network *net = tu_short_shell(250, 23 + (unsigned long)_i);
   const size_t n = net->n_beads;
   const double cutoff = shellbd_network_max_contact(net);
-  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin);
+  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin, NULL);
   ck_assert_ptr_nonnull(nl);
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 2385 + (unsigned long)_i);
@@ -193,7 +193,7 @@ START_TEST(test_walk_drift) {
     v[n + i] = 0.0137 * y;
     v[2 * n + i] = 0.0137 * z;
   }
-  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin);
+  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin, NULL);
   ck_assert_ptr_nonnull(nl);
   walk_check w;
   walk_init(&w, n, cutoff, skin);
@@ -240,7 +240,7 @@ START_TEST(test_walk_converging_pairs) {
       r[c * n + b] = centre[c] - 0.5 * start * u[3 * p + c];
     }
   }
-  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin);
+  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin, NULL);
   ck_assert_ptr_nonnull(nl);
   walk_check w;
   walk_init(&w, n, cutoff, skin);
@@ -271,7 +271,7 @@ START_TEST(test_walk_dense) {
   gsl_rng_set(rng, 1234);
   double *r = malloc(3 * n * sizeof *r);
   for (size_t k = 0; k < 3 * n; k++) r[k] = 2.1 * gsl_rng_uniform(rng);
-  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin);
+  shellbd_neighbours *nl = shellbd_neighbours_alloc(n, cutoff, skin, NULL);
   ck_assert_ptr_nonnull(nl);
   walk_check w;
   walk_init(&w, n, cutoff, skin);
@@ -334,7 +334,7 @@ START_TEST(test_forces_bitwise) {
   static const double skins[] = {0.0, 0.1, 0.3};
   shellbd_neighbours *nl[3];
   for (int s = 0; s < 3; s++) {
-    nl[s] = shellbd_forces_neighbours_alloc(net, skins[s]);
+    nl[s] = shellbd_forces_neighbours_alloc(net, skins[s], NULL);
     ck_assert_ptr_nonnull(nl[s]);
   }
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
@@ -378,7 +378,7 @@ START_TEST(test_bd_schedule) {
     shellbd_error err = {0};
     shellbd_bd *bd = shellbd_bd_alloc(net, "taus2", 31, skins[s], &err);
     ck_assert_msg(bd != NULL, "%s", err.message);
-    shellbd_neighbours *twin = shellbd_forces_neighbours_alloc(net, skins[s]);
+    shellbd_neighbours *twin = shellbd_forces_neighbours_alloc(net, skins[s], NULL);
     ck_assert_ptr_nonnull(twin);
     r[s] = malloc(3 * n * sizeof *r[s]);
     memcpy(r[s], net->r, 3 * n * sizeof *r[s]);

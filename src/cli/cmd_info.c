@@ -92,9 +92,10 @@ static int print_degrees(const shellbd_network *net)
 static int print_energy(const shellbd_network *net)
 {
   /* One evaluation: no skin is worth keeping. */
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.0);
+  shellbd_error err = { 0 };
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.0, &err);
   if (nl == NULL)
-    return cli_runtime_error(cmd, "out of memory for a neighbour list");
+    return cli_runtime_error(cmd, "%s", err.message);
   shellbd_energy e;
   int status = shellbd_forces_compute(net, net->r, 0.0, nl, NULL, &e);
   shellbd_neighbours_free(nl);

@@ -533,11 +533,10 @@ int cli_trajectory(const shellbd_network *net, double *r,
                                                     : SHELLBD_ENOMEM;
   /* The samples' energies get their own list: the workspace's list belongs
    * to the integrator. */
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, p->skin);
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, p->skin, err);
   if (nl == NULL) {
     shellbd_bd_free(bd);
-    return shellbd_error_set(err, SHELLBD_ENOMEM,
-                             "out of memory for a neighbour list");
+    return err != NULL ? err->status : SHELLBD_ENOMEM;
   }
   const shellbd_trajectory_params tp = {
     .bd = p->bd, .first_step = 0, .steps = p->steps,

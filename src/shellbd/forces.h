@@ -32,9 +32,11 @@ int shellbd_forces_compute(const shellbd_network *net, const double *r,
                            double tension, shellbd_neighbours *nl, double *f,
                            shellbd_energy *e);
 
-/* A neighbour list suited to net (cutoff = largest contact, given skin). */
+/* A neighbour list suited to net (cutoff = largest contact, given skin);
+ * NULL with err set as shellbd_neighbours_alloc. */
 shellbd_neighbours *shellbd_forces_neighbours_alloc(const shellbd_network *net,
-                                                    double skin);
+                                                    double skin,
+                                                    shellbd_error *err);
 
 /* Largest |f_i| over beads (f0). */
 double shellbd_forces_max_norm(size_t n_beads, const double *f);

@@ -21,10 +21,11 @@
 
 typedef struct shellbd_neighbours shellbd_neighbours;
 
-/* cutoff, skin in a (cutoff > 0, skin >= 0).  Returns NULL on bad arguments
- * or out of memory. */
+/* cutoff, skin in a (cutoff > 0, skin >= 0).  NULL with err set (status.h:
+ * the _alloc convention) on no beads, a bad cutoff or skin, or out of
+ * memory. */
 shellbd_neighbours *shellbd_neighbours_alloc(size_t n_beads, double cutoff,
-                                             double skin);
+                                             double skin, shellbd_error *err);
 /* NULL is a no-op. */
 void shellbd_neighbours_free(shellbd_neighbours *nl);
 

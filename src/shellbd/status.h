@@ -2,7 +2,17 @@
  *
  * Library functions return an int status (SHELLBD_OK = 0 on success) and, when
  * given a non-NULL shellbd_error, write a one-line human-readable message into
- * it.  The library never prints and never exits; the caller decides. */
+ * it.  The library never prints and never exits; the caller decides.
+ *
+ * The _alloc convention: every shellbd_<module>_alloc returns the new
+ * object, or NULL on failure.  One whose failure can have a cause other
+ * than memory or a size (a name, a parameter, what a network holds) takes a
+ * shellbd_error *err as its last argument (NULL allowed) and names the
+ * cause there, so that a bad parameter is never reported as a lack of
+ * memory; one that can fail only for memory or a documented size (0, or too
+ * large for the workspace) takes none, and its NULL means that.  A
+ * function that fills a caller's struct instead returns a status (e.g.
+ * shellbd_export_bond_types_alloc). */
 #ifndef SHELLBD_STATUS_H
 #define SHELLBD_STATUS_H
 

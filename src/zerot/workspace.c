@@ -302,7 +302,12 @@ shellbd_zerot *shellbd_zerot_alloc(const shellbd_network *net,
   z->lanczos_max = (size_t) p->eigen_max_iter;
   if (z->lanczos_max + 1 > dim)
     z->lanczos_max = dim - 1;
-  z->nl = shellbd_forces_neighbours_alloc(net, p->skin);
+  z->nl = shellbd_forces_neighbours_alloc(net, p->skin, err);
+  if (z->nl == NULL) {
+    shellbd_error_prefix(err, "zerot");
+    shellbd_zerot_free(z);
+    return NULL;
+  }
   z->h = shellbd_hessian_alloc(z->n);
   if (z->nl == NULL || z->h == NULL || alloc_arrays(z) != 0)
     ALLOC_FAIL("arrays");
