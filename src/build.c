@@ -258,11 +258,15 @@ int shellbd_build_relax_confined(shellbd_network *net, size_t confined,
                              "relaxation: box checks need a box");
   size_t n = net->n_beads;
   double *f = malloc(3 * n * sizeof *f);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  shellbd_error nl_err = { 0 };
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3, &nl_err);
   if (f == NULL || nl == NULL) {
     free(f);
     shellbd_neighbours_free(nl);
-    return shellbd_error_set(err, SHELLBD_ENOMEM, "relaxation: out of memory");
+    return nl == NULL ? shellbd_error_set(err, nl_err.status, "relaxation: "
+                                          "%s", nl_err.message)
+                      : shellbd_error_set(err, SHELLBD_ENOMEM,
+                                          "relaxation: out of memory");
   }
   unsigned long steps = (unsigned long) llround(tau / dt);
   double half = 0.5 * tau;
@@ -307,12 +311,15 @@ int shellbd_build_settle(shellbd_network *net, unsigned long steps,
                              "post-bond steps: drag and dt must be > 0");
   size_t n = net->n_beads;
   double *f = malloc(3 * n * sizeof *f);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3);
+  shellbd_error nl_err = { 0 };
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, 0.3, &nl_err);
   if (f == NULL || nl == NULL) {
     free(f);
     shellbd_neighbours_free(nl);
-    return shellbd_error_set(err, SHELLBD_ENOMEM,
-                             "post-bond steps: out of memory");
+    return nl == NULL ? shellbd_error_set(err, nl_err.status, "post-bond "
+                                          "steps: %s", nl_err.message)
+                      : shellbd_error_set(err, SHELLBD_ENOMEM,
+                                          "post-bond steps: out of memory");
   }
   double mobility_dt = dt / drag;
   int status = SHELLBD_OK;
@@ -503,12 +510,12 @@ int shellbd_build_connect(shellbd_network *net, double k_bond, size_t *added,
   return SHELLBD_OK;
 }
 
-static int record(shellbd_network *net, const shellbd_build_params *p)
+int shellbd_build_record(shellbd_meta *m, const shellbd_build_params *p,
+                         const char *model)
 {
-  shellbd_meta *m = net->meta;
   int status = SHELLBD_OK;
   status |= shellbd_meta_setf(m, "library", "shellbd %s", shellbd_version());
-  status |= shellbd_meta_set(m, "model", "shell");
+  status |= shellbd_meta_set(m, "model", model);
   status |= shellbd_meta_setf(m, "build.beads", "%zu", p->beads);
   status |= shellbd_meta_set_double(m, "radius", p->radius);
   status |= shellbd_meta_setf(m, "build.z", "%d", p->z);
@@ -614,7 +621,7 @@ int shellbd_build_shell(const shellbd_build_params *p, shellbd_network **out,
       shellbd_build_box_poles(net, &box, &net->pole_min, &net->pole_max);
     else
       shellbd_network_find_poles(net, net->r, &net->pole_min, &net->pole_max);
-    status = record(net, p);
+    status = shellbd_build_record(net->meta, p, "shell");
     if (status == SHELLBD_OK)
       status = record_code(net, p, &box);
     if (status == SHELLBD_OK)

@@ -456,12 +456,16 @@ static int relax_ramp(shellbd_network *net, int origin, double k_full,
   if (steps == 0)
     return SHELLBD_OK;
   double *f = malloc(3 * n * sizeof *f);
-  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, RELAX_SKIN);
+  shellbd_error nl_err = { 0 };
+  shellbd_neighbours *nl = shellbd_forces_neighbours_alloc(net, RELAX_SKIN,
+                                                           &nl_err);
   if (f == NULL || nl == NULL) {
     free(f);
     shellbd_neighbours_free(nl);
-    return shellbd_error_set(err, SHELLBD_ENOMEM, "%s: out of memory",
-                             stage);
+    return nl == NULL ? shellbd_error_set(err, nl_err.status, "%s: %s", stage,
+                                          nl_err.message)
+                      : shellbd_error_set(err, SHELLBD_ENOMEM,
+                                          "%s: out of memory", stage);
   }
   int status = SHELLBD_OK;
   for (unsigned long s = 1; s <= steps; s++) {
@@ -728,26 +732,15 @@ static int record(shellbd_network *net, const shellbd_polymer_params *p,
                   size_t connect_bonds)
 {
   shellbd_meta *m = net->meta;
-  const shellbd_build_params *b = &p->shell;
-  int status = SHELLBD_OK;
-  status |= shellbd_meta_setf(m, "library", "shellbd %s", shellbd_version());
-  status |= shellbd_meta_set(m, "model", "nucleus");
-  status |= shellbd_meta_setf(m, "build.beads", "%zu", b->beads);
-  status |= shellbd_meta_set_double(m, "radius", b->radius);
-  status |= shellbd_meta_setf(m, "build.z", "%d", b->z);
-  status |= shellbd_meta_setf(m, "build.zmax", "%d", b->z_max);
-  status |= shellbd_meta_set_double(m, "build.kbond", b->k_bond);
-  status |= shellbd_meta_set_double(m, "build.kexc", b->k_exc);
-  status |= shellbd_meta_set_double(m, "build.tau_build", b->tau_build);
-  status |= shellbd_meta_set_double(m, "build.dt", b->dt);
-  status |= shellbd_meta_set_double(m, "build.annulus_start", b->annulus_start);
-  status |= shellbd_meta_set_double(m, "build.annulus_step", b->annulus_step);
-  status |= shellbd_meta_setf(m, "seed", "%lu", b->seed);
-  status |= shellbd_meta_set(m, "rng", b->rng ? b->rng : SHELLBD_RNG_DEFAULT);
-  status |= shellbd_meta_setf(m, "build.connectivity_bonds", "%zu",
-                              connect_bonds);
+  /* the shell's construction, then the interior's (the same keys as an
+   * empty shell's file) */
+  int status = shellbd_build_record(m, &p->shell, "nucleus");
+  if (status == SHELLBD_OK
+      && shellbd_meta_setf(m, "build.connectivity_bonds", "%zu",
+                           connect_bonds) != SHELLBD_OK)
+    status = SHELLBD_ENOMEM;
   if (status != SHELLBD_OK)
-    return SHELLBD_ENOMEM;
+    return status;
   return shellbd_nucleus_params_record(m, p);
 }
 
