@@ -1,6 +1,13 @@
 # Makefile.am for shellbd: one non-recursive Makefile for the library, the
-# program and the tests.  Each group of files is one variable; to add a file,
-# add it to its variable.
+# program and the tests, in sections by layer, as the code is layered:
+#   library   base < core (the model, Eq. 1-2) < io, build, analysis, tzero
+#             < protocol, sweep < tools (validation against other codes)
+#   program   the command line on the library (and the MPI sweep driver)
+#   tests     unit tests (Check) and shell tests of the program
+#   verify    the verification suite (fast tier in make check, full tier in
+#             make verify), its report and archive
+#   teaching, bench, robustness, dist
+# Each group of files is one variable; to add a file, add it to its variable.
 
 ACLOCAL_AMFLAGS = -I m4
 
@@ -12,32 +19,49 @@ AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) \
 AM_CFLAGS = -std=c11 -Wall -Wextra $(SHELLBD_FP_CFLAGS)
 
 # ---------------------------------------------------------------- library
-LIB_SOURCES = \
+# base: status codes, metadata, parsing and output, generators, statistics,
+# units and resource limits.
+LIB_BASE_SOURCES = \
 	src/status.c \
 	src/meta.c \
 	src/parse.c \
 	src/output.c \
 	src/rng.c \
 	src/noise.c \
+	src/stats.c \
+	src/units.c \
+	src/resources.c \
+	src/version.c
+# core: the model, the network and Eq. 1 (forces), the presets, Eq. 2
+# (the step types and the BD step), one trajectory loop, the observables.
+LIB_CORE_SOURCES = \
 	src/network.c \
-	src/network_io.c \
 	src/neighbours.c \
 	src/forces.c \
 	src/forces_merged.c \
+	src/stability.c \
 	src/preset.c \
-	src/build.c \
 	src/integrator.c \
 	src/integrator_euler.c \
 	src/bd.c \
 	src/trajectory.c \
-	src/observe.c \
-	src/stats.c \
+	src/observe.c
+# io: the network file, tables and curves.
+LIB_IO_SOURCES = \
+	src/network_io.c \
 	src/table.c \
-	src/curves.c \
-	src/units.c \
+	src/curves.c
+# build: the shell (Methods) and the nucleus.
+LIB_BUILD_SOURCES = \
+	src/build.c \
+	src/polymer.c
+# analysis: the Eq. 3 fit, the line scan, buckling.
+LIB_ANALYSIS_SOURCES = \
 	src/fit.c \
 	src/linescan.c \
-	src/buckling.c \
+	src/buckling.c
+# tzero: the Hessian and the T = 0 solver (docs/zerot.md).
+LIB_TZERO_SOURCES = \
 	src/hessian.c \
 	src/cholesky.c \
 	src/zerot/params.c \
@@ -50,11 +74,20 @@ LIB_SOURCES = \
 	src/zerot/inertia.c \
 	src/zerot/spectrum.c \
 	src/zerot/minimize.c \
-	src/zerot/drivers.c \
+	src/zerot/drivers.c
+# protocol, sweep: the Methods' stages for one shell, the study over many.
+LIB_RUN_SOURCES = \
 	src/protocol.c \
-	src/sweep.c \
-	src/version.c \
-	src/polymer.c
+	src/sweep.c
+# tools: exports to other codes, the comparison of results, the
+# validation ladder (docs/validating.md).
+LIB_TOOLS_SOURCES = \
+	src/export.c \
+	src/compare.c \
+	src/validate.c
+LIB_SOURCES = $(LIB_BASE_SOURCES) $(LIB_CORE_SOURCES) $(LIB_IO_SOURCES) \
+	$(LIB_BUILD_SOURCES) $(LIB_ANALYSIS_SOURCES) $(LIB_TZERO_SOURCES) \
+	$(LIB_RUN_SOURCES) $(LIB_TOOLS_SOURCES)
 
 # Headers of the library's sources that are not installed.
 LIB_PRIVATE_HEADER_FILES = \
@@ -65,7 +98,7 @@ LIB_PRIVATE_HEADER_FILES = \
 	src/forces_merged.h \
 	src/zerot/zerot_private.h
 
-# Installed as $(includedir)/shellbd/NAME.h.
+# Installed as $(includedir)/shellbd/NAME.h, in the layers' order.
 PUBLIC_HEADER_FILES = \
 	src/shellbd/status.h \
 	src/shellbd/meta.h \
@@ -74,19 +107,23 @@ PUBLIC_HEADER_FILES = \
 	src/shellbd/rng.h \
 	src/shellbd/noise.h \
 	src/shellbd/streams.h \
+	src/shellbd/stats.h \
+	src/shellbd/units.h \
+	src/shellbd/resources.h \
+	src/shellbd/version.h \
 	src/shellbd/network.h \
 	src/shellbd/neighbours.h \
 	src/shellbd/forces.h \
+	src/shellbd/stability.h \
 	src/shellbd/preset.h \
-	src/shellbd/build.h \
 	src/shellbd/integrator.h \
 	src/shellbd/bd.h \
 	src/shellbd/trajectory.h \
 	src/shellbd/observe.h \
-	src/shellbd/stats.h \
 	src/shellbd/table.h \
 	src/shellbd/curves.h \
-	src/shellbd/units.h \
+	src/shellbd/build.h \
+	src/shellbd/polymer.h \
 	src/shellbd/fit.h \
 	src/shellbd/linescan.h \
 	src/shellbd/buckling.h \
@@ -94,8 +131,9 @@ PUBLIC_HEADER_FILES = \
 	src/shellbd/zerot.h \
 	src/shellbd/protocol.h \
 	src/shellbd/sweep.h \
-	src/shellbd/version.h \
-	src/shellbd/polymer.h
+	src/shellbd/export.h \
+	src/shellbd/compare.h \
+	src/shellbd/validate.h
 
 lib_LTLIBRARIES = libshellbd.la
 libshellbd_la_SOURCES = $(LIB_SOURCES) $(LIB_PRIVATE_HEADER_FILES)
@@ -114,17 +152,26 @@ pkgconfig_DATA = shellbd.pc
 CLI_SOURCES = \
 	src/cli/common.c \
 	src/cli/common.h \
+	src/cli/validate.c \
+	src/cli/validate.h \
 	src/cli/cmd_build.c \
 	src/cli/cmd_info.c \
 	src/cli/cmd_run.c \
 	src/cli/cmd_sweep.c \
+	src/cli/cmd_solve.c \
+	src/cli/cmd_relax.c \
 	src/cli/cmd_demo.c \
 	src/cli/cmd_fit.c \
 	src/cli/cmd_scaling.c \
 	src/cli/cmd_units.c \
 	src/cli/cmd_linescan.c \
 	src/cli/cmd_buckling.c \
-	src/cli/cmd_plot.c
+	src/cli/cmd_plot.c \
+	src/cli/cmd_export.c \
+	src/cli/cmd_import.c \
+	src/cli/cmd_compare.c \
+	src/cli/cmd_reference.c \
+	src/cli/cmd_validate.c
 
 bin_PROGRAMS = shellbd
 shellbd_SOURCES = src/cli/main.c $(CLI_SOURCES)
@@ -143,33 +190,60 @@ SHELLBD_MPI_PROGRAM = $(abs_top_builddir)/shellbd-mpi
 endif
 
 # ---------------------------------------------------------------- tests
-# Check unit tests: tests/NAME.c is the one source of the program tests/NAME.
+# Check unit tests: tests/NAME.c is the one source of the program tests/NAME,
+# by layer: base, core, io and build, analysis, tzero, protocol, tools, and
+# the replay of the fuzz targets' regressions (robustness, below).
 CHECK_TESTS = \
 	tests/check_util \
 	tests/check_network \
 	tests/check_forces \
 	tests/check_forces_merged \
-	tests/check_build \
+	tests/check_neighbours \
+	tests/check_stability \
+	tests/check_bd \
+	tests/check_trajectory \
 	tests/check_observe \
-	tests/check_protocol \
+	tests/check_preset \
+	tests/check_build \
+	tests/check_polymer \
 	tests/check_fit \
 	tests/check_linescan \
 	tests/check_units \
 	tests/check_buckling \
-	tests/check_bd \
-	tests/check_trajectory \
-	tests/check_polymer \
-	tests/check_preset \
-	tests/check_neighbours
+	tests/check_hessian \
+	tests/check_zerot \
+	tests/check_protocol \
+	tests/check_export \
+	tests/check_verdict \
+	tests/check_fuzz_regressions
 
-# Shell tests, run with $(SHELL) against the built ./shellbd.
+# Shell tests, run with $(SHELL) against the built ./shellbd: the command
+# line, sweeps and the archive, fault injection, the T = 0 curve, other
+# codes and implementations (the LAMMPS cross-check and the numpy ones
+# SKIP, exit 77, without lmp or a Python with numpy), the validation ladder,
+# the verdict rules and the report; the verification groups and the
+# teaching tests are added in their sections.
 SHELL_TESTS = \
 	tests/cli_errors.sh \
 	tests/cli_analysis.sh \
 	tests/sweep_invariance.sh \
-	tests/archive_fingerprint.sh
+	tests/archive_fingerprint.sh \
+	tests/io_faults.sh \
+	tests/numeric_faults.sh \
+	verify/zerot_curve.sh \
+	tests/reference_check.sh \
+	tests/lammps_crosscheck.sh \
+	tests/numpy_noise.sh \
+	tests/validate_check.sh \
+	tests/validate_numpy.sh \
+	tests/verdict_rules.sh \
+	tests/report_findings.sh \
+	tests/claims_analysis.sh \
+	tests/paper_t0_resume.sh
 # sourced by cli_errors.sh and cli_analysis.sh
 SHELL_TEST_SOURCED = tests/lib.sh
+# the Python halves of numpy_noise.sh and validate_numpy.sh
+NUMPY_TEST_FILES = tests/numpy_noise.py tests/validate_numpy.py
 
 TEST_HEADER_FILES = tests/testutil.h tests/shellutil.h
 
@@ -225,172 +299,34 @@ check-local: check-TESTS
 	echo "total: $$passed passed, $$failed failed"; \
 	test $$failed -eq 0
 
-# ---------------------------------------------------------------- dist
-EXTRA_DIST = \
-	src/mpi/shellbd_mpi.c \
-	README.md \
-	LICENSE \
-	quickstart \
-	.ci/run \
-	m4/shellbd_sundials.m4 \
-	$(SHELL_TESTS) \
-	$(SHELL_TEST_SOURCED)
-
-# Whole directories of documents and scripts, when present in the tree.
-DIST_DIRS = docs bench verify
-dist-hook:
-	@for d in $(DIST_DIRS); do \
-	  if test -d "$(srcdir)/$$d"; then \
-	    cp -R "$(srcdir)/$$d" "$(distdir)/" || exit 1; \
-	    chmod -R u+w "$(distdir)/$$d" || exit 1; \
-	    find "$(distdir)/$$d" \( -name '*.o' -o -name '*.pyc' \
-	      -o -name '__pycache__' -o -name '.deps' -o -name '.libs' \
-	      -o -name '*.log' -o -name '*.trs' -o -name '.dirstamp' \) \
-	      -prune -exec rm -rf {} + ; \
-	  fi; \
-	done
-	@for p in $(VERIFY_TESTS) $(BENCHMARKS); do \
-	  rm -f "$(distdir)/$$p"; \
-	done
-
-# ---------------------------------------------------------------- bench
-# Benchmarks (issue 9, docs/performance.md), built and run only by
-# `make bench`, never by `make check`.  Add a program to BENCHMARKS (and
-# its _SOURCES); `make bench` runs each in turn with $(BENCH_FLAGS), in the
-# build directory, where each writes its CSV.
-BENCHMARKS = bench/bench_bd
-EXTRA_PROGRAMS = $(BENCHMARKS)
-bench_bench_bd_SOURCES = bench/bench_bd.c
-bench_bench_bd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
-BENCH_FLAGS =
-# EXTRA_PROGRAMS are not cleaned by default; the CSVs the benchmarks write.
-CLEANFILES = $(BENCHMARKS) bench_*.csv
-
-bench: $(BENCHMARKS)
-	@for b in $(BENCHMARKS); do \
-	  echo "== $$b"; \
-	  ./$$b $(BENCH_FLAGS) || exit 1; \
-	done
-.PHONY: bench
-
-# ---------------------------------------------------------------- robustness
-# Memory limits, the Euler stability bound, fuzzing, sanitizers, valgrind
-# and fault injection: docs/robustness.md.
-LIB_SOURCES += src/resources.c src/stability.c
-PUBLIC_HEADER_FILES += src/shellbd/resources.h src/shellbd/stability.h
-
-# One libFuzzer target per parser, fuzz/fuzz_<name>.c.  `make check` replays
-# their seed corpora and every input that once crashed or hung them
-# (tests/fuzz-regressions/<name>/) with tests/check_fuzz_regressions.
-FUZZ_TARGETS = network table curves meta numbers linescan checkpoint plan
-CHECK_TESTS += tests/check_stability tests/check_fuzz_regressions
-tests_check_fuzz_regressions_SOURCES = tests/check_fuzz_regressions.c \
-	fuzz/fuzz.h fuzz/fuzz_common.c fuzz/fuzz_network.c fuzz/fuzz_table.c \
-	fuzz/fuzz_curves.c fuzz/fuzz_meta.c fuzz/fuzz_numbers.c \
-	fuzz/fuzz_linescan.c fuzz/fuzz_checkpoint.c fuzz/fuzz_plan.c
-tests_check_fuzz_regressions_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/fuzz
-SHELL_TESTS += tests/io_faults.sh tests/numeric_faults.sh
-EXTRA_DIST += fuzz/run.sh fuzz/corpus tests/fuzz-regressions \
-	tests/sanitize.sh tests/valgrind.sh
-
-# make fuzz-smoke [FUZZ_SECONDS=60] [FUZZ_JOBS=1] [FUZZ_CC=clang]: every
-# target for FUZZ_SECONDS on its corpus, FUZZ_JOBS at a time (fuzz/run.sh;
-# not part of `make check`).
-FUZZ_CC = clang
-FUZZ_SECONDS = 60
-FUZZ_JOBS = 1
-fuzz-smoke:
-	FUZZ_CC='$(FUZZ_CC)' FUZZ_SECONDS='$(FUZZ_SECONDS)' FUZZ_JOBS='$(FUZZ_JOBS)' \
-	FUZZ_CPPFLAGS='$(DEFS) $(DEFAULT_INCLUDES) $(AM_CPPFLAGS) $(CPPFLAGS) -I$(top_srcdir)/fuzz' \
-	FUZZ_LIBS='$(GSL_LIBS) $(SUNDIALS_LDFLAGS) $(SUNDIALS_LIBS) $(LIBS) $(LIBM)' \
-	FUZZ_LIB_SOURCES='$(LIB_SOURCES)' \
-	FUZZ_TARGETS='$(FUZZ_TARGETS)' srcdir='$(srcdir)' \
-	$(SHELL) $(srcdir)/fuzz/run.sh
-fuzz-clean:
-	rm -rf fuzz-out
-
-# make check-valgrind: the command-line smoke tests under memcheck
-# (tests/valgrind.sh; --leak-check=full --error-exitcode=1).
-VALGRIND = valgrind
-check-valgrind: all
-	SHELLBD='$(abs_top_builddir)/shellbd' LIBTOOL='$(LIBTOOL)' \
-	VALGRIND='$(VALGRIND)' srcdir='$(srcdir)' \
-	$(SHELL) $(srcdir)/tests/valgrind.sh
-
-# make check-programs: the Check unit tests and the verification programs
-# (fast tier) of `make check`, without its shell tests; what .ci/run runs
-# under ASan + UBSan (tests/sanitize.sh --programs).
-check-programs: all
-	$(MAKE) $(AM_MAKEFLAGS) check-TESTS TESTS='$(CHECK_TESTS) $(VERIFY_TESTS)'
-
-.PHONY: fuzz-smoke fuzz-clean check-valgrind check-programs
-
-# ---------------------------------------------------------------- validation
-# Other implementations (issue 8, docs/validating.md): exports to LAMMPS,
-# extended XYZ and VTK, the importer, `shellbd compare`, the reference data
-# of verify/reference/ (distributed with verify/) and the LAMMPS cross-check
-# (SKIP, exit 77, without lmp).
-LIB_SOURCES += src/export.c src/compare.c
-PUBLIC_HEADER_FILES += src/shellbd/export.h src/shellbd/compare.h
-CLI_SOURCES += src/cli/validate.c src/cli/validate.h src/cli/cmd_export.c \
-	src/cli/cmd_import.c src/cli/cmd_compare.c src/cli/cmd_reference.c
-CHECK_TESTS += tests/check_export
-SHELL_TESTS += tests/reference_check.sh tests/lammps_crosscheck.sh
-# The counter-based noise and the BD step re-implemented in numpy (issue 27;
-# SKIP, exit 77, without a Python that has numpy).
-SHELL_TESTS += tests/numpy_noise.sh
-EXTRA_DIST += tests/numpy_noise.py
-
-# `shellbd validate` (issue 32): the ladder of verify/reference/manifest.ini
-# run on a candidate's files: shellbd's own and perturbed ones
-# (validate_check.sh), and the independent numpy candidate of
-# tests/validate_numpy.py (levels 1-3; its noise imported from
-# tests/numpy_noise.py) with two wrong variants at level 1 and two at level
-# 3 (validate_numpy.sh; SKIP, exit 77, without a Python with numpy).
-LIB_SOURCES += src/validate.c
-PUBLIC_HEADER_FILES += src/shellbd/validate.h
-CLI_SOURCES += src/cli/cmd_validate.c
-SHELL_TESTS += tests/validate_check.sh tests/validate_numpy.sh
-EXTRA_DIST += tests/validate_numpy.py
-# The manifest reader is a parser: a fuzz target, replayed by make check.
-FUZZ_TARGETS += manifest
-tests_check_fuzz_regressions_SOURCES += fuzz/fuzz_manifest.c
-
-# ---------------------------------------------------------------- zero temperature
-# The SUNDIALS force balance (issue 3, docs/zerot.md): `solve`, `relax`, the
-# Hessian and solver tests, the three-way T = 0 cross-validation and the
-# solver-versus-Euler benchmark.
-CLI_SOURCES += src/cli/cmd_solve.c src/cli/cmd_relax.c
-CHECK_TESTS += tests/check_hessian tests/check_zerot
-SHELL_TESTS += verify/zerot_curve.sh
-BENCHMARKS += bench/bench_zerot
-bench_bench_zerot_SOURCES = bench/bench_zerot.c
-bench_bench_zerot_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
-# The T = 0 curve and k1 at the paper's density (issue 26).
-BENCHMARKS += bench/bench_zerot_curve
-bench_bench_zerot_curve_SOURCES = bench/bench_zerot_curve.c
-bench_bench_zerot_curve_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
-
 # ---------------------------------------------------------------- verification
-# The verification suite (issue 7, verify/README.md, docs/verification.md).
+# The verification suite (verify/README.md, docs/verification.md).
 # VERIFY_TESTS: C programs verify/NAME.c on verify/verify.c;
 # VERIFY_SHELL_TESTS: sh scripts on verify/lib.sh.  Each is one group of checks
 # with a fast tier (run by `make check`) and a full tier (`make verify`,
 # SHELLBD_VERIFY_TIER=full).  Every run leaves NAME.tsv in
 # verify-results/<tier>/; `make verify-report` turns the newest tier present
-# into docs/verification.md.
+# into docs/verification.md.  The groups: the T = 0 solver against two other
+# methods, Euler-Maruyama's exact moments and weak order, the forces against
+# finite differences, the nucleus at T = 0, the T = 0 limit and quench of BD,
+# the paper's empty-shell claims at T = 0 over radii and shells (paper_t0,
+# resumable: one result per task), Fig. 4 B at T = 0 over several nuclei
+# (nucleus_compare, resumable); the sh groups: units, the T = 0 limit, the
+# paper's claims by BD, textbook time, Fig. 4 B-D by BD (nucleus_fig4, fast
+# tier ~2.5 CPU minutes), Fig. 2 C at T = 0 and at kT = 0 ... 1 (buckling_t0,
+# buckling_kt, fast tier ~4 CPU minutes).
+# (VERIFY_SHELL_TESTS: a name ending in _SCRIPTS is an automake primary.)
 VERIFY_TESTS = verify/zerot_crosscheck verify/em_exact verify/weak_order \
-	verify/forces_fd verify/nucleus_t0 verify/tzero_quench
+	verify/forces_fd verify/nucleus_t0 verify/tzero_quench verify/paper_t0 \
+	verify/nucleus_compare
 VERIFY_SHELL_TESTS = verify/units.sh verify/tzero_limit.sh \
-	verify/paper_claims.sh verify/textbook_time.sh
+	verify/paper_claims.sh verify/textbook_time.sh verify/nucleus_fig4.sh \
+	verify/buckling_t0.sh verify/buckling_kt.sh
 VERIFY_COMMON = verify/verify.c verify/verify.h
 # the work directory of a resumable group (plan.txt, result files)
 VERIFY_WORKDIR = verify/workdir.c verify/workdir.h
 # The verdict rule of a claim of the paper, in C and in sh, on one table.
-CHECK_TESTS += tests/check_verdict
 tests_check_verdict_SOURCES = tests/check_verdict.c $(VERIFY_COMMON)
-SHELL_TESTS += tests/verdict_rules.sh tests/report_findings.sh \
-	tests/claims_analysis.sh
 check_PROGRAMS += $(VERIFY_TESTS)
 TESTS += $(VERIFY_TESTS)
 verify_zerot_crosscheck_SOURCES = verify/zerot_crosscheck.c $(VERIFY_COMMON)
@@ -408,15 +344,8 @@ verify_nucleus_t0_SOURCES = verify/nucleus_t0.c $(VERIFY_COMMON)
 verify_nucleus_t0_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 verify_tzero_quench_SOURCES = verify/tzero_quench.c $(VERIFY_COMMON)
 verify_tzero_quench_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
-# The paper's empty-shell claims at T = 0 over radii and shells (issue 26).
-VERIFY_TESTS += verify/paper_t0
 verify_paper_t0_SOURCES = verify/paper_t0.c $(VERIFY_WORKDIR) $(VERIFY_COMMON)
 verify_paper_t0_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
-# Its work directory: one result per task, resumed bit for bit, damaged
-# results and other studies' plans refused.
-SHELL_TESTS += tests/paper_t0_resume.sh
-# Fig. 4 B at T = 0 over several nuclei: the secants filled against empty.
-VERIFY_TESTS += verify/nucleus_compare
 verify_nucleus_compare_SOURCES = verify/nucleus_compare.c $(VERIFY_WORKDIR) \
 	$(VERIFY_COMMON)
 verify_nucleus_compare_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
@@ -519,7 +448,7 @@ clean-verify:
 .PHONY: verify verify-report verify-archive clean-verify
 
 # ---------------------------------------------------------------- teaching
-# The tutorial, the manual page and the example programs (issue 11).
+# The tutorial, the manual page and the example programs.
 # tests/tutorial.sh runs every ```sh block of docs/tutorial.md;
 # tests/man_check.sh regenerates man/shellbd.1 from the built program's help
 # texts with man/mkman.sh and compares it with the committed page (the page
@@ -543,7 +472,6 @@ tests_example_fit_eq3_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 tests_example_heun_SOURCES = docs/examples/heun.c
 tests_example_heun_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
 SHELL_TESTS += tests/tutorial.sh tests/man_check.sh tests/examples.sh
-EXTRA_DIST += man/mkman.sh
 
 # make man-update: rewrite man/shellbd.1 from the help texts of ./shellbd
 # (after changing a help text; tests/man_check.sh fails until then).
@@ -552,14 +480,115 @@ man-update: shellbd$(EXEEXT)
 	mv man-update.tmp $(srcdir)/man/shellbd.1
 .PHONY: man-update
 
-# ---------------------------------------------------------------- nucleus
-# Fig. 4 B-D, filled against empty shells under both presets (issue 6,
-# docs/nucleus.md): fast tier ~2.5 CPU minutes, full tier the paper's sizes.
-# (VERIFY_SHELL_TESTS: a name ending in _SCRIPTS is an automake primary.)
-VERIFY_SHELL_TESTS += verify/nucleus_fig4.sh
-EXTRA_DIST += verify/nucleus_fig4.sh
-VERIFY_SHELL_TESTS += verify/buckling_t0.sh
-EXTRA_DIST += verify/buckling_t0.sh
-# Fig. 2 C: the strain jump at kT = 0 ... 1 (fast tier ~4 CPU minutes)
-VERIFY_SHELL_TESTS += verify/buckling_kt.sh
-EXTRA_DIST += verify/buckling_kt.sh
+# ---------------------------------------------------------------- bench
+# Benchmarks (docs/performance.md), built and run only by
+# `make bench`, never by `make check`.  Add a program to BENCHMARKS (and
+# its _SOURCES); `make bench` runs each in turn with $(BENCH_FLAGS), in the
+# build directory, where each writes its CSV.
+BENCHMARKS = bench/bench_bd
+EXTRA_PROGRAMS = $(BENCHMARKS)
+bench_bench_bd_SOURCES = bench/bench_bd.c
+bench_bench_bd_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+# the T = 0 solver against Euler relaxation; the T = 0 curve and k1 at the
+# paper's density
+BENCHMARKS += bench/bench_zerot bench/bench_zerot_curve
+bench_bench_zerot_SOURCES = bench/bench_zerot.c
+bench_bench_zerot_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+bench_bench_zerot_curve_SOURCES = bench/bench_zerot_curve.c
+bench_bench_zerot_curve_LDADD = libshellbd.la $(GSL_LIBS) $(LIBM)
+BENCH_FLAGS =
+# EXTRA_PROGRAMS are not cleaned by default; the CSVs the benchmarks write.
+CLEANFILES = $(BENCHMARKS) bench_*.csv
+
+bench: $(BENCHMARKS)
+	@for b in $(BENCHMARKS); do \
+	  echo "== $$b"; \
+	  ./$$b $(BENCH_FLAGS) || exit 1; \
+	done
+.PHONY: bench
+
+# ---------------------------------------------------------------- robustness
+# Memory limits, the Euler stability bound, fuzzing, sanitizers, valgrind
+# and fault injection: docs/robustness.md.
+# One libFuzzer target per parser, fuzz/fuzz_<name>.c.  `make check` replays
+# their seed corpora and every input that once crashed or hung them
+# (tests/fuzz-regressions/<name>/) with tests/check_fuzz_regressions.
+FUZZ_TARGETS = network table curves meta numbers linescan checkpoint plan \
+	manifest
+tests_check_fuzz_regressions_SOURCES = tests/check_fuzz_regressions.c \
+	fuzz/fuzz.h fuzz/fuzz_common.c fuzz/fuzz_network.c fuzz/fuzz_table.c \
+	fuzz/fuzz_curves.c fuzz/fuzz_meta.c fuzz/fuzz_numbers.c \
+	fuzz/fuzz_linescan.c fuzz/fuzz_checkpoint.c fuzz/checkpoint_run.h \
+	fuzz/fuzz_plan.c \
+	fuzz/fuzz_manifest.c
+tests_check_fuzz_regressions_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/fuzz
+
+# make fuzz-smoke [FUZZ_SECONDS=60] [FUZZ_JOBS=1] [FUZZ_CC=clang]: every
+# target for FUZZ_SECONDS on its corpus, FUZZ_JOBS at a time (fuzz/run.sh;
+# not part of `make check`).
+FUZZ_CC = clang
+FUZZ_SECONDS = 60
+FUZZ_JOBS = 1
+fuzz-smoke:
+	FUZZ_CC='$(FUZZ_CC)' FUZZ_SECONDS='$(FUZZ_SECONDS)' FUZZ_JOBS='$(FUZZ_JOBS)' \
+	FUZZ_CPPFLAGS='$(DEFS) $(DEFAULT_INCLUDES) $(AM_CPPFLAGS) $(CPPFLAGS) -I$(top_srcdir)/fuzz' \
+	FUZZ_LIBS='$(GSL_LIBS) $(SUNDIALS_LDFLAGS) $(SUNDIALS_LIBS) $(LIBS) $(LIBM)' \
+	FUZZ_LIB_SOURCES='$(LIB_SOURCES)' \
+	FUZZ_TARGETS='$(FUZZ_TARGETS)' srcdir='$(srcdir)' \
+	$(SHELL) $(srcdir)/fuzz/run.sh
+fuzz-clean:
+	rm -rf fuzz-out
+
+# make check-valgrind: the command-line smoke tests under memcheck
+# (tests/valgrind.sh; --leak-check=full --error-exitcode=1).
+VALGRIND = valgrind
+check-valgrind: all
+	SHELLBD='$(abs_top_builddir)/shellbd' LIBTOOL='$(LIBTOOL)' \
+	VALGRIND='$(VALGRIND)' srcdir='$(srcdir)' \
+	$(SHELL) $(srcdir)/tests/valgrind.sh
+
+# make check-programs: the Check unit tests and the verification programs
+# (fast tier) of `make check`, without its shell tests; what .ci/run runs
+# under ASan + UBSan (tests/sanitize.sh --programs).
+check-programs: all
+	$(MAKE) $(AM_MAKEFLAGS) check-TESTS TESTS='$(CHECK_TESTS) $(VERIFY_TESTS)'
+
+.PHONY: fuzz-smoke fuzz-clean check-valgrind check-programs
+
+# ---------------------------------------------------------------- dist
+EXTRA_DIST = \
+	src/mpi/shellbd_mpi.c \
+	README.md \
+	LICENSE \
+	quickstart \
+	.ci/run \
+	m4/shellbd_sundials.m4 \
+	$(SHELL_TESTS) \
+	$(SHELL_TEST_SOURCED) \
+	$(NUMPY_TEST_FILES) \
+	fuzz/run.sh \
+	fuzz/corpus \
+	tests/fuzz-regressions \
+	tests/sanitize.sh \
+	tests/valgrind.sh \
+	man/mkman.sh \
+	verify/nucleus_fig4.sh \
+	verify/buckling_t0.sh \
+	verify/buckling_kt.sh
+
+# Whole directories of documents and scripts, when present in the tree.
+DIST_DIRS = docs bench verify
+dist-hook:
+	@for d in $(DIST_DIRS); do \
+	  if test -d "$(srcdir)/$$d"; then \
+	    cp -R "$(srcdir)/$$d" "$(distdir)/" || exit 1; \
+	    chmod -R u+w "$(distdir)/$$d" || exit 1; \
+	    find "$(distdir)/$$d" \( -name '*.o' -o -name '*.pyc' \
+	      -o -name '__pycache__' -o -name '.deps' -o -name '.libs' \
+	      -o -name '*.log' -o -name '*.trs' -o -name '.dirstamp' \) \
+	      -prune -exec rm -rf {} + ; \
+	  fi; \
+	done
+	@for p in $(VERIFY_TESTS) $(BENCHMARKS); do \
+	  rm -f "$(distdir)/$$p"; \
+	done
