@@ -1,10 +1,10 @@
-/* bench/bench_bd.c: the cost of one Brownian-dynamics step (issue 9;
+/* bench/bench_bd.c: the cost of one Brownian-dynamics step (docs/performance.md;
  * docs/performance.md).  Built and run by `make bench`, never by
  * `make check`.
  *
  * For shells of N beads at sigma = N / R^2 = 20 (R = sqrt(N / 20)) and for
  * each configuration NAME[:SKIN] (a generator, noise.h, and a skin, a
- * number or auto; default mt19937:0.3, the step before issue 27, and
+ * number or auto; default mt19937:0.3, the step before the counter-based noise, and
  * philox4x64-10:auto, the default of new runs) it measures, in one fresh
  * process per N:
  *   step     shellbd_bd_step (Eq. 2: forces, noise, the displacement check)
@@ -617,12 +617,13 @@ static const row *find_row(const row *rows, int n_rows, size_t n,
   return NULL;
 }
 
-/* The goals of issues 9 and 27, from the rows. */
+/* The goals of docs/performance.md (the BD step's cost, the counter-based
+ * noise's), from the rows. */
 static void print_goals(const options *o, const row *rows, int n_rows,
                         long empty_kb, const row *warm, int n_warm)
 {
-  printf("\ngoals (issues 9 and 27; the first configuration, %s, is the "
-         "step before issue 27):\n", o->rngs[0]);
+  printf("\ngoals (docs/performance.md; the first configuration, %s, is "
+         "the step before the counter-based noise):\n", o->rngs[0]);
   for (int g = 0; g < o->n_rngs; g++) {
     double lo = INFINITY, hi = 0;
     for (int k = 0; k < n_rows; k++) {

@@ -1,5 +1,5 @@
 /* bench/bench_zerot.c: the zero-temperature steady state three ways, in one
- * run (issue 3's benchmark; `make bench`, not a test).
+ * run (the solver's benchmark, docs/zerot.md; `make bench`, not a test).
  *
  * Shell: N = 1000 beads, R = sqrt(N / 20) = sqrt(50), the paper's
  * construction (shellbd_build_params_default), seed 1, at tension F = 10,

@@ -1,6 +1,6 @@
 /* bench/bench_zerot_curve.c: the cost of a T = 0 tension-strain curve and
  * of the Hessian k1 at the paper's density, against 100 tau of noiseless
- * Euler on the same shell, in one run (issue 26's goals; `make bench`, not
+ * Euler on the same shell, in one run (the paper-scale T = 0 goals of docs/performance.md; `make bench`, not
  * a test; docs/performance.md, "Zero temperature at the paper's scale").
  *
  * For each N of --beads (default 1000,4000): the shell of the paper's
@@ -14,7 +14,7 @@
  *   k1      shellbd_zerot_k1 from the built shell (the F = 0 steady state
  *           and the Hessian compliance).
  * Each solver run is done with the CHOLMOD factorisation (the default) and,
- * with --klu, also with KLU alone (the solver before issue 26), the two
+ * with --klu, also with KLU alone (the solver before CHOLMOD), the two
  * interleaved; the ratios are CPU ratios within the run.  Prints one CSV
  * row per measurement.  --no-curve leaves the curves out (k1 only).
  * Options: --beads LIST, --seed S, --klu, --no-curve. */

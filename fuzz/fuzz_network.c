@@ -3,7 +3,7 @@
  *
  * Promises checked on every input the reader accepts:
  *   - shellbd_network_validate accepts it, its poles are two beads and no
- *     pair is bonded twice with one origin (issue 31);
+ *     pair is bonded twice with one origin;
  *   - write then read gives the same network bit for bit (docs/formats.md);
  *   - the computations `info` and `run` start with do not crash: the
  *     observables, the energy and forces through the cell list (and the

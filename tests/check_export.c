@@ -1,4 +1,4 @@
-/* tests/check_export.c: export.h and compare.h (issue 8).
+/* tests/check_export.c: export.h and compare.h (docs/validating.md).
  *
  *  xyz      export -> import round trips are exact (positions bit for bit,
  *           species, bonds, mixing, poles, metadata), for a hand-made

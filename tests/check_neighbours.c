@@ -1,5 +1,5 @@
 /* tests/check_neighbours.c: the Verlet-skin neighbour list (neighbours.h) is
- * safe and the forces over it are the all-pairs forces (issue 9).
+ * safe and the forces over it are the all-pairs forces (docs/performance.md).
  *
  *  verlet    random walks of beads (Gaussian jitter, persistent drift, pairs
  *            driven toward each other from just outside the list's reach),

@@ -321,7 +321,7 @@ else
   fail "--version: expected 'shellbd X.Y.Z'"
 fi
 
-# ---------------------------------------------------------------- issue 31
+# ---------------------------------------------------------------- unsafe inputs refused
 # Silent acceptance (item 4): a pair bonded twice, in either order; poles
 # that are one bead; an import of an empty bond list.
 awk '/^bonds = /{ $3 = $3 + 1 } { print } /^\[bonds\]$/ { getline; print; print }' \

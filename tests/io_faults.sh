@@ -292,7 +292,7 @@ else
   wait $pid 2>/dev/null
 fi
 
-# ---------------------------------------------------------------- issue 31
+# ---------------------------------------------------------------- unsafe inputs refused
 # Huge, sparse and binary inputs are refused at their first line without
 # being read whole: every reader goes line by line with a bounded line
 # length (parse.h: SHELLBD_LINE_MAX = 1 MiB).  The files are sparse (truncate

@@ -1,6 +1,6 @@
 #!/bin/sh
 # tests/lammps_crosscheck.sh: LAMMPS as a candidate implementation of
-# `shellbd validate` (issues 8 and 32; docs/validating.md), on shellbd's
+# `shellbd validate` (docs/validating.md), on shellbd's
 # own export (`shellbd export --format lammps`) of the networks that
 # `shellbd validate --init` writes:
 #  level 1  energy and forces (`run 0`, the pair table of Eq. 1, the load as

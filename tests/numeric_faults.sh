@@ -16,7 +16,7 @@
 #               refused before allocation with the estimate (exit 1);
 #               `bonds = 10^12` is blamed on the bonds, `sweep --beads 10^9`
 #               gets the memory estimate, not "expected positive integers";
-#   issue 31    build refuses a dt above the relaxation's stability bound, a
+#   refusals    build refuses a dt above the relaxation's stability bound, a
 #               dt that gives no step, and a radius whose bead spacing is
 #               ten times off the contact distance (exit 2); `--kT 1e300`
 #               is blamed on kT (run, sweep); `run` shorter than its
@@ -148,7 +148,7 @@ expect 1 "sweep --beads 10^9" "--beads 1000000000, 1 job" \
   --force 0,1 --shells 1 --quiet -o "$work/mem/curve.csv"
 empty_dir "memory refusals" "$work/mem"
 
-# ---------------------------------------------------------------- issue 31
+# ---------------------------------------------------------------- unsafe inputs refused
 mkdir "$work/i31"
 b40="--beads 40 --tau-build 1"
 expect 2 "build --dt 1e300" "dt: 1e+300 is longer than twice tau-build 1: the relaxation would take no step" \
@@ -178,7 +178,7 @@ expect 2 "sweep --textbook-time --window 1 (one sample)" "--window: 1 tau gives 
   "$SHELLBD" sweep --preset authors-code --kT 0.01 --textbook-time --beads 40 \
   --radius 1.414 --force 0,1 --shells 1 --tau-build 1 --tau-zero 1 --tau-sim 1 \
   --window 1 --quiet -o "$work/i31/o.csv"
-empty_dir "issue 31 refusals (no o.csv.work, no output)" "$work/i31"
+empty_dir "the refusals (no o.csv.work, no output)" "$work/i31"
 if "$SHELLBD" sweep --preset authors-code --kT 0.01 --textbook-time --beads 40 \
      --radius 1.414 --force 0,1 --shells 1 --tau-build 1 --tau-zero 1 \
      --tau-sim 1 --window 2 --quiet -o "$work/tb.csv" >"$work/stdout" 2>"$work/stderr" \

@@ -1,6 +1,6 @@
 #!/bin/sh
 # tests/numpy_noise.sh: a second implementation of the counter-based noise
-# and of the BD step (tests/numpy_noise.py, numpy) against shellbd (issue 27;
+# and of the BD step (tests/numpy_noise.py, numpy) against shellbd (docs/model.md;
 # docs/model.md "Counter-based noise", docs/validating.md "Same noise, same
 # trajectory"):
 #   - the Philox words and Gaussians of `shellbd reference bd --noise-output`

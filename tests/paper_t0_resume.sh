@@ -1,6 +1,6 @@
 #!/bin/sh
 # tests/paper_t0_resume.sh: verify/paper_t0 keeps one result per task in its
-# work directory and goes on from there (issue 26: a full tier of tens of
+# work directory and goes on from there (a full tier of tens of
 # CPU hours runs across sessions).  The claims and the per-shell table are
 # the same bits however the tasks were run: two processes into a work
 # directory, one process in a temporary one, resumed after a result was

@@ -1,7 +1,7 @@
 #!/bin/sh
 # tests/reference_check.sh: regenerates the reference data of
 # verify/reference/ (its generate.sh) and compares each item with the
-# stored one (issue 8; verify/reference/README.md):
+# stored one (verify/reference/README.md):
 #   networks, bd,    bit-identical for our own generator (cmp), after
 #   trajectory
 #                    dropping the provenance lines program, library and

@@ -1,6 +1,6 @@
 #!/bin/sh
 # tests/sweep_invariance.sh: a sweep's merged result is bit-identical however
-# its tasks were run (issue 4): one process, two jobs, three slices merged,
+# its tasks were run: one process, two jobs, three slices merged,
 # a run killed mid-way and resumed, and (when built) two MPI ranks, also
 # resuming a stopped serial run through verify_sweep.  Only the
 # "# command" provenance line may differ.  Last line: "N passed, M failed".
@@ -114,7 +114,7 @@ else
   bad "resumed run differs"
 fi
 
-# ---- the nucleus (sweep --nucleus, issue 6) ---------------------------------
+# ---- the nucleus (sweep --nucleus) -----------------------------------------
 # A small filled shell (N = 80, R = 2; 12 polymer beads, about the paper's
 # 10 % volume fraction; 1 cross-link, 3 tethers): the same bits for one
 # process, two jobs and two slices merged, and a stopped run resumed; filled

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tests/validate_check.sh: `shellbd validate` (issue 32; docs/validating.md)
+# tests/validate_check.sh: `shellbd validate` (docs/validating.md)
 # without another implementation: shellbd's own results as the candidate
 # (the stored level 1-2 references, and at level 4 a sweep with another
 # master seed, an independent ensemble), perturbed candidates that must

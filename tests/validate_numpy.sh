@@ -1,7 +1,7 @@
 #!/bin/sh
 # tests/validate_numpy.sh: the worked candidate of docs/validating.md, an
 # independent implementation in numpy (tests/validate_numpy.py), through
-# `shellbd validate --init` and `shellbd validate` (issue 32):
+# `shellbd validate --init` and `shellbd validate` (docs/validating.md):
 #  - the right candidate agrees at levels 1 (energy, forces, H v of three
 #    networks), 2 (two T = 0 paths) and 3 (the counter-based noise bit for
 #    bit, and two same-noise trajectories within round-off); level 4 (BD

@@ -1,6 +1,6 @@
 #!/bin/sh
 # verify/buckling_kt.sh: Fig. 2 C, the strain jump at several temperatures
-# (issue 7, check 11; replication: REPRODUCED, NOT REPRODUCED or
+# (verification item 11; replication: REPRODUCED, NOT REPRODUCED or
 # INCONCLUSIVE, never a failure of the build).
 #
 # The paper (Results, Fig. 2 C): "the tension-strain curve exhibits a

@@ -1,5 +1,5 @@
 #!/bin/sh
-# verify/buckling_t0.sh: the two parts of issue 7, check 11 that the strain
+# verify/buckling_t0.sh: the two parts of verification item 11 that the strain
 # jump of paper_claims.sh leaves out: the stability eigenvalue at the T = 0
 # fold (correctness) and the hysteresis after a kT = 1 transient (Fig. 2 C,
 # black squares; replication).

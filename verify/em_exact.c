@@ -1,5 +1,5 @@
 /* verify/em_exact.c: the Euler-Maruyama integrator of bd.h against the
- * results it must reproduce exactly at finite dt (issue 7, check 2).
+ * results it must reproduce exactly at finite dt (verification item 2).
  *
  * The step of Eq. 2 is r <- r + (dt / zeta) f + sqrt(2 kT dt / zeta) xi.
  *

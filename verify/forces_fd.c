@@ -1,6 +1,6 @@
 /* verify/forces_fd.c: forces and Hessian of built shells against finite
- * differences, and the balance of total force and torque (issue 7,
- * check 1).
+ * differences, and the balance of total force and torque (verification
+ * item 1).
  *
  * Shells: the paper's construction (sigma = N / R^2 = 20, seed 1), brought
  * near the force balance at F = 0, 5 and 50 f0 by zero-temperature Euler

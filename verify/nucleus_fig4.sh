@@ -1,8 +1,8 @@
 #!/bin/sh
 # verify/nucleus_fig4.sh: Fig. 4 B-D of the paper, the filled shell (the
 # nucleus: a cross-linked polymer tethered inside, docs/nucleus.md) against
-# the empty shell of the same construction, under both presets (issue 6,
-# verification item 12).  For each preset:
+# the empty shell of the same construction, under both presets
+# (verification item 12).  For each preset:
 #   1. `shellbd sweep` of the empty shells and `shellbd sweep --nucleus` of
 #      the filled ones, same master seed: shell s of both studies is built
 #      from the same seed (paired, docs/protocol.md);

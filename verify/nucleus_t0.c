@@ -1,5 +1,5 @@
 /* verify/nucleus_t0.c: the zero-temperature reference of the nucleus model
- * (issue 6; verification item 12): the small-tension stiffness k1 of the
+ * (verification item 12): the small-tension stiffness k1 of the
  * filled and the empty shell of the same construction at T = 0, for both
  * presets, from the solver of shellbd/zerot.h.
  *

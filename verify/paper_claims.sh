@@ -1,6 +1,6 @@
 #!/bin/sh
 # verify/paper_claims.sh: the paper's quantitative claims on the empty shell
-# (issue 7, checks 7-11 and 14), each a replication check: REPRODUCED or NOT
+# (verification items 7-11 and 14), each a replication check: REPRODUCED or NOT
 # REPRODUCED with both numbers, never a failure of the build.
 #
 # One sweep (the Methods' protocol, `shellbd sweep`) over R at sigma = N /

@@ -1,5 +1,5 @@
 /* verify/paper_t0.c: the paper's empty-shell claims at zero temperature
- * (issue 26), over radii at the paper's density and >= 11 shells per
+ * over radii at the paper's density and >= 11 shells per
  * radius, with bootstrap confidence intervals over shells.
  *
  * Shells.  sigma = N / R^2 = 20, the paper's construction
@@ -43,7 +43,7 @@
  * Each estimate has a 95% percentile bootstrap interval over shells (2000
  * resamples, shells drawn with replacement within each radius, the same
  * draws for every claim, a derived fixed seed); a resample whose fit fails
- * at any radius is dropped and counted.  Verdict (the rule of issue 25):
+ * at any radius is dropped and counted.  Verdict (the rule of verify/README.md, "Two kinds of verdict"):
  * REPRODUCED when the interval lies inside the paper's value +- the margin,
  * NOT REPRODUCED when it lies wholly outside, INCONCLUSIVE otherwise.  The
  * margins are fixed here, before the data, each with its reason.  Until

@@ -68,7 +68,7 @@ function matches(q, v,    d, e, m, scale) {
   scale = 0.5 * 10 ^ (e - d)
   return abs(v - q) <= scale * (1 + 1e-9)
 }
-# Issue 7, item 14: the rows measured under both presets, id "...-paper..."
+# Verification item 14: the rows measured under both presets, id "...-paper..."
 # against the same id with "-authors-code".  Two values differ when their
 # difference exceeds 3 SE of it (the SEs in quadrature, as for independent
 # ensembles) or, for two exact values, the larger tolerance of

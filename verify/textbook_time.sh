@@ -1,6 +1,6 @@
 #!/bin/sh
 # verify/textbook_time.sh: the authors-code finite-temperature stage in
-# textbook time is the same process (issue 28, part 2), and its zero stage
+# textbook time is the same process (docs/protocol.md, "Textbook time (--textbook-time)"), and its zero stage
 # may be the solver's (part 3).
 #
 # Euler-Maruyama moves a bead by (F / zeta) dt + sqrt(2 kT_eff dt / zeta) g:

@@ -1,6 +1,6 @@
 #!/bin/sh
 # verify/tzero_limit.sh: the zero-temperature answer as the limit of
-# Brownian dynamics, and k1 three ways (issue 7, checks 5 and 6).
+# Brownian dynamics, and k1 three ways (verification items 5 and 6).
 #
 # One shell of the paper's construction (N = 60 fast / 250 full, sigma =
 # N / R^2 = 20, seed 1).  The observable is the pole separation d = |r_max -

@@ -1,5 +1,5 @@
 /* verify/tzero_quench.c: the T -> 0 limit of Brownian dynamics measured
- * about the minimum each sample belongs to (issue 7, check 5).
+ * about the minimum each sample belongs to (verification item 5).
  *
  * tzero_limit.sh compares the BD mean of the pole separation d with d_0,
  * the T = 0 solution of the continuation branch.  A shell with several

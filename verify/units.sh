@@ -1,6 +1,6 @@
 #!/bin/sh
 # verify/units.sh: the paper's physical numbers from its simulation units
-# (issue 7, check 13), by `shellbd units` on the Methods' values
+# (verification item 13), by `shellbd units` on the Methods' values
 # a = 0.7 um, T = 300 K, kT_sim = 1e-3 f0 a, k_bond = 100 f0/a.
 #   f0 = k_B T / (kT_sim a) = 1.380649e-23 J/K * 300 K / (1e-3 * 0.7e-6 m)
 #      = 5.917 pN                       (the paper: 5.9 pN)

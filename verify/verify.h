@@ -1,4 +1,4 @@
-/* verify/verify.h: the report of one verification program (issue 7).
+/* verify/verify.h: the report of one verification program (verify/README.md).
  *
  * Every check states its claim, its method, the expected value and where
  * that value comes from, the tolerance and how it was derived, and the

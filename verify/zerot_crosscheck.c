@@ -1,5 +1,5 @@
 /* verify/zerot_crosscheck.c: the zero-temperature solvers against the
- * Euler integrator of bd.h (issue 3, cross-validations 1-3).  Exit status 0
+ * Euler integrator of bd.h (docs/zerot.md, cross-validations 1-3).  Exit status 0
  * when every check passes; one line per check on stdout.
  *
  * Reported through verify/verify.h; last line "N passed, M failed".

@@ -81,7 +81,7 @@ for item in $items; do
     # The paper's protocol in miniature (every stage present, < 10 s per
     # preset): N = 80, R = 2, tensions 0 and 5, 3 shells, kT = 0.1; under
     # the GSL generator mt19937 (sweep-PRESET.csv, the references from
-    # before issue 27) and under the default counter-based noise
+    # before the counter-based noise) and under the default counter-based noise
     # (sweep-PRESET-philox.csv, docs/model.md).
     for preset in paper authors-code; do
       "$SHELLBD" sweep --preset "$preset" --kT 0.1 --beads 80 --radius 2 \
