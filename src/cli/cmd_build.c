@@ -102,48 +102,49 @@ static void print_help(void)
   cli_nucleus_help();
 }
 
-static int parse_option(int c, build_options *o)
+static int parse_option(int c, const char *arg, void *context)
 {
+  build_options *o = context;
   shellbd_build_params *b = &o->build;
   switch (c) {
-  case OPT_BEADS: return cli_positive_size(cmd, "--beads", optarg, &b->beads);
+  case OPT_BEADS: return cli_positive_size(cmd, "--beads", arg, &b->beads);
   case OPT_RADIUS:
-    return cli_positive_double(cmd, "--radius", optarg, &b->radius);
-  case OPT_Z: return cli_positive_int(cmd, "--z", optarg, &b->z);
-  case OPT_ZMAX: return cli_positive_int(cmd, "--zmax", optarg, &b->z_max);
+    return cli_positive_double(cmd, "--radius", arg, &b->radius);
+  case OPT_Z: return cli_positive_int(cmd, "--z", arg, &b->z);
+  case OPT_ZMAX: return cli_positive_int(cmd, "--zmax", arg, &b->z_max);
   case OPT_KBOND:
-    return cli_positive_double(cmd, "--kbond", optarg, &b->k_bond);
-  case OPT_KEXC: return cli_positive_double(cmd, "--kexc", optarg, &b->k_exc);
-  case OPT_SEED: return cli_positive_ulong(cmd, "--seed", optarg, &b->seed);
-  case OPT_PRESET: return cli_preset(cmd, "--preset", optarg, &o->preset);
+    return cli_positive_double(cmd, "--kbond", arg, &b->k_bond);
+  case OPT_KEXC: return cli_positive_double(cmd, "--kexc", arg, &b->k_exc);
+  case OPT_SEED: return cli_positive_ulong(cmd, "--seed", arg, &b->seed);
+  case OPT_PRESET: return cli_preset(cmd, "--preset", arg, &o->preset);
   case OPT_TAU:
-    return cli_positive_double(cmd, "--tau-build", optarg, &b->tau_build);
-  case OPT_DT: return cli_positive_double(cmd, "--dt", optarg, &b->dt);
-  case OPT_RNG: b->rng = optarg; return CLI_EXIT_OK;
+    return cli_positive_double(cmd, "--tau-build", arg, &b->tau_build);
+  case OPT_DT: return cli_positive_double(cmd, "--dt", arg, &b->dt);
+  case OPT_RNG: b->rng = arg; return CLI_EXIT_OK;
   case OPT_ANNULUS_START:
-    return cli_positive_double(cmd, "--annulus-start", optarg,
+    return cli_positive_double(cmd, "--annulus-start", arg,
                                &b->annulus_start);
   case OPT_ANNULUS_STEP:
-    return cli_positive_double(cmd, "--annulus-step", optarg,
+    return cli_positive_double(cmd, "--annulus-step", arg,
                                &b->annulus_step);
-  case OPT_KT: return cli_positive_double(cmd, "--kT", optarg, &o->kT);
+  case OPT_KT: return cli_positive_double(cmd, "--kT", arg, &o->kT);
   case OPT_POLES:
-    if (strcmp(optarg, "extremal") == 0)
+    if (strcmp(arg, "extremal") == 0)
       o->poles = SHELLBD_POLES_EXTREMAL;
-    else if (strcmp(optarg, "box") == 0)
+    else if (strcmp(arg, "box") == 0)
       o->poles = SHELLBD_POLES_BOX;
     else
       return cli_usage_error(cmd, "--poles: expected 'extremal' or 'box', "
-                             "got '%s'", optarg);
+                             "got '%s'", arg);
     return CLI_EXIT_OK;
   case OPT_LOAD_FRACTION:
-    return cli_positive_double(cmd, "--load-fraction", optarg,
+    return cli_positive_double(cmd, "--load-fraction", arg,
                                &o->load_fraction);
-  case 'o': o->output = optarg; return CLI_EXIT_OK;
+  case 'o': o->output = arg; return CLI_EXIT_OK;
   case CLI_OPT_NUCLEUS: return CLI_EXIT_OK; /* seen by the prescan */
   default:
     if (cli_is_nucleus_option(c))
-      return cli_nucleus_option(cmd, c, optarg, o->nucleus, &o->polymer);
+      return cli_nucleus_option(cmd, c, arg, o->nucleus, &o->polymer);
     return CLI_EXIT_USAGE;
   }
 }
@@ -169,7 +170,7 @@ static int apply_preset(build_options *o)
   return CLI_EXIT_OK;
 }
 
-/* Returns -1 after --help, else an exit status. */
+/* Returns CLI_EXIT_HELP after --help, else an exit status. */
 static int parse_options(int argc, char **argv, build_options *o)
 {
   o->preset = SHELLBD_PRESET_PAPER;
@@ -195,20 +196,10 @@ static int parse_options(int argc, char **argv, build_options *o)
   o->kT = NAN;
   o->poles = -1;
   o->load_fraction = 0;
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
-    if (c == 'h') {
-      print_help();
-      return -1;
-    }
-    if (c == '?' || c == ':')
-      return cli_getopt_error(cmd, c, argv);
-    rc = parse_option(c, o);
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  rc = cli_parse_options(cmd, argc, argv, ":ho:", long_options,
+                         print_help, parse_option, o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   rc = cli_no_extra_arguments(cmd, argc, argv, optind, 0);
   if (rc != CLI_EXIT_OK)
     return rc;

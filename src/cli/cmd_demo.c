@@ -117,22 +117,23 @@ static int parse_forces(demo_options *o)
   return rc;
 }
 
-static int parse_option(int c, demo_options *o)
+static int parse_option(int c, const char *arg, void *context)
 {
+  demo_options *o = context;
   switch (c) {
-  case OPT_BEADS: return cli_positive_size(cmd, "--beads", optarg, &o->beads);
+  case OPT_BEADS: return cli_positive_size(cmd, "--beads", arg, &o->beads);
   case OPT_RADIUS:
-    return cli_positive_double(cmd, "--radius", optarg, &o->radius);
-  case OPT_SEED: return cli_positive_ulong(cmd, "--seed", optarg, &o->seed);
-  case OPT_KT: return cli_nonnegative_double(cmd, "--kT", optarg, &o->kT);
-  case OPT_TIME: return cli_positive_double(cmd, "--time", optarg, &o->time);
-  case OPT_FORCES: o->forces_text = optarg; return CLI_EXIT_OK;
-  case 'o': o->output = optarg; return CLI_EXIT_OK;
+    return cli_positive_double(cmd, "--radius", arg, &o->radius);
+  case OPT_SEED: return cli_positive_ulong(cmd, "--seed", arg, &o->seed);
+  case OPT_KT: return cli_nonnegative_double(cmd, "--kT", arg, &o->kT);
+  case OPT_TIME: return cli_positive_double(cmd, "--time", arg, &o->time);
+  case OPT_FORCES: o->forces_text = arg; return CLI_EXIT_OK;
+  case 'o': o->output = arg; return CLI_EXIT_OK;
   default: return CLI_EXIT_USAGE;
   }
 }
 
-/* Returns -1 after --help, else an exit status. */
+/* Returns CLI_EXIT_HELP after --help, else an exit status. */
 static int parse_options(int argc, char **argv, demo_options *o)
 {
   *o = (demo_options) {
@@ -140,21 +141,11 @@ static int parse_options(int argc, char **argv, demo_options *o)
     .kT = default_kT, .time = default_time, .forces_text = default_forces,
     .forces = NULL, .n_forces = 0, .output = NULL
   };
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
-    if (c == 'h') {
-      print_help();
-      return -1;
-    }
-    if (c == '?' || c == ':')
-      return cli_getopt_error(cmd, c, argv);
-    int rc = parse_option(c, o);
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
-  int rc = cli_no_extra_arguments(cmd, argc, argv, optind, 0);
+  int rc = cli_parse_options(cmd, argc, argv, ":ho:", long_options,
+                             print_help, parse_option, o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind, 0);
   if (rc == CLI_EXIT_OK)
     rc = parse_forces(o);
   if (isnan(o->radius))

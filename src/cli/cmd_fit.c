@@ -149,40 +149,41 @@ static int parse_quantity(const char *opt, const char *text, int quantity,
   return CLI_EXIT_OK;
 }
 
-static int parse_option(int c, fit_options *o)
+static int parse_option(int c, const char *arg, void *context)
 {
+  fit_options *o = context;
   switch (c) {
-  case OPT_PER_SHELL: o->shells = optarg; return CLI_EXIT_OK;
+  case OPT_PER_SHELL: o->shells = arg; return CLI_EXIT_OK;
   case OPT_BOOTSTRAP:
-    return cli_positive_size(cmd, "--bootstrap", optarg, &o->bootstrap);
-  case OPT_REPLICATES: o->replicates = optarg; return CLI_EXIT_OK;
-  case OPT_SEED: return cli_positive_ulong(cmd, "--seed", optarg, &o->seed);
-  case OPT_UNITS: return parse_units(optarg, &o->physical);
+    return cli_positive_size(cmd, "--bootstrap", arg, &o->bootstrap);
+  case OPT_REPLICATES: o->replicates = arg; return CLI_EXIT_OK;
+  case OPT_SEED: return cli_positive_ulong(cmd, "--seed", arg, &o->seed);
+  case OPT_UNITS: return parse_units(arg, &o->physical);
   case OPT_A:
-    return parse_quantity("--a", optarg, SHELLBD_UNITS_LENGTH, &o->a);
+    return parse_quantity("--a", arg, SHELLBD_UNITS_LENGTH, &o->a);
   case OPT_TEMPERATURE:
-    return parse_quantity("--temperature", optarg, SHELLBD_UNITS_TEMPERATURE,
+    return parse_quantity("--temperature", arg, SHELLBD_UNITS_TEMPERATURE,
                           &o->temperature);
   case OPT_KT_SIM:
-    return cli_positive_double(cmd, "--kT-sim", optarg, &o->kT_sim);
+    return cli_positive_double(cmd, "--kT-sim", arg, &o->kT_sim);
   case OPT_UNWEIGHTED: o->unweighted = 1; return CLI_EXIT_OK;
   case OPT_SCALE_ERRORS: o->scale_errors = 1; return CLI_EXIT_OK;
   case OPT_MIN_POINTS: {
-    int rc = cli_positive_size(cmd, "--min-points", optarg, &o->min_points);
+    int rc = cli_positive_size(cmd, "--min-points", arg, &o->min_points);
     if (rc == CLI_EXIT_OK && o->min_points < 2)
       rc = cli_usage_error(cmd, "--min-points: expected at least 2, got %zu",
                            o->min_points);
     return rc;
   }
   case OPT_SKIP_REFUSED: o->skip_refused = 1; return CLI_EXIT_OK;
-  case OPT_EXPERIMENT: o->experiment = optarg; return CLI_EXIT_OK;
-  case OPT_BREAK: return cli_positive_double(cmd, "--break", optarg, &o->split);
-  case 'o': o->output = optarg; return CLI_EXIT_OK;
+  case OPT_EXPERIMENT: o->experiment = arg; return CLI_EXIT_OK;
+  case OPT_BREAK: return cli_positive_double(cmd, "--break", arg, &o->split);
+  case 'o': o->output = arg; return CLI_EXIT_OK;
   default: return CLI_EXIT_USAGE;
   }
 }
 
-/* Returns -1 after --help, else an exit status. */
+/* Returns CLI_EXIT_HELP after --help, else an exit status. */
 static int parse_options(int argc, char **argv, fit_options *o)
 {
   *o = (fit_options) {
@@ -191,22 +192,12 @@ static int parse_options(int argc, char **argv, fit_options *o)
     .temperature = SHELLBD_UNITS_TEMPERATURE_DEFAULT, .kT_sim = NAN,
     .viscosity = SHELLBD_UNITS_VISCOSITY_DEFAULT, .split = NAN
   };
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
-    if (c == 'h') {
-      print_help();
-      return -1;
-    }
-    if (c == '?' || c == ':')
-      return cli_getopt_error(cmd, c, argv);
-    int rc = parse_option(c, o);
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":ho:", long_options,
+                             print_help, parse_option, o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (o->experiment != NULL) {
-    int rc = cli_no_extra_arguments(cmd, argc, argv, optind, 0);
+    rc = cli_no_extra_arguments(cmd, argc, argv, optind, 0);
     if (rc != CLI_EXIT_OK)
       return rc;
     if (o->shells != NULL || o->bootstrap > 0)
@@ -219,7 +210,7 @@ static int parse_options(int argc, char **argv, fit_options *o)
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the curve file (see 'shellbd fit "
                            "--help')");
-  int rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
   if (rc != CLI_EXIT_OK)
     return rc;
   o->input = argv[optind];

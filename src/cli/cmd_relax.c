@@ -77,26 +77,27 @@ static void print_help(const shellbd_zerot_params *d)
          d->force_tol, d->newton_from, d->rtol);
 }
 
-static int parse_option(int c, relax_options *o)
+static int parse_option(int c, const char *arg, void *context)
 {
+  relax_options *o = context;
   switch (c) {
   case OPT_FORCE:
-    return cli_finite_double(cmd, "--force", optarg, &o->tension);
+    return cli_finite_double(cmd, "--force", arg, &o->tension);
   case OPT_METHOD:
     for (int m = 0; m < N_METHODS; m++)
-      if (strcmp(optarg, method_names[m]) == 0) {
+      if (strcmp(arg, method_names[m]) == 0) {
         o->method = m;
         return CLI_EXIT_OK;
       }
     return cli_usage_error(cmd, "--method: '%s': expected steady, cvode, "
-                           "kinsol or minimize", optarg);
+                           "kinsol or minimize", arg);
   case OPT_TOL:
-    return cli_positive_double(cmd, "--tol", optarg, &o->zp.force_tol);
+    return cli_positive_double(cmd, "--tol", arg, &o->zp.force_tol);
   case OPT_NEWTON_FROM:
-    return cli_positive_double(cmd, "--newton-from", optarg,
+    return cli_positive_double(cmd, "--newton-from", arg,
                                &o->zp.newton_from);
-  case OPT_RTOL: return cli_positive_double(cmd, "--rtol", optarg, &o->zp.rtol);
-  case 'o': o->output = optarg; return CLI_EXIT_OK;
+  case OPT_RTOL: return cli_positive_double(cmd, "--rtol", arg, &o->zp.rtol);
+  case 'o': o->output = arg; return CLI_EXIT_OK;
   default: return CLI_EXIT_USAGE;
   }
 }
@@ -107,25 +108,17 @@ static int parse_options(int argc, char **argv, relax_options *o)
   o->tension = NAN;
   o->method = METHOD_STEADY;
   shellbd_zerot_params_default(&o->zp);
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
-    if (c == 'h') {
-      print_help(&o->zp);
-      return -1;
-    }
-    if (c == '?' || c == ':')
-      return cli_getopt_error(cmd, c, argv);
-    int rc = parse_option(c, o);
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":ho:", long_options, NULL,
+                             parse_option, o);
+  if (rc == CLI_EXIT_HELP)
+    print_help(&o->zp);   /* its defaults are the options read so far */
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the network file (see 'shellbd "
                            "relax --help')");
   o->network = argv[optind];
-  int rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
   if (rc != CLI_EXIT_OK)
     return rc;
   if (isnan(o->tension))

@@ -134,50 +134,51 @@ static void print_help(void)
          SHELLBD_NOISE_PHILOX, header);
 }
 
-static int parse_option(int c, run_options *o)
+static int parse_option(int c, const char *arg, void *context)
 {
+  run_options *o = context;
   switch (c) {
-  case OPT_FORCE: return cli_finite_double(cmd, "--force", optarg, &o->tension);
-  case OPT_KT: return cli_nonnegative_double(cmd, "--kT", optarg, &o->kT);
-  case OPT_DRAG: return cli_positive_double(cmd, "--drag", optarg, &o->drag);
-  case OPT_TIME: return cli_positive_double(cmd, "--time", optarg, &o->time);
-  case OPT_DT: return cli_positive_double(cmd, "--dt", optarg, &o->dt);
-  case OPT_SEED: return cli_positive_ulong(cmd, "--seed", optarg, &o->seed);
+  case OPT_FORCE: return cli_finite_double(cmd, "--force", arg, &o->tension);
+  case OPT_KT: return cli_nonnegative_double(cmd, "--kT", arg, &o->kT);
+  case OPT_DRAG: return cli_positive_double(cmd, "--drag", arg, &o->drag);
+  case OPT_TIME: return cli_positive_double(cmd, "--time", arg, &o->time);
+  case OPT_DT: return cli_positive_double(cmd, "--dt", arg, &o->dt);
+  case OPT_SEED: return cli_positive_ulong(cmd, "--seed", arg, &o->seed);
   case OPT_SAMPLE_EVERY:
-    return cli_positive_double(cmd, "--sample-every", optarg,
+    return cli_positive_double(cmd, "--sample-every", arg,
                                &o->sample_every);
-  case OPT_PRESET: return cli_preset(cmd, "--preset", optarg, &o->preset);
-  case OPT_RNG: o->rng = optarg; return CLI_EXIT_OK;
-  case OPT_SKIN: return cli_skin(cmd, "--skin", optarg, &o->skin);
-  case 'o': o->output = optarg; return CLI_EXIT_OK;
-  case OPT_FINAL: o->final = optarg; return CLI_EXIT_OK;
-  case OPT_XYZ: o->xyz = optarg; return CLI_EXIT_OK;
+  case OPT_PRESET: return cli_preset(cmd, "--preset", arg, &o->preset);
+  case OPT_RNG: o->rng = arg; return CLI_EXIT_OK;
+  case OPT_SKIN: return cli_skin(cmd, "--skin", arg, &o->skin);
+  case 'o': o->output = arg; return CLI_EXIT_OK;
+  case OPT_FINAL: o->final = arg; return CLI_EXIT_OK;
+  case OPT_XYZ: o->xyz = arg; return CLI_EXIT_OK;
   case OPT_TAU_ZERO:
-    return cli_nonnegative_double(cmd, "--tau-zero", optarg, &o->tau_zero);
+    return cli_nonnegative_double(cmd, "--tau-zero", arg, &o->tau_zero);
   case OPT_DRAG_ZERO:
-    return cli_positive_double(cmd, "--drag-zero", optarg, &o->drag_zero);
+    return cli_positive_double(cmd, "--drag-zero", arg, &o->drag_zero);
   case OPT_KT_ZERO:
-    return cli_nonnegative_double(cmd, "--kT-zero", optarg, &o->kT_zero);
+    return cli_nonnegative_double(cmd, "--kT-zero", arg, &o->kT_zero);
   case OPT_TEXTBOOK: o->textbook = 1; return CLI_EXIT_OK;
   case OPT_TEXTBOOK_DT:
-    return cli_positive_double(cmd, "--textbook-dt", optarg, &o->textbook_dt);
+    return cli_positive_double(cmd, "--textbook-dt", arg, &o->textbook_dt);
   case OPT_TEXTBOOK_DRIFT:
-    return cli_positive_double(cmd, "--textbook-drift", optarg,
+    return cli_positive_double(cmd, "--textbook-drift", arg,
                                &o->textbook_drift);
   case OPT_ZERO_STAGE:
-    if (strcmp(optarg, "euler") == 0)
+    if (strcmp(arg, "euler") == 0)
       o->zero_solver = 0;
-    else if (strcmp(optarg, "solver") == 0)
+    else if (strcmp(arg, "solver") == 0)
       o->zero_solver = 1;
     else
       return cli_usage_error(cmd, "--zero-t-stage: expected 'euler' or "
-                             "'solver', got '%s'", optarg);
+                             "'solver', got '%s'", arg);
     return CLI_EXIT_OK;
   default: return CLI_EXIT_USAGE;
   }
 }
 
-/* Returns -1 after --help, else an exit status. */
+/* Returns CLI_EXIT_HELP after --help, else an exit status. */
 static int parse_options(int argc, char **argv, run_options *o)
 {
   *o = (run_options) {
@@ -189,20 +190,10 @@ static int parse_options(int argc, char **argv, run_options *o)
     .tau_zero = 0, .drag_zero = 0, .kT_zero = -1, .zero_solver = 0,
     .textbook = 0, .textbook_dt = 5e-4, .textbook_drift = 0.05
   };
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
-    if (c == 'h') {
-      print_help();
-      return -1;
-    }
-    if (c == '?' || c == ':')
-      return cli_getopt_error(cmd, c, argv);
-    int rc = parse_option(c, o);
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":ho:", long_options,
+                             print_help, parse_option, o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the network file (see 'shellbd run "
                            "--help')");

@@ -135,46 +135,47 @@ static void print_help(const shellbd_zerot_params *d)
          d->eigen_max_iter, header);
 }
 
-static int parse_option(int c, solve_options *o)
+static int parse_option(int c, const char *arg, void *context)
 {
+  solve_options *o = context;
   switch (c) {
-  case OPT_FORCE: o->forces = optarg; return CLI_EXIT_OK;
+  case OPT_FORCE: o->forces = arg; return CLI_EXIT_OK;
   case OPT_DOWN: o->down = 1; return CLI_EXIT_OK;
   case OPT_INDEPENDENT: o->independent = 1; return CLI_EXIT_OK;
   case OPT_STIFFNESS: o->stiffness = 1; return CLI_EXIT_OK;
-  case OPT_PRESET: return cli_preset(cmd, "--preset", optarg, &o->preset);
+  case OPT_PRESET: return cli_preset(cmd, "--preset", arg, &o->preset);
   case OPT_TOL:
-    return cli_positive_double(cmd, "--tol", optarg, &o->zp.force_tol);
+    return cli_positive_double(cmd, "--tol", arg, &o->zp.force_tol);
   case OPT_MAX_STEP:
-    return cli_positive_double(cmd, "--max-step", optarg,
+    return cli_positive_double(cmd, "--max-step", arg,
                                &o->zp.max_tension_step);
-  case OPT_RTOL: return cli_positive_double(cmd, "--rtol", optarg, &o->zp.rtol);
+  case OPT_RTOL: return cli_positive_double(cmd, "--rtol", arg, &o->zp.rtol);
   case OPT_SKIN:
-    return cli_nonnegative_double(cmd, "--skin", optarg, &o->zp.skin);
+    return cli_nonnegative_double(cmd, "--skin", arg, &o->zp.skin);
   case OPT_EIGEN:
-    if (strcmp(optarg, "lanczos") == 0)
+    if (strcmp(arg, "lanczos") == 0)
       o->dense = 0;
-    else if (strcmp(optarg, "dense") == 0)
+    else if (strcmp(arg, "dense") == 0)
       o->dense = 1;
     else
       return cli_usage_error(cmd, "--eigen: '%s': expected lanczos or dense",
-                             optarg);
+                             arg);
     return CLI_EXIT_OK;
   case OPT_DESCENT:
-    o->descent_auto = strcmp(optarg, "auto") == 0;
+    o->descent_auto = strcmp(arg, "auto") == 0;
     if (o->descent_auto)
       o->zp.descent = SHELLBD_ZEROT_DESCENT_FLOW;
-    else if (strcmp(optarg, "flow") == 0)
+    else if (strcmp(arg, "flow") == 0)
       o->zp.descent = SHELLBD_ZEROT_DESCENT_FLOW;
-    else if (strcmp(optarg, "minimize") == 0)
+    else if (strcmp(arg, "minimize") == 0)
       o->zp.descent = SHELLBD_ZEROT_DESCENT_MINIMIZE;
     else
       return cli_usage_error(cmd, "--descent: '%s': expected auto, flow "
-                             "or minimize", optarg);
+                             "or minimize", arg);
     return CLI_EXIT_OK;
   case OPT_LANCZOS_VECTORS: {
     int vectors = 0;
-    int rc = cli_positive_int(cmd, "--lanczos-vectors", optarg, &vectors);
+    int rc = cli_positive_int(cmd, "--lanczos-vectors", arg, &vectors);
     if (rc != CLI_EXIT_OK)
       return rc;
     if (vectors < 2)
@@ -183,38 +184,30 @@ static int parse_option(int c, solve_options *o)
     o->zp.eigen_max_iter = vectors;
     return CLI_EXIT_OK;
   }
-  case OPT_FINAL: o->final = optarg; return CLI_EXIT_OK;
-  case 'o': o->output = optarg; return CLI_EXIT_OK;
+  case OPT_FINAL: o->final = arg; return CLI_EXIT_OK;
+  case 'o': o->output = arg; return CLI_EXIT_OK;
   default: return CLI_EXIT_USAGE;
   }
 }
 
-/* Returns -1 after --help, else an exit status. */
+/* Returns CLI_EXIT_HELP after --help, else an exit status. */
 static int parse_options(int argc, char **argv, solve_options *o)
 {
   memset(o, 0, sizeof *o);
   o->preset = SHELLBD_PRESET_PAPER;
   o->descent_auto = 1;
   shellbd_zerot_params_default(&o->zp);
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
-    if (c == 'h') {
-      print_help(&o->zp);
-      return -1;
-    }
-    if (c == '?' || c == ':')
-      return cli_getopt_error(cmd, c, argv);
-    int rc = parse_option(c, o);
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":ho:", long_options, NULL,
+                             parse_option, o);
+  if (rc == CLI_EXIT_HELP)
+    print_help(&o->zp);   /* its defaults are the options read so far */
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the network file (see 'shellbd "
                            "solve --help')");
   o->network = argv[optind];
-  int rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
   if (rc != CLI_EXIT_OK)
     return rc;
   if (o->forces == NULL)

@@ -93,6 +93,32 @@ int cli_getopt_error(const char *cmd, int c, char **argv)
                          name, cmd);
 }
 
+int cli_parse_options(const char *cmd, int argc, char **argv,
+                      const char *shortopts, const struct option *longopts,
+                      void (*help)(void),
+                      int (*apply)(int c, const char *arg, void *context),
+                      void *context)
+{
+  /* getopt_long keeps its place in optind: a second pass over the same
+   * argv (after cli_nucleus_prescan) starts over from argv[1]. */
+  optind = 1;
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, shortopts, longopts, NULL)) != -1) {
+    if (c == 'h') {
+      if (help != NULL)
+        help();
+      return CLI_EXIT_HELP;
+    }
+    if (c == '?' || c == ':' || apply == NULL)
+      return cli_getopt_error(cmd, c, argv);
+    int rc = apply(c, optarg, context);
+    if (rc != CLI_EXIT_OK)
+      return rc;
+  }
+  return CLI_EXIT_OK;
+}
+
 int cli_no_extra_arguments(const char *cmd, int argc, char **argv, int first,
                            int allowed)
 {

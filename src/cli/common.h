@@ -20,7 +20,11 @@
 enum {
   CLI_EXIT_OK = 0,
   CLI_EXIT_RUNTIME = 1, /* blow-up, write failure, out of memory */
-  CLI_EXIT_USAGE = 2    /* any bad input: options, numbers, input files */
+  CLI_EXIT_USAGE = 2,   /* any bad input: options, numbers, input files */
+  /* Not an exit status: the command's help was printed (cli_parse_options),
+   * so it stops there and exits with CLI_EXIT_OK.  The only negative value,
+   * so that the commands' "rc < 0 ? CLI_EXIT_OK : rc" maps it. */
+  CLI_EXIT_HELP = -1
 };
 
 /* The subcommands.  argv[0] is the subcommand's name ("build", ...). */
@@ -71,6 +75,23 @@ void cli_print_cell(FILE *f, double value);
  * value), given the option character c it returned.  Returns
  * CLI_EXIT_USAGE. */
 int cli_getopt_error(const char *cmd, int c, char **argv);
+
+/* The option loop of every subcommand: parses argv with getopt_long from
+ * argv[1] (optind = 1, opterr = 0: the messages are cli_getopt_error's;
+ * shortopts begins with ':' so that a missing value is told apart from an
+ * unknown option).  In the order given: -h or --help prints help() and
+ * returns CLI_EXIT_HELP (help NULL: the caller prints it, when its text
+ * depends on the options read so far); an unknown option or a missing
+ * value returns cli_getopt_error's message; every other option is handed
+ * to apply(c, optarg, context), whose status other than CLI_EXIT_OK stops
+ * the parse and is returned.  apply may be NULL when --help is the only
+ * option.  On CLI_EXIT_OK, optind is the first positional argument (which
+ * getopt_long has moved after the options). */
+int cli_parse_options(const char *cmd, int argc, char **argv,
+                      const char *shortopts, const struct option *longopts,
+                      void (*help)(void),
+                      int (*apply)(int c, const char *arg, void *context),
+                      void *context);
 
 /* Refuses positional arguments beyond `allowed`, starting at argv[first]. */
 int cli_no_extra_arguments(const char *cmd, int argc, char **argv, int first,
