@@ -69,30 +69,32 @@ static void print_help(void)
          "  -h, --help          this help\n", d.z);
 }
 
+static int parse_option(int c, const char *arg, void *context)
+{
+  buckling_options *o = context;
+  int rc = CLI_EXIT_OK;
+  switch (c) {
+  case OPT_PER_SHELL: o->shells = arg; break;
+  case OPT_Z: rc = cli_positive_double(cmd, "--z", arg, &o->p.z); break;
+  case OPT_ZERO_T: o->zero_t = arg; break;
+  case 'o': o->output = arg; break;
+  default: return CLI_EXIT_USAGE;
+  }
+  return rc;
+}
+
 static int parse_options(int argc, char **argv, buckling_options *o)
 {
   *o = (buckling_options) { 0 };
   shellbd_buckling_params_default(&o->p);
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
-    int rc = CLI_EXIT_OK;
-    switch (c) {
-    case 'h': print_help(); return -1;
-    case OPT_PER_SHELL: o->shells = optarg; break;
-    case OPT_Z: rc = cli_positive_double(cmd, "--z", optarg, &o->p.z); break;
-    case OPT_ZERO_T: o->zero_t = optarg; break;
-    case 'o': o->output = optarg; break;
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":ho:", long_options,
+                             print_help, parse_option, o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the curve file (see 'shellbd "
                            "buckling --help')");
-  int rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
   o->input = argv[optind];
   return rc;
 }

@@ -59,30 +59,34 @@ static void print_help(void)
       "option.\n");
 }
 
+typedef struct {
+  shellbd_compare_params p;
+  int quiet;
+} compare_options;
+
+static int parse_option(int c, const char *arg, void *context)
+{
+  compare_options *o = context;
+  switch (c) {
+  case OPT_RTOL: return cli_nonnegative_double(cmd, "--rtol", arg, &o->p.rtol);
+  case OPT_ATOL: return cli_nonnegative_double(cmd, "--atol", arg, &o->p.atol);
+  case OPT_Z: return cli_positive_double(cmd, "--z", arg, &o->p.z);
+  case OPT_KEY: o->p.key = arg; return CLI_EXIT_OK;
+  case OPT_IGNORE: o->p.ignore = arg; return CLI_EXIT_OK;
+  case OPT_COUNT: o->p.count = arg; return CLI_EXIT_OK;
+  case OPT_QUIET: o->quiet = 1; return CLI_EXIT_OK;
+  default: return CLI_EXIT_USAGE;
+  }
+}
+
 int shellbd_cli_compare(int argc, char **argv)
 {
-  shellbd_compare_params p;
-  shellbd_compare_params_default(&p);
-  int quiet = 0;
-  optind = 1;
-  opterr = 0;
-  int c, rc;
-  while ((c = getopt_long(argc, argv, ":h", long_options, NULL)) != -1) {
-    rc = CLI_EXIT_OK;
-    switch (c) {
-    case 'h': print_help(); return CLI_EXIT_OK;
-    case OPT_RTOL: rc = cli_nonnegative_double(cmd, "--rtol", optarg, &p.rtol); break;
-    case OPT_ATOL: rc = cli_nonnegative_double(cmd, "--atol", optarg, &p.atol); break;
-    case OPT_Z: rc = cli_positive_double(cmd, "--z", optarg, &p.z); break;
-    case OPT_KEY: p.key = optarg; break;
-    case OPT_IGNORE: p.ignore = optarg; break;
-    case OPT_COUNT: p.count = optarg; break;
-    case OPT_QUIET: quiet = 1; break;
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  compare_options o = { .quiet = 0 };
+  shellbd_compare_params_default(&o.p);
+  int rc = cli_parse_options(cmd, argc, argv, ":h", long_options, print_help,
+                             parse_option, &o);
+  if (rc != CLI_EXIT_OK)
+    return rc == CLI_EXIT_HELP ? CLI_EXIT_OK : rc;
   if (argc - optind < 2)
     return cli_usage_error(cmd, "expected REFERENCE and CANDIDATE (see "
                            "'shellbd compare --help')");
@@ -91,11 +95,11 @@ int shellbd_cli_compare(int argc, char **argv)
     return rc;
   shellbd_compare_result *r = NULL;
   shellbd_error err = { 0 };
-  int status = shellbd_compare_files(argv[optind], argv[optind + 1], &p, &r,
+  int status = shellbd_compare_files(argv[optind], argv[optind + 1], &o.p, &r,
                                      &err);
   if (status != SHELLBD_OK)
     return cli_input_error(cmd, status, &err);
-  if (quiet) {
+  if (o.quiet) {
     if (r->not_compared > 0)
       printf("%zu quantities: %zu agree, %zu disagree, %zu not compared (no cell)\n",
              r->n_quantities, r->agree, r->disagree, r->not_compared);

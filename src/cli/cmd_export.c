@@ -82,60 +82,62 @@ static void print_help(void)
       "  -h, --help          this help\n");
 }
 
+static int parse_option(int c, const char *arg, void *context)
+{
+  export_options *o = context;
+  int rc = CLI_EXIT_OK;
+  switch (c) {
+  case 'o': o->output = arg; break;
+  case OPT_FORMAT:
+    if (strcmp(arg, "lammps") == 0)
+      o->format = FORMAT_LAMMPS;
+    else if (strcmp(arg, "xyz") == 0)
+      o->format = FORMAT_XYZ;
+    else if (strcmp(arg, "vtk") == 0)
+      o->format = FORMAT_VTK;
+    else
+      return cli_usage_error(cmd, "--format: expected lammps, xyz or vtk, "
+                             "got '%s'", arg);
+    o->format_given = 1;
+    break;
+  case OPT_POSITIONS: o->positions = arg; break;
+  case OPT_FRAME: rc = cli_frame_spec(cmd, "--frame", arg, 1, &o->frame); break;
+  case OPT_TENSION:
+    rc = cli_value_list(cmd, "--tension", arg, o->lammps.tensions,
+                        sizeof o->lammps.tensions / sizeof o->lammps.tensions[0],
+                        &o->lammps.n_tensions);
+    break;
+  case OPT_TABLE_POINTS:
+    rc = cli_positive_size(cmd, "--table-points", arg,
+                           &o->lammps.table_points);
+    if (rc == CLI_EXIT_OK && (o->lammps.table_points < 2
+                              || o->lammps.table_points > 10000000))
+      rc = cli_usage_error(cmd, "--table-points: expected 2..10000000, "
+                           "got '%s'", arg);
+    break;
+  case OPT_TABLE_INNER:
+    rc = cli_positive_double(cmd, "--table-inner", arg,
+                             &o->lammps.table_inner);
+    if (rc == CLI_EXIT_OK && !(o->lammps.table_inner < 1.0))
+      rc = cli_usage_error(cmd, "--table-inner: expected a number in "
+                           "(0, 1), got '%s'", arg);
+    break;
+  case OPT_FTOL: rc = cli_nonnegative_double(cmd, "--ftol", arg, &o->lammps.ftol); break;
+  case OPT_ETOL: rc = cli_nonnegative_double(cmd, "--etol", arg, &o->lammps.etol); break;
+  case OPT_BONDS: o->bonds = arg; break;
+  case OPT_NO_BONDS: o->no_bonds = 1; break;
+  default: return CLI_EXIT_USAGE;
+  }
+  return rc;
+}
+
 static int parse(int argc, char **argv, export_options *o)
 {
   shellbd_export_lammps_params_default(&o->lammps);
-  optind = 1;
-  opterr = 0;
-  int c, rc;
-  while ((c = getopt_long(argc, argv, ":o:h", long_options, NULL)) != -1) {
-    rc = CLI_EXIT_OK;
-    switch (c) {
-    case 'h': print_help(); return -1;
-    case 'o': o->output = optarg; break;
-    case OPT_FORMAT:
-      if (strcmp(optarg, "lammps") == 0)
-        o->format = FORMAT_LAMMPS;
-      else if (strcmp(optarg, "xyz") == 0)
-        o->format = FORMAT_XYZ;
-      else if (strcmp(optarg, "vtk") == 0)
-        o->format = FORMAT_VTK;
-      else
-        return cli_usage_error(cmd, "--format: expected lammps, xyz or vtk, "
-                               "got '%s'", optarg);
-      o->format_given = 1;
-      break;
-    case OPT_POSITIONS: o->positions = optarg; break;
-    case OPT_FRAME: rc = cli_frame_spec(cmd, "--frame", optarg, 1, &o->frame); break;
-    case OPT_TENSION:
-      rc = cli_value_list(cmd, "--tension", optarg, o->lammps.tensions,
-                          sizeof o->lammps.tensions / sizeof o->lammps.tensions[0],
-                          &o->lammps.n_tensions);
-      break;
-    case OPT_TABLE_POINTS:
-      rc = cli_positive_size(cmd, "--table-points", optarg,
-                             &o->lammps.table_points);
-      if (rc == CLI_EXIT_OK && (o->lammps.table_points < 2
-                                || o->lammps.table_points > 10000000))
-        rc = cli_usage_error(cmd, "--table-points: expected 2..10000000, "
-                             "got '%s'", optarg);
-      break;
-    case OPT_TABLE_INNER:
-      rc = cli_positive_double(cmd, "--table-inner", optarg,
-                               &o->lammps.table_inner);
-      if (rc == CLI_EXIT_OK && !(o->lammps.table_inner < 1.0))
-        rc = cli_usage_error(cmd, "--table-inner: expected a number in "
-                             "(0, 1), got '%s'", optarg);
-      break;
-    case OPT_FTOL: rc = cli_nonnegative_double(cmd, "--ftol", optarg, &o->lammps.ftol); break;
-    case OPT_ETOL: rc = cli_nonnegative_double(cmd, "--etol", optarg, &o->lammps.etol); break;
-    case OPT_BONDS: o->bonds = optarg; break;
-    case OPT_NO_BONDS: o->no_bonds = 1; break;
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":o:h", long_options,
+                             print_help, parse_option, o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the network file (see 'shellbd "
                            "export --help')");

@@ -94,60 +94,62 @@ static int parse_species(const char *text, shellbd_species *sp)
   return CLI_EXIT_OK;
 }
 
+static int parse_option(int c, const char *arg, void *context)
+{
+  import_options *o = context;
+  int rc = CLI_EXIT_OK;
+  switch (c) {
+  case 'o': o->output = arg; break;
+  case OPT_BONDS: o->bonds = arg; break;
+  case OPT_NETWORK: o->network = arg; break;
+  case OPT_FRAME: rc = cli_frame_spec(cmd, "--frame", arg, 0, &o->p.frame); break;
+  case OPT_ONE_BASED: o->p.one_based = 1; break;
+  case OPT_KBOND: rc = cli_nonnegative_double(cmd, "--kbond", arg, &o->p.stiffness); break;
+  case OPT_SPECIES:
+    if (!o->species_given)
+      o->p.n_species = 0;
+    o->species_given = 1;
+    if (o->p.n_species == SHELLBD_MAX_SPECIES)
+      return cli_usage_error(cmd, "--species: at most %d species",
+                             SHELLBD_MAX_SPECIES);
+    rc = parse_species(arg, &o->p.species[o->p.n_species]);
+    if (rc == CLI_EXIT_OK)
+      o->p.n_species++;
+    break;
+  case OPT_MIXING:
+    if (strcmp(arg, "code") == 0)
+      o->p.mixing = SHELLBD_MIXING_CODE;
+    else if (strcmp(arg, "paper") == 0)
+      o->p.mixing = SHELLBD_MIXING_PAPER;
+    else
+      return cli_usage_error(cmd, "--mixing: expected code or paper, got "
+                             "'%s'", arg);
+    break;
+  case OPT_POLES: {
+    const char *comma = strchr(arg, ',');
+    char first[64];
+    if (comma == NULL || (size_t) (comma - arg) >= sizeof first)
+      return cli_usage_error(cmd, "--poles: expected I,J, got '%s'", arg);
+    snprintf(first, sizeof first, "%.*s", (int) (comma - arg), arg);
+    if (shellbd_parse_size(first, &o->p.pole_min) != SHELLBD_OK
+        || shellbd_parse_size(comma + 1, &o->p.pole_max) != SHELLBD_OK)
+      return cli_usage_error(cmd, "--poles: expected two bead indices, got "
+                             "'%s'", arg);
+    o->p.poles_given = 1;
+    break;
+  }
+  default: return CLI_EXIT_USAGE;
+  }
+  return rc;
+}
+
 static int parse(int argc, char **argv, import_options *o)
 {
   shellbd_import_params_default(&o->p);
-  optind = 1;
-  opterr = 0;
-  int c, rc;
-  while ((c = getopt_long(argc, argv, ":o:h", long_options, NULL)) != -1) {
-    rc = CLI_EXIT_OK;
-    switch (c) {
-    case 'h': print_help(); return -1;
-    case 'o': o->output = optarg; break;
-    case OPT_BONDS: o->bonds = optarg; break;
-    case OPT_NETWORK: o->network = optarg; break;
-    case OPT_FRAME: rc = cli_frame_spec(cmd, "--frame", optarg, 0, &o->p.frame); break;
-    case OPT_ONE_BASED: o->p.one_based = 1; break;
-    case OPT_KBOND: rc = cli_nonnegative_double(cmd, "--kbond", optarg, &o->p.stiffness); break;
-    case OPT_SPECIES:
-      if (!o->species_given)
-        o->p.n_species = 0;
-      o->species_given = 1;
-      if (o->p.n_species == SHELLBD_MAX_SPECIES)
-        return cli_usage_error(cmd, "--species: at most %d species",
-                               SHELLBD_MAX_SPECIES);
-      rc = parse_species(optarg, &o->p.species[o->p.n_species]);
-      if (rc == CLI_EXIT_OK)
-        o->p.n_species++;
-      break;
-    case OPT_MIXING:
-      if (strcmp(optarg, "code") == 0)
-        o->p.mixing = SHELLBD_MIXING_CODE;
-      else if (strcmp(optarg, "paper") == 0)
-        o->p.mixing = SHELLBD_MIXING_PAPER;
-      else
-        return cli_usage_error(cmd, "--mixing: expected code or paper, got "
-                               "'%s'", optarg);
-      break;
-    case OPT_POLES: {
-      const char *comma = strchr(optarg, ',');
-      char first[64];
-      if (comma == NULL || (size_t) (comma - optarg) >= sizeof first)
-        return cli_usage_error(cmd, "--poles: expected I,J, got '%s'", optarg);
-      snprintf(first, sizeof first, "%.*s", (int) (comma - optarg), optarg);
-      if (shellbd_parse_size(first, &o->p.pole_min) != SHELLBD_OK
-          || shellbd_parse_size(comma + 1, &o->p.pole_max) != SHELLBD_OK)
-        return cli_usage_error(cmd, "--poles: expected two bead indices, got "
-                               "'%s'", optarg);
-      o->p.poles_given = 1;
-      break;
-    }
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":o:h", long_options,
+                             print_help, parse_option, o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the XYZ file (see 'shellbd import "
                            "--help')");

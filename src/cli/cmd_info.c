@@ -170,20 +170,15 @@ static int describe(const shellbd_network *net)
 
 int shellbd_cli_info(int argc, char **argv)
 {
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":h", long_options, NULL)) != -1) {
-    if (c == 'h') {
-      print_help();
-      return CLI_EXIT_OK;
-    }
-    return cli_getopt_error(cmd, c, argv);
-  }
+  /* no option but --help: no handler */
+  int rc = cli_parse_options(cmd, argc, argv, ":h", long_options, print_help,
+                             NULL, NULL);
+  if (rc != CLI_EXIT_OK)
+    return rc == CLI_EXIT_HELP ? CLI_EXIT_OK : rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the network file (see 'shellbd "
                            "info --help')");
-  int rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
   if (rc != CLI_EXIT_OK)
     return rc;
   shellbd_network *net = NULL;

@@ -67,42 +67,44 @@ static void print_help(void)
          columns);
 }
 
+static int parse_option(int c, const char *arg, void *context)
+{
+  linescan_options *o = context;
+  int rc = CLI_EXIT_OK;
+  switch (c) {
+  case OPT_SMOOTH:
+    rc = cli_nonnegative_double(cmd, "--smooth", arg, &o->p.smooth);
+    break;
+  case OPT_TRUNCATE:
+    rc = cli_positive_double(cmd, "--truncate", arg, &o->p.truncate);
+    break;
+  case OPT_THRESHOLD:
+    rc = cli_nonnegative_double(cmd, "--threshold", arg, &o->p.threshold);
+    break;
+  case OPT_BOUNDARY:
+    rc = cli_nonnegative_double(cmd, "--boundary-level", arg,
+                                &o->p.boundary_level);
+    if (rc == CLI_EXIT_OK && !(o->p.boundary_level < 1.0))
+      rc = cli_usage_error(cmd, "--boundary-level: expected a fraction "
+                           "below 1, got '%s'", arg);
+    break;
+  case OPT_BACKGROUND:
+    rc = cli_finite_double(cmd, "--background", arg, &o->p.background);
+    break;
+  case 'o': o->output = arg; break;
+  default: return CLI_EXIT_USAGE;
+  }
+  return rc;
+}
+
 static int parse_options(int argc, char **argv, linescan_options *o)
 {
   shellbd_linescan_params_default(&o->p);
   o->output = NULL;
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
-    int rc = CLI_EXIT_OK;
-    switch (c) {
-    case 'h': print_help(); return -1;
-    case OPT_SMOOTH:
-      rc = cli_nonnegative_double(cmd, "--smooth", optarg, &o->p.smooth);
-      break;
-    case OPT_TRUNCATE:
-      rc = cli_positive_double(cmd, "--truncate", optarg, &o->p.truncate);
-      break;
-    case OPT_THRESHOLD:
-      rc = cli_nonnegative_double(cmd, "--threshold", optarg, &o->p.threshold);
-      break;
-    case OPT_BOUNDARY:
-      rc = cli_nonnegative_double(cmd, "--boundary-level", optarg,
-                                  &o->p.boundary_level);
-      if (rc == CLI_EXIT_OK && !(o->p.boundary_level < 1.0))
-        rc = cli_usage_error(cmd, "--boundary-level: expected a fraction "
-                             "below 1, got '%s'", optarg);
-      break;
-    case OPT_BACKGROUND:
-      rc = cli_finite_double(cmd, "--background", optarg, &o->p.background);
-      break;
-    case 'o': o->output = optarg; break;
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":ho:", long_options,
+                             print_help, parse_option, o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the line-scan files (see 'shellbd "
                            "linescan --help')");

@@ -120,6 +120,24 @@ static void print_help(void)
          "  -h, --help           this help\n");
 }
 
+static int parse_option(int c, const char *arg, void *context)
+{
+  plot_options *o = context;
+  int rc = CLI_EXIT_OK;
+  switch (c) {
+  case OPT_GNUPLOT: o->gnuplot = arg; break;
+  case OPT_NO_RENDER: o->render = 0; break;
+  case OPT_BRANCH:
+    rc = cli_positive_size(cmd, "--branch", arg, &o->branch);
+    break;
+  case OPT_ZERO_T: o->zero_t = arg; break;
+  case OPT_TITLE: o->title = arg; break;
+  case 'o': o->prefix = arg; break;
+  default: return CLI_EXIT_USAGE;
+  }
+  return rc;
+}
+
 static int parse_options(int argc, char **argv, plot_options *o)
 {
   const char *env = getenv("SHELLBD_GNUPLOT");
@@ -127,26 +145,10 @@ static int parse_options(int argc, char **argv, plot_options *o)
     .gnuplot = env != NULL && env[0] != '\0' ? env : "gnuplot", .branch = 1,
     .render = 1
   };
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
-    int rc = CLI_EXIT_OK;
-    switch (c) {
-    case 'h': print_help(); return -1;
-    case OPT_GNUPLOT: o->gnuplot = optarg; break;
-    case OPT_NO_RENDER: o->render = 0; break;
-    case OPT_BRANCH:
-      rc = cli_positive_size(cmd, "--branch", optarg, &o->branch);
-      break;
-    case OPT_ZERO_T: o->zero_t = optarg; break;
-    case OPT_TITLE: o->title = optarg; break;
-    case 'o': o->prefix = optarg; break;
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":ho:", long_options,
+                             print_help, parse_option, o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the kind (curve, scaling, buckling, "
                            "network, experiment, spectrum; see 'shellbd plot "
@@ -165,8 +167,8 @@ static int parse_options(int argc, char **argv, plot_options *o)
     return cli_usage_error(cmd, "%s: missing the input file", o->kind);
   const int several = strcmp(o->kind, "curve") == 0
                       || strcmp(o->kind, "buckling") == 0;
-  int rc = cli_no_extra_arguments(cmd, argc, argv, optind,
-                                  several ? 1 + MAX_INPUTS : 2);
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind,
+                              several ? 1 + MAX_INPUTS : 2);
   if (rc != CLI_EXIT_OK)
     return rc;
   for (int k = optind + 1; k < argc; k++)

@@ -77,6 +77,51 @@ static int parse_quantity(const char *opt, const char *text, int quantity,
   return CLI_EXIT_OK;
 }
 
+static int parse_option(int c, const char *arg, void *context)
+{
+  scaling_options *o = context;
+  int rc = CLI_EXIT_OK;
+  switch (c) {
+  case OPT_CONFIDENCE:
+    rc = cli_positive_double(cmd, "--confidence", arg, &o->confidence);
+    if (rc == CLI_EXIT_OK && !(o->confidence < 1.0))
+      rc = cli_usage_error(cmd, "--confidence: expected a number in (0, 1),"
+                           " got '%s'", arg);
+    break;
+  case OPT_DIRECTION:
+    if (strcmp(arg, "up") == 0 || strcmp(arg, "down") == 0)
+      o->direction = arg;
+    else if (strcmp(arg, "all") == 0)
+      o->direction = NULL;
+    else
+      rc = cli_usage_error(cmd, "--direction: expected up, down or all, got"
+                           " '%s'", arg);
+    break;
+  case OPT_UNITS:
+    if (strcmp(arg, "sim") == 0)
+      o->physical = 0;
+    else if (strcmp(arg, "physical") == 0)
+      o->physical = 1;
+    else
+      rc = cli_usage_error(cmd, "--units: expected 'sim' or 'physical', got"
+                           " '%s'", arg);
+    break;
+  case OPT_A:
+    rc = parse_quantity("--a", arg, SHELLBD_UNITS_LENGTH, &o->a);
+    break;
+  case OPT_TEMPERATURE:
+    rc = parse_quantity("--temperature", arg, SHELLBD_UNITS_TEMPERATURE,
+                        &o->temperature);
+    break;
+  case OPT_KT_SIM:
+    rc = cli_positive_double(cmd, "--kT-sim", arg, &o->kT_sim);
+    break;
+  case 'o': o->output = arg; break;
+  default: return CLI_EXIT_USAGE;
+  }
+  return rc;
+}
+
 static int parse_options(int argc, char **argv, scaling_options *o)
 {
   *o = (scaling_options) {
@@ -85,57 +130,14 @@ static int parse_options(int argc, char **argv, scaling_options *o)
     .temperature = SHELLBD_UNITS_TEMPERATURE_DEFAULT,
     .kT_sim = SHELLBD_UNITS_KT_SIM_DEFAULT
   };
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
-    int rc = CLI_EXIT_OK;
-    switch (c) {
-    case 'h': print_help(); return -1;
-    case OPT_CONFIDENCE:
-      rc = cli_positive_double(cmd, "--confidence", optarg, &o->confidence);
-      if (rc == CLI_EXIT_OK && !(o->confidence < 1.0))
-        rc = cli_usage_error(cmd, "--confidence: expected a number in (0, 1),"
-                             " got '%s'", optarg);
-      break;
-    case OPT_DIRECTION:
-      if (strcmp(optarg, "up") == 0 || strcmp(optarg, "down") == 0)
-        o->direction = optarg;
-      else if (strcmp(optarg, "all") == 0)
-        o->direction = NULL;
-      else
-        rc = cli_usage_error(cmd, "--direction: expected up, down or all, got"
-                             " '%s'", optarg);
-      break;
-    case OPT_UNITS:
-      if (strcmp(optarg, "sim") == 0)
-        o->physical = 0;
-      else if (strcmp(optarg, "physical") == 0)
-        o->physical = 1;
-      else
-        rc = cli_usage_error(cmd, "--units: expected 'sim' or 'physical', got"
-                             " '%s'", optarg);
-      break;
-    case OPT_A:
-      rc = parse_quantity("--a", optarg, SHELLBD_UNITS_LENGTH, &o->a);
-      break;
-    case OPT_TEMPERATURE:
-      rc = parse_quantity("--temperature", optarg, SHELLBD_UNITS_TEMPERATURE,
-                          &o->temperature);
-      break;
-    case OPT_KT_SIM:
-      rc = cli_positive_double(cmd, "--kT-sim", optarg, &o->kT_sim);
-      break;
-    case 'o': o->output = optarg; break;
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":ho:", long_options,
+                             print_help, parse_option, o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "missing the fits file (see 'shellbd scaling"
                            " --help')");
-  int rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
+  rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
   o->input = argv[optind];
   return rc;
 }

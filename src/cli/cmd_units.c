@@ -67,6 +67,24 @@ static int parse_quantity(const char *opt, const char *text, int quantity,
   return CLI_EXIT_OK;
 }
 
+static int parse_option(int c, const char *arg, void *context)
+{
+  units_options *o = context;
+  switch (c) {
+  case OPT_A: return parse_quantity("--a", arg, SHELLBD_UNITS_LENGTH, &o->a);
+  case OPT_TEMPERATURE:
+    return parse_quantity("--temperature", arg, SHELLBD_UNITS_TEMPERATURE,
+                          &o->temperature);
+  case OPT_KT_SIM:
+    return cli_positive_double(cmd, "--kT-sim", arg, &o->kT_sim);
+  case OPT_VISCOSITY:
+    return parse_quantity("--viscosity", arg, SHELLBD_UNITS_VISCOSITY,
+                          &o->viscosity);
+  case OPT_KBOND: return cli_positive_double(cmd, "--kbond", arg, &o->kbond);
+  default: return CLI_EXIT_USAGE;
+  }
+}
+
 static int parse_options(int argc, char **argv, units_options *o)
 {
   *o = (units_options) {
@@ -75,35 +93,10 @@ static int parse_options(int argc, char **argv, units_options *o)
     .kT_sim = SHELLBD_UNITS_KT_SIM_DEFAULT,
     .viscosity = SHELLBD_UNITS_VISCOSITY_DEFAULT, .kbond = default_kbond
   };
-  optind = 1;
-  opterr = 0;
-  int c;
-  while ((c = getopt_long(argc, argv, ":h", long_options, NULL)) != -1) {
-    int rc;
-    switch (c) {
-    case 'h': print_help(); return -1;
-    case OPT_A:
-      rc = parse_quantity("--a", optarg, SHELLBD_UNITS_LENGTH, &o->a);
-      break;
-    case OPT_TEMPERATURE:
-      rc = parse_quantity("--temperature", optarg, SHELLBD_UNITS_TEMPERATURE,
-                          &o->temperature);
-      break;
-    case OPT_KT_SIM:
-      rc = cli_positive_double(cmd, "--kT-sim", optarg, &o->kT_sim);
-      break;
-    case OPT_VISCOSITY:
-      rc = parse_quantity("--viscosity", optarg, SHELLBD_UNITS_VISCOSITY,
-                          &o->viscosity);
-      break;
-    case OPT_KBOND:
-      rc = cli_positive_double(cmd, "--kbond", optarg, &o->kbond);
-      break;
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":h", long_options, print_help,
+                             parse_option, o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   return cli_no_extra_arguments(cmd, argc, argv, optind, 0);
 }
 

@@ -58,39 +58,47 @@ static void print_help(void)
       default_manifest);
 }
 
+typedef struct {
+  int init;
+  const char *report, *manifest;
+} validate_options;
+
+static int parse_option(int c, const char *arg, void *context)
+{
+  validate_options *o = context;
+  switch (c) {
+  case OPT_INIT: o->init = 1; return CLI_EXIT_OK;
+  case OPT_REPORT: o->report = arg; return CLI_EXIT_OK;
+  case OPT_MANIFEST: o->manifest = arg; return CLI_EXIT_OK;
+  default: return CLI_EXIT_USAGE;
+  }
+}
+
 int shellbd_cli_validate(int argc, char **argv)
 {
-  int init = 0;
-  const char *report = NULL, *manifest = getenv("SHELLBD_MANIFEST");
-  if (manifest == NULL || *manifest == '\0')
-    manifest = default_manifest;
-  optind = 1;
-  opterr = 0;
-  int c, rc;
-  while ((c = getopt_long(argc, argv, ":h", long_options, NULL)) != -1) {
-    switch (c) {
-    case 'h': print_help(); return CLI_EXIT_OK;
-    case OPT_INIT: init = 1; break;
-    case OPT_REPORT: report = optarg; break;
-    case OPT_MANIFEST: manifest = optarg; break;
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-  }
+  validate_options opt = { .init = 0, .report = NULL,
+                           .manifest = getenv("SHELLBD_MANIFEST") };
+  if (opt.manifest == NULL || *opt.manifest == '\0')
+    opt.manifest = default_manifest;
+  int rc = cli_parse_options(cmd, argc, argv, ":h", long_options, print_help,
+                             parse_option, &opt);
+  if (rc != CLI_EXIT_OK)
+    return rc == CLI_EXIT_HELP ? CLI_EXIT_OK : rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "expected the candidate's directory DIR (see "
                            "'shellbd validate --help')");
   rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
   if (rc != CLI_EXIT_OK)
     return rc;
-  if (init && report != NULL)
+  if (opt.init && opt.report != NULL)
     return cli_usage_error(cmd, "--report: not with --init");
   const char *dir = argv[optind];
   shellbd_error err = { 0 };
   shellbd_validate_manifest *m = NULL;
-  int status = shellbd_validate_manifest_read(manifest, &m, &err);
+  int status = shellbd_validate_manifest_read(opt.manifest, &m, &err);
   if (status != SHELLBD_OK)
     return cli_input_error(cmd, status, &err);
-  if (init) {
+  if (opt.init) {
     status = shellbd_validate_init(m, dir, &err);
     shellbd_validate_manifest_free(m);
     if (status != SHELLBD_OK)
@@ -130,14 +138,14 @@ int shellbd_cli_validate(int argc, char **argv)
   rc = CLI_EXIT_OK;
   if (shellbd_validate_write(stdout, m, o, dir, 0) != SHELLBD_OK)
     rc = cli_runtime_error(cmd, "write error on standard output");
-  if (rc == CLI_EXIT_OK && report != NULL) {
+  if (rc == CLI_EXIT_OK && opt.report != NULL) {
     shellbd_output *out = NULL;
-    rc = cli_open_output(cmd, "--report", report, &out);
+    rc = cli_open_output(cmd, "--report", opt.report, &out);
     if (rc == CLI_EXIT_OK) {
       if (shellbd_validate_write(shellbd_output_stream(out), m, o, dir, 1)
           != SHELLBD_OK) {
         shellbd_output_abort(out);
-        rc = cli_runtime_error(cmd, "%s: write failed", report);
+        rc = cli_runtime_error(cmd, "%s: write failed", opt.report);
       } else if (shellbd_output_commit(out, &err) != SHELLBD_OK)
         rc = cli_runtime_error(cmd, "%s", err.message);
     }
