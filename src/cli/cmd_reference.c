@@ -177,6 +177,24 @@ static int write_forces_meta(shellbd_meta *meta, const forces_options *o,
   return status;
 }
 
+static int forces_option(int c, const char *arg, void *context)
+{
+  forces_options *o = context;
+  switch (c) {
+  case 'o': o->output = arg; return CLI_EXIT_OK;
+  case OPT_ENERGY_OUTPUT: o->energy_output = arg; return CLI_EXIT_OK;
+  case OPT_STATE: {
+    if (o->n_states == MAX_STATES)
+      return cli_usage_error(cmd, "--state: at most %d states", MAX_STATES);
+    int rc = parse_state(arg, &o->states[o->n_states]);
+    if (rc == CLI_EXIT_OK)
+      o->n_states++;
+    return rc;
+  }
+  default: return CLI_EXIT_USAGE;
+  }
+}
+
 static int run_forces(int argc, char **argv, const char *command)
 {
   static const struct option options[] = {
@@ -187,25 +205,10 @@ static int run_forces(int argc, char **argv, const char *command)
     { NULL, 0, NULL, 0 }
   };
   forces_options o = { 0 };
-  optind = 1;
-  opterr = 0;
-  int c, rc;
-  while ((c = getopt_long(argc, argv, ":o:h", options, NULL)) != -1) {
-    switch (c) {
-    case 'h': print_help(); return -1;
-    case 'o': o.output = optarg; break;
-    case OPT_ENERGY_OUTPUT: o.energy_output = optarg; break;
-    case OPT_STATE:
-      if (o.n_states == MAX_STATES)
-        return cli_usage_error(cmd, "--state: at most %d states", MAX_STATES);
-      rc = parse_state(optarg, &o.states[o.n_states]);
-      if (rc != CLI_EXIT_OK)
-        return rc;
-      o.n_states++;
-      break;
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":o:h", options, print_help,
+                             forces_option, &o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "forces: missing the network file");
   rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
@@ -333,6 +336,30 @@ static int save_state(const char *prefix, size_t k, const shellbd_network *net,
   return CLI_EXIT_OK;
 }
 
+typedef struct {
+  const char *output, *prefix;
+  double tensions[MAX_TENSIONS];
+  size_t n_tensions;
+  shellbd_zerot_params zp;
+} tzero_options;
+
+static int tzero_option(int c, const char *arg, void *context)
+{
+  tzero_options *o = context;
+  switch (c) {
+  case 'o': o->output = arg; return CLI_EXIT_OK;
+  case OPT_SAVE_STATES: o->prefix = arg; return CLI_EXIT_OK;
+  case OPT_TENSIONS:
+    return cli_value_list(cmd, "--tensions", arg, o->tensions, MAX_TENSIONS,
+                          &o->n_tensions);
+  case OPT_STEP:
+    return cli_positive_double(cmd, "--step", arg, &o->zp.max_tension_step);
+  case OPT_FORCE_TOL:
+    return cli_positive_double(cmd, "--force-tol", arg, &o->zp.force_tol);
+  default: return CLI_EXIT_USAGE;
+  }
+}
+
 static int run_tzero(int argc, char **argv, const char *command)
 {
   static const struct option options[] = {
@@ -344,46 +371,28 @@ static int run_tzero(int argc, char **argv, const char *command)
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 }
   };
-  const char *output = NULL, *prefix = NULL;
-  double tensions[MAX_TENSIONS];
-  size_t n_tensions = 0;
-  shellbd_zerot_params zp;
-  shellbd_zerot_params_default(&zp);
-  optind = 1;
-  opterr = 0;
-  int c, rc = CLI_EXIT_OK;
-  while ((c = getopt_long(argc, argv, ":o:h", options, NULL)) != -1) {
-    switch (c) {
-    case 'h': print_help(); return -1;
-    case 'o': output = optarg; break;
-    case OPT_SAVE_STATES: prefix = optarg; break;
-    case OPT_TENSIONS:
-      rc = cli_value_list(cmd, "--tensions", optarg, tensions, MAX_TENSIONS,
-                          &n_tensions);
-      break;
-    case OPT_STEP: rc = cli_positive_double(cmd, "--step", optarg, &zp.max_tension_step); break;
-    case OPT_FORCE_TOL: rc = cli_positive_double(cmd, "--force-tol", optarg, &zp.force_tol); break;
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  tzero_options o = { .output = NULL, .prefix = NULL, .n_tensions = 0 };
+  shellbd_zerot_params_default(&o.zp);
+  int rc = cli_parse_options(cmd, argc, argv, ":o:h", options, print_help,
+                             tzero_option, &o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "tzero: missing the network file");
   rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
   if (rc != CLI_EXIT_OK)
     return rc;
   const char *network = argv[optind];
-  if (n_tensions == 0)
+  if (o.n_tensions == 0)
     return cli_missing(cmd, "--tensions");
-  if (output == NULL)
+  if (o.output == NULL)
     return cli_missing(cmd, "-o");
-  for (size_t k = 0; k < n_tensions; k++)
-    if (tensions[k] < 0.0 || (k > 0 && !(tensions[k] > tensions[k - 1])))
+  for (size_t k = 0; k < o.n_tensions; k++)
+    if (o.tensions[k] < 0.0 || (k > 0 && !(o.tensions[k] > o.tensions[k - 1])))
       return cli_usage_error(cmd, "--tensions: expected increasing values "
                              ">= 0 (the continuation path goes up)");
   shellbd_error err = { 0 };
-  if (shellbd_zerot_params_check(&zp, &err) != SHELLBD_OK)
+  if (shellbd_zerot_params_check(&o.zp, &err) != SHELLBD_OK)
     return cli_usage_error(cmd, "%s", err.message);
   shellbd_network *net = NULL;
   int status = shellbd_network_read(network, &net, &err);
@@ -398,7 +407,7 @@ static int run_tzero(int argc, char **argv, const char *command)
     rc = cli_runtime_error(cmd, "out of memory");
   if (rc == CLI_EXIT_OK) {
     memcpy(r, net->r, 3 * n * sizeof *r);
-    z = shellbd_zerot_alloc(net, &zp, &err);
+    z = shellbd_zerot_alloc(net, &o.zp, &err);
     if (z == NULL)
       rc = cli_library_error(cmd, err.status ? err.status : SHELLBD_ENOMEM,
                              &err);
@@ -426,10 +435,10 @@ static int run_tzero(int argc, char **argv, const char *command)
                                 "from the network's positions, then "
                                 "natural-parameter continuation in F");
     if (status == SHELLBD_OK)
-      status = shellbd_meta_set_double(meta, "force_tol", zp.force_tol);
+      status = shellbd_meta_set_double(meta, "force_tol", o.zp.force_tol);
     if (status == SHELLBD_OK)
       status = shellbd_meta_set_double(meta, "max_tension_step",
-                                       zp.max_tension_step);
+                                       o.zp.max_tension_step);
     if (status == SHELLBD_OK)
       status = shellbd_meta_set(meta, "sundials",
                                 shellbd_zerot_sundials_version());
@@ -437,7 +446,7 @@ static int run_tzero(int argc, char **argv, const char *command)
       rc = cli_runtime_error(cmd, "out of memory");
   }
   if (rc == CLI_EXIT_OK)
-    rc = cli_open_output(cmd, "-o", output, &out);
+    rc = cli_open_output(cmd, "-o", o.output, &out);
   FILE *s = out != NULL ? shellbd_output_stream(out) : NULL;
   int failed = 0;
   if (rc == CLI_EXIT_OK) {
@@ -459,14 +468,14 @@ static int run_tzero(int argc, char **argv, const char *command)
     if (status != SHELLBD_OK)
       rc = cli_library_error(cmd, status, &err);
   }
-  for (size_t k = 0; k < n_tensions && rc == CLI_EXIT_OK && !failed; k++) {
-    if (tensions[k] > at) {
-      status = shellbd_zerot_follow(z, net, r, at, tensions[k], &stats, &err);
+  for (size_t k = 0; k < o.n_tensions && rc == CLI_EXIT_OK && !failed; k++) {
+    if (o.tensions[k] > at) {
+      status = shellbd_zerot_follow(z, net, r, at, o.tensions[k], &stats, &err);
       if (status != SHELLBD_OK) {
         rc = cli_library_error(cmd, status, &err);
         break;
       }
-      at = tensions[k];
+      at = o.tensions[k];
     }
     shellbd_observables obs;
     double lambda = NAN;
@@ -478,18 +487,18 @@ static int run_tzero(int argc, char **argv, const char *command)
       rc = cli_library_error(cmd, status, &err);
       break;
     }
-    failed |= fprintf(s, "%.17g,", tensions[k]) < 0
+    failed |= fprintf(s, "%.17g,", o.tensions[k]) < 0
               || shellbd_observe_write(s, shellbd_observe_table(),
                                        SHELLBD_OBS_COUNT, SHELLBD_OBS_TZERO,
                                        obs.value) != SHELLBD_OK
               || fprintf(s, ",%.17g,%.17g,%d,%.17g,%s\n", stats.energy, lambda,
                          stats.unstable, stats.residual,
                          shellbd_zerot_method_name(stats.method)) < 0;
-    if (prefix != NULL)
-      rc = save_state(prefix, k, net, r, tensions[k], command);
+    if (o.prefix != NULL)
+      rc = save_state(o.prefix, k, net, r, o.tensions[k], command);
   }
   if (rc == CLI_EXIT_OK && failed)
-    rc = cli_runtime_error(cmd, "%s: write failed", output);
+    rc = cli_runtime_error(cmd, "%s: write failed", o.output);
   if (rc == CLI_EXIT_OK) {
     status = shellbd_output_commit(out, &err);
     out = NULL;
@@ -498,7 +507,7 @@ static int run_tzero(int argc, char **argv, const char *command)
   }
   shellbd_output_abort(out);
   if (rc == CLI_EXIT_OK)
-    printf("%s tzero: %zu tensions -> %s\n", cmd, n_tensions, output);
+    printf("%s tzero: %zu tensions -> %s\n", cmd, o.n_tensions, o.output);
   shellbd_zerot_free(z);
   shellbd_meta_free(meta);
   free(r);
@@ -616,6 +625,26 @@ static int write_noise(const bd_options *o, const shellbd_network *net,
   return rc;
 }
 
+static int bd_option(int c, const char *arg, void *context)
+{
+  bd_options *o = context;
+  switch (c) {
+  case 'o': o->output = arg; return CLI_EXIT_OK;
+  case OPT_KT: return cli_nonnegative_double(cmd, "--kT", arg, &o->kT);
+  case OPT_DT: return cli_positive_double(cmd, "--dt", arg, &o->dt);
+  case OPT_DRAG: return cli_positive_double(cmd, "--drag", arg, &o->drag);
+  case OPT_FORCE: return cli_finite_double(cmd, "--force", arg, &o->tension);
+  case OPT_SEED: return cli_positive_ulong(cmd, "--seed", arg, &o->seed);
+  case OPT_STEPS: return cli_positive_ulong(cmd, "--steps", arg, &o->steps);
+  case OPT_EVERY: return cli_positive_ulong(cmd, "--every", arg, &o->every);
+  case OPT_SKIN: return cli_nonnegative_double(cmd, "--skin", arg, &o->skin);
+  case OPT_NOISE_OUTPUT: o->noise_output = arg; return CLI_EXIT_OK;
+  case OPT_NOISE_STEPS:
+    return cli_positive_ulong(cmd, "--noise-steps", arg, &o->noise_steps);
+  default: return CLI_EXIT_USAGE;
+  }
+}
+
 static int run_bd(int argc, char **argv, const char *command)
 {
   static const struct option options[] = {
@@ -636,28 +665,10 @@ static int run_bd(int argc, char **argv, const char *command)
   bd_options o = { .kT = NAN, .dt = SHELLBD_DT_DEFAULT, .drag = 1.0,
                    .tension = 0.0, .skin = 0.3, .seed = 1, .steps = 1000,
                    .every = 500, .noise_steps = 2 };
-  optind = 1;
-  opterr = 0;
-  int c, rc = CLI_EXIT_OK;
-  while ((c = getopt_long(argc, argv, ":o:h", options, NULL)) != -1) {
-    switch (c) {
-    case 'h': print_help(); return -1;
-    case 'o': o.output = optarg; break;
-    case OPT_KT: rc = cli_nonnegative_double(cmd, "--kT", optarg, &o.kT); break;
-    case OPT_DT: rc = cli_positive_double(cmd, "--dt", optarg, &o.dt); break;
-    case OPT_DRAG: rc = cli_positive_double(cmd, "--drag", optarg, &o.drag); break;
-    case OPT_FORCE: rc = cli_finite_double(cmd, "--force", optarg, &o.tension); break;
-    case OPT_SEED: rc = cli_positive_ulong(cmd, "--seed", optarg, &o.seed); break;
-    case OPT_STEPS: rc = cli_positive_ulong(cmd, "--steps", optarg, &o.steps); break;
-    case OPT_EVERY: rc = cli_positive_ulong(cmd, "--every", optarg, &o.every); break;
-    case OPT_SKIN: rc = cli_nonnegative_double(cmd, "--skin", optarg, &o.skin); break;
-    case OPT_NOISE_OUTPUT: o.noise_output = optarg; break;
-    case OPT_NOISE_STEPS: rc = cli_positive_ulong(cmd, "--noise-steps", optarg, &o.noise_steps); break;
-    default: return cli_getopt_error(cmd, c, argv);
-    }
-    if (rc != CLI_EXIT_OK)
-      return rc;
-  }
+  int rc = cli_parse_options(cmd, argc, argv, ":o:h", options, print_help,
+                             bd_option, &o);
+  if (rc != CLI_EXIT_OK)
+    return rc;
   if (optind >= argc)
     return cli_usage_error(cmd, "bd: missing the network file");
   rc = cli_no_extra_arguments(cmd, argc, argv, optind, 1);
