@@ -211,6 +211,117 @@ static int parse_slice(const char *opt, const char *text, size_t *index,
   return CLI_EXIT_OK;
 }
 
+/* The options whose defaults depend on others, settled after the parse:
+ * which of them were given. */
+typedef struct {
+  cli_sweep_options *o;
+  int radius_given, have_force, beads_given, z_given;
+} sweep_parse;
+
+static int sweep_option(int c, const char *arg, void *context)
+{
+  sweep_parse *p = context;
+  cli_sweep_options *o = p->o;
+  shellbd_sweep_plan *plan = &o->plan;
+  double list[SHELLBD_SWEEP_MAX_VALUES];
+  size_t n;
+  int st = CLI_EXIT_OK;
+  switch (c) {
+  case 'o': o->output = arg; break;
+  case OPT_BEADS:
+    st = parse_list("--beads", arg, list, &n);
+    for (size_t k = 0; st == CLI_EXIT_OK && k < n; k++) {
+      /* any whole number a size_t and the plan file hold (2^53): the
+       * memory check before any work names what is too large */
+      if (!(list[k] >= 1) || list[k] != floor(list[k]))
+        return cli_usage_error(cmd, "--beads: expected positive integers, got '%s'", arg);
+      if (list[k] > 9007199254740992.0)
+        return cli_runtime_error(cmd, "--beads %.0f: too many beads to count "
+                                 "(more than 2^53)", list[k]);
+      plan->beads[k] = (size_t) list[k];
+    }
+    plan->n_beads = n;
+    p->beads_given = 1;
+    break;
+  case OPT_RADIUS: st = parse_list("--radius", arg, plan->radius, &plan->n_radius); p->radius_given = 1; break;
+  case OPT_KBOND: st = parse_list("--kbond", arg, plan->kbond, &plan->n_kbond); break;
+  case OPT_KT: st = parse_list("--kT", arg, plan->kT, &plan->n_kT); break;
+  case OPT_FORCE: st = parse_list("--force", arg, plan->forces, &plan->n_forces); p->have_force = 1; break;
+  case OPT_DENSITY: st = cli_positive_double(cmd, "--density", arg, &plan->density); break;
+  case OPT_SHELLS: st = cli_positive_size(cmd, "--shells", arg, &plan->shells); break;
+  case OPT_JOBS: st = cli_positive_size(cmd, "--jobs", arg, &o->jobs); break;
+  case OPT_TASK: st = parse_slice("--task", arg, &o->slice, &o->slice_count); o->slice_given = 1; break;
+  case OPT_PRESET: st = cli_preset(cmd, "--preset", arg, &plan->spec.preset); break;
+  case OPT_SEED: {
+    unsigned long seed;
+    st = cli_positive_ulong(cmd, "--seed", arg, &seed);
+    plan->master_seed = seed;
+    break;
+  }
+  case OPT_TAU_BUILD: st = cli_positive_double(cmd, "--tau-build", arg, &plan->build.tau_build); break;
+  case OPT_TAU_ZERO: st = cli_nonnegative_double(cmd, "--tau-zero", arg, &plan->spec.tau_zero); break;
+  case OPT_TAU_SIM: st = cli_nonnegative_double(cmd, "--tau-sim", arg, &plan->spec.tau_sim); break;
+  case OPT_WINDOW: st = cli_positive_double(cmd, "--window", arg, &plan->spec.window); break;
+  case OPT_DRAG_ZERO: st = cli_positive_double(cmd, "--drag-zero", arg, &plan->spec.drag_zero); break;
+  case OPT_DRAG: st = cli_positive_double(cmd, "--drag", arg, &plan->spec.drag); break;
+  case OPT_KT_ZERO: st = cli_nonnegative_double(cmd, "--kT-zero", arg, &plan->spec.kT_zero); break;
+  case OPT_ZERO_STAGE:
+    if (strcmp(arg, "euler") == 0)
+      plan->spec.zero_solver = 0;
+    else if (strcmp(arg, "solver") == 0)
+      plan->spec.zero_solver = 1;
+    else
+      return cli_usage_error(cmd, "--zero-t-stage: expected 'euler' or 'solver', got '%s'", arg);
+    break;
+  case OPT_TRANSIENT_KT: st = cli_positive_double(cmd, "--transient-kT", arg, &plan->spec.kT_transient); break;
+  case OPT_TRANSIENT_TIME: st = cli_positive_double(cmd, "--transient-time", arg, &plan->spec.tau_transient); break;
+  case OPT_PATH:
+    if (strcmp(arg, "independent") == 0)
+      plan->path = SHELLBD_PATH_INDEPENDENT;
+    else if (strcmp(arg, "up") == 0)
+      plan->path = SHELLBD_PATH_UP;
+    else if (strcmp(arg, "up-down") == 0)
+      plan->path = SHELLBD_PATH_UP_DOWN;
+    else
+      return cli_usage_error(cmd, "--path: expected independent, up or up-down, got '%s'", arg);
+    break;
+  case OPT_DT: st = cli_positive_double(cmd, "--dt", arg, &plan->dt); plan->build.dt = plan->dt; break;
+  case OPT_SAMPLE_EVERY: st = cli_positive_double(cmd, "--sample-every", arg, &plan->sample_every); break;
+  case OPT_RNG:
+    st = cli_noise_name(cmd, "--rng", arg);
+    if (st == CLI_EXIT_OK && strlen(arg) >= sizeof plan->rng)
+      return cli_usage_error(cmd, "--rng: name too long");
+    if (st == CLI_EXIT_OK)
+      strcpy(plan->rng, arg);
+    /* a GSL generator also builds the shells; under counter-based noise
+     * they are built with GSL's default (SHELLBD_RNG_DEFAULT) */
+    if (!shellbd_noise_name_counter_based(arg))
+      plan->build.rng = arg;
+    break;
+  case OPT_SKIN: st = cli_skin(cmd, "--skin", arg, &plan->skin); break;
+  case OPT_TEXTBOOK: plan->spec.textbook_time = 1; break;
+  case OPT_TEXTBOOK_DT: st = cli_positive_double(cmd, "--textbook-dt", arg, &plan->textbook_dt); break;
+  case OPT_TEXTBOOK_DRIFT: st = cli_positive_double(cmd, "--textbook-drift", arg, &plan->textbook_drift); break;
+  case OPT_Z: st = cli_positive_int(cmd, "--z", arg, &plan->build.z); p->z_given = 1; break;
+  case OPT_ZMAX: st = cli_positive_int(cmd, "--zmax", arg, &plan->build.z_max); break;
+  case OPT_KEXC: st = cli_positive_double(cmd, "--kexc", arg, &plan->build.k_exc); break;
+  case OPT_WORKDIR: o->workdir = arg; break;
+  case OPT_SHELLS_OUTPUT: o->shells_output = arg; break;
+  case OPT_CHECKPOINT_EVERY: st = cli_positive_double(cmd, "--checkpoint-every", arg, &o->checkpoint_seconds); break;
+  case OPT_QUIET: o->progress = 0; break;
+  case OPT_PROGRESS: o->progress = 1; break;
+  case OPT_RESUME: o->resume = 1; break;
+  case CLI_OPT_NUCLEUS: break; /* seen by the prescan */
+  default:
+    if (cli_is_nucleus_option(c)) {
+      st = cli_nucleus_option(cmd, c, arg, plan->nucleus, &plan->polymer);
+      break;
+    }
+    return CLI_EXIT_USAGE;
+  }
+  return st;
+}
+
 int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
 {
   memset(o, 0, sizeof *o);
@@ -220,10 +331,7 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
   o->slice_count = 1;
   o->checkpoint_seconds = 300;
   o->progress = isatty(STDERR_FILENO);
-  int radius_given = 0, have_force = 0, beads_given = 0, z_given = 0;
-  double list[SHELLBD_SWEEP_MAX_VALUES];
-  size_t n;
-  int st, c;
+  int st;
   if (cli_options_with_nucleus(sweep_options, long_options,
                                sizeof long_options / sizeof long_options[0])
       != 0)
@@ -235,112 +343,20 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
   if (st != CLI_EXIT_OK)
     return st;
   shellbd_nucleus_params_default(&plan->polymer, plan->spec.preset);
-  optind = 1;
-  opterr = 0;
-  while ((c = getopt_long(argc, argv, ":ho:", long_options, NULL)) != -1) {
-    st = CLI_EXIT_OK;
-    switch (c) {
-    case 'h': print_help(); o->help = 1; return CLI_EXIT_OK;
-    case 'o': o->output = optarg; break;
-    case OPT_BEADS:
-      st = parse_list("--beads", optarg, list, &n);
-      for (size_t k = 0; st == CLI_EXIT_OK && k < n; k++) {
-        /* any whole number a size_t and the plan file hold (2^53): the
-         * memory check before any work names what is too large */
-        if (!(list[k] >= 1) || list[k] != floor(list[k]))
-          return cli_usage_error(cmd, "--beads: expected positive integers, got '%s'", optarg);
-        if (list[k] > 9007199254740992.0)
-          return cli_runtime_error(cmd, "--beads %.0f: too many beads to count "
-                                   "(more than 2^53)", list[k]);
-        plan->beads[k] = (size_t) list[k];
-      }
-      plan->n_beads = n;
-      beads_given = 1;
-      break;
-    case OPT_RADIUS: st = parse_list("--radius", optarg, plan->radius, &plan->n_radius); radius_given = 1; break;
-    case OPT_KBOND: st = parse_list("--kbond", optarg, plan->kbond, &plan->n_kbond); break;
-    case OPT_KT: st = parse_list("--kT", optarg, plan->kT, &plan->n_kT); break;
-    case OPT_FORCE: st = parse_list("--force", optarg, plan->forces, &plan->n_forces); have_force = 1; break;
-    case OPT_DENSITY: st = cli_positive_double(cmd, "--density", optarg, &plan->density); break;
-    case OPT_SHELLS: st = cli_positive_size(cmd, "--shells", optarg, &plan->shells); break;
-    case OPT_JOBS: st = cli_positive_size(cmd, "--jobs", optarg, &o->jobs); break;
-    case OPT_TASK: st = parse_slice("--task", optarg, &o->slice, &o->slice_count); o->slice_given = 1; break;
-    case OPT_PRESET: st = cli_preset(cmd, "--preset", optarg, &plan->spec.preset); break;
-    case OPT_SEED: {
-      unsigned long seed;
-      st = cli_positive_ulong(cmd, "--seed", optarg, &seed);
-      plan->master_seed = seed;
-      break;
-    }
-    case OPT_TAU_BUILD: st = cli_positive_double(cmd, "--tau-build", optarg, &plan->build.tau_build); break;
-    case OPT_TAU_ZERO: st = cli_nonnegative_double(cmd, "--tau-zero", optarg, &plan->spec.tau_zero); break;
-    case OPT_TAU_SIM: st = cli_nonnegative_double(cmd, "--tau-sim", optarg, &plan->spec.tau_sim); break;
-    case OPT_WINDOW: st = cli_positive_double(cmd, "--window", optarg, &plan->spec.window); break;
-    case OPT_DRAG_ZERO: st = cli_positive_double(cmd, "--drag-zero", optarg, &plan->spec.drag_zero); break;
-    case OPT_DRAG: st = cli_positive_double(cmd, "--drag", optarg, &plan->spec.drag); break;
-    case OPT_KT_ZERO: st = cli_nonnegative_double(cmd, "--kT-zero", optarg, &plan->spec.kT_zero); break;
-    case OPT_ZERO_STAGE:
-      if (strcmp(optarg, "euler") == 0)
-        plan->spec.zero_solver = 0;
-      else if (strcmp(optarg, "solver") == 0)
-        plan->spec.zero_solver = 1;
-      else
-        return cli_usage_error(cmd, "--zero-t-stage: expected 'euler' or 'solver', got '%s'", optarg);
-      break;
-    case OPT_TRANSIENT_KT: st = cli_positive_double(cmd, "--transient-kT", optarg, &plan->spec.kT_transient); break;
-    case OPT_TRANSIENT_TIME: st = cli_positive_double(cmd, "--transient-time", optarg, &plan->spec.tau_transient); break;
-    case OPT_PATH:
-      if (strcmp(optarg, "independent") == 0)
-        plan->path = SHELLBD_PATH_INDEPENDENT;
-      else if (strcmp(optarg, "up") == 0)
-        plan->path = SHELLBD_PATH_UP;
-      else if (strcmp(optarg, "up-down") == 0)
-        plan->path = SHELLBD_PATH_UP_DOWN;
-      else
-        return cli_usage_error(cmd, "--path: expected independent, up or up-down, got '%s'", optarg);
-      break;
-    case OPT_DT: st = cli_positive_double(cmd, "--dt", optarg, &plan->dt); plan->build.dt = plan->dt; break;
-    case OPT_SAMPLE_EVERY: st = cli_positive_double(cmd, "--sample-every", optarg, &plan->sample_every); break;
-    case OPT_RNG:
-      st = cli_noise_name(cmd, "--rng", optarg);
-      if (st == CLI_EXIT_OK && strlen(optarg) >= sizeof plan->rng)
-        return cli_usage_error(cmd, "--rng: name too long");
-      if (st == CLI_EXIT_OK)
-        strcpy(plan->rng, optarg);
-      /* a GSL generator also builds the shells; under counter-based noise
-       * they are built with GSL's default (SHELLBD_RNG_DEFAULT) */
-      if (!shellbd_noise_name_counter_based(optarg))
-        plan->build.rng = optarg;
-      break;
-    case OPT_SKIN: st = cli_skin(cmd, "--skin", optarg, &plan->skin); break;
-    case OPT_TEXTBOOK: plan->spec.textbook_time = 1; break;
-    case OPT_TEXTBOOK_DT: st = cli_positive_double(cmd, "--textbook-dt", optarg, &plan->textbook_dt); break;
-    case OPT_TEXTBOOK_DRIFT: st = cli_positive_double(cmd, "--textbook-drift", optarg, &plan->textbook_drift); break;
-    case OPT_Z: st = cli_positive_int(cmd, "--z", optarg, &plan->build.z); z_given = 1; break;
-    case OPT_ZMAX: st = cli_positive_int(cmd, "--zmax", optarg, &plan->build.z_max); break;
-    case OPT_KEXC: st = cli_positive_double(cmd, "--kexc", optarg, &plan->build.k_exc); break;
-    case OPT_WORKDIR: o->workdir = optarg; break;
-    case OPT_SHELLS_OUTPUT: o->shells_output = optarg; break;
-    case OPT_CHECKPOINT_EVERY: st = cli_positive_double(cmd, "--checkpoint-every", optarg, &o->checkpoint_seconds); break;
-    case OPT_QUIET: o->progress = 0; break;
-    case OPT_PROGRESS: o->progress = 1; break;
-    case OPT_RESUME: o->resume = 1; break;
-    case CLI_OPT_NUCLEUS: break; /* seen by the prescan */
-    default:
-      if (cli_is_nucleus_option(c)) {
-        st = cli_nucleus_option(cmd, c, optarg, plan->nucleus, &plan->polymer);
-        break;
-      }
-      return cli_getopt_error(cmd, c, argv);
-    }
-    if (st != CLI_EXIT_OK)
-      return st;
+  sweep_parse p = { .o = o };
+  st = cli_parse_options(cmd, argc, argv, ":ho:", long_options, print_help,
+                         sweep_option, &p);
+  if (st == CLI_EXIT_HELP) {
+    o->help = 1;
+    return CLI_EXIT_OK;
   }
+  if (st != CLI_EXIT_OK)
+    return st;
   if ((st = cli_no_extra_arguments(cmd, argc, argv, optind, 0)) != CLI_EXIT_OK)
     return st;
   if (o->output == NULL)
     return cli_missing(cmd, "-o");
-  if (!have_force)
+  if (!p.have_force)
     return cli_missing(cmd, "--force");
   if ((plan->spec.tau_transient > 0) != (plan->spec.kT_transient > 0))
     return cli_usage_error(cmd, "--transient-kT and --transient-time go together");
@@ -348,16 +364,16 @@ int cli_sweep_parse(int argc, char **argv, cli_sweep_options *o)
     /* the nucleus's shell (Methods: N = 1000, R = 7.1 a, z = 4; the preset's
      * R) where the options do not say otherwise */
     const shellbd_build_params *shell = &plan->polymer.shell;
-    if (!beads_given && plan->density <= 0)
+    if (!p.beads_given && plan->density <= 0)
       plan->beads[0] = shell->beads;
-    if (!radius_given && plan->density <= 0) {
+    if (!p.radius_given && plan->density <= 0) {
       plan->radius[0] = shell->radius;
-      radius_given = 1;
+      p.radius_given = 1;
     }
-    if (!z_given)
+    if (!p.z_given)
       plan->build.z = shell->z;
   }
-  if (!radius_given && plan->density <= 0) {
+  if (!p.radius_given && plan->density <= 0) {
     for (size_t k = 0; k < plan->n_beads; k++)
       if (k > 0 && plan->beads[k] != plan->beads[0])
         return cli_usage_error(cmd, "--radius: required when --beads has several values");
@@ -808,6 +824,24 @@ int shellbd_cli_sweep(int argc, char **argv)
   return st;
 }
 
+static void print_merge_help(void)
+{
+  printf("usage: shellbd merge WORKDIR... -o curve.csv [--shells-output FILE]\n\n"
+         "Combines the task results of a sweep run in slices (--task I/M, a Slurm\n"
+         "array, MPI ranks) into the curve and the per-shell table.  Every work\n"
+         "directory must hold the same plan.txt.\n");
+}
+
+static int merge_option(int c, const char *arg, void *context)
+{
+  cli_sweep_options *o = context;
+  switch (c) {
+  case 'o': o->output = arg; return CLI_EXIT_OK;
+  case OPT_SHELLS_OUTPUT: o->shells_output = arg; return CLI_EXIT_OK;
+  default: return CLI_EXIT_USAGE;
+  }
+}
+
 /* `shellbd merge DIR... -o curve.csv [--shells-output F]` */
 int shellbd_cli_merge(int argc, char **argv)
 {
@@ -824,22 +858,11 @@ int shellbd_cli_merge(int argc, char **argv)
   cli_sweep_options o;
   memset(&o, 0, sizeof o);
   o.name = mcmd;
-  int c;
-  optind = 1;
-  opterr = 0;
-  while ((c = getopt_long(argc, argv, ":ho:", merge_options, NULL)) != -1) {
-    switch (c) {
-    case 'h':
-      printf("usage: shellbd merge WORKDIR... -o curve.csv [--shells-output FILE]\n\n"
-             "Combines the task results of a sweep run in slices (--task I/M, a Slurm\n"
-             "array, MPI ranks) into the curve and the per-shell table.  Every work\n"
-             "directory must hold the same plan.txt.\n");
-      free(command);
-      return CLI_EXIT_OK;
-    case 'o': o.output = optarg; break;
-    case OPT_SHELLS_OUTPUT: o.shells_output = optarg; break;
-    default: free(command); return cli_getopt_error(mcmd, c, argv);
-    }
+  int st = cli_parse_options(mcmd, argc, argv, ":ho:", merge_options,
+                             print_merge_help, merge_option, &o);
+  if (st != CLI_EXIT_OK) {
+    free(command);
+    return st == CLI_EXIT_HELP ? CLI_EXIT_OK : st;
   }
   if (o.output == NULL) {
     free(command);
@@ -868,8 +891,8 @@ int shellbd_cli_merge(int argc, char **argv)
                                    "interior)", argv[k], argv[optind]);
     }
   }
-  int st = cli_sweep_merge_outputs(&o, (const char *const *) argv + optind,
-                                   (size_t) (argc - optind), command);
+  st = cli_sweep_merge_outputs(&o, (const char *const *) argv + optind,
+                               (size_t) (argc - optind), command);
   free(command);
   return st;
 }
