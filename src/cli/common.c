@@ -72,7 +72,9 @@ void cli_print_cell(FILE *f, double value)
     fprintf(f, "%.17g", value);
 }
 
-int cli_getopt_error(const char *cmd, int c, char **argv)
+/* The message for getopt_long's '?' (unknown option) or ':' (missing
+ * value), given the option character c it returned; CLI_EXIT_USAGE. */
+static int getopt_error(const char *cmd, int c, char **argv)
 {
   /* getopt_long leaves the offending element at argv[optind - 1] for long
    * options; for short ones optopt holds the character. */
@@ -111,7 +113,7 @@ int cli_parse_options(const char *cmd, int argc, char **argv,
       return CLI_EXIT_HELP;
     }
     if (c == '?' || c == ':' || apply == NULL)
-      return cli_getopt_error(cmd, c, argv);
+      return getopt_error(cmd, c, argv);
     int rc = apply(c, optarg, context);
     if (rc != CLI_EXIT_OK)
       return rc;

@@ -71,22 +71,18 @@ int cli_input_status(const char *cmd, int status, const shellbd_error *err);
 /* Writes a double as %.17g, or nothing (an empty cell) when it is NaN. */
 void cli_print_cell(FILE *f, double value);
 
-/* The message for getopt_long's '?' (unknown option) or ':' (missing
- * value), given the option character c it returned.  Returns
- * CLI_EXIT_USAGE. */
-int cli_getopt_error(const char *cmd, int c, char **argv);
-
 /* The option loop of every subcommand: parses argv with getopt_long from
- * argv[1] (optind = 1, opterr = 0: the messages are cli_getopt_error's;
- * shortopts begins with ':' so that a missing value is told apart from an
- * unknown option).  In the order given: -h or --help prints help() and
- * returns CLI_EXIT_HELP (help NULL: the caller prints it, when its text
- * depends on the options read so far); an unknown option or a missing
- * value returns cli_getopt_error's message; every other option is handed
- * to apply(c, optarg, context), whose status other than CLI_EXIT_OK stops
- * the parse and is returned.  apply may be NULL when --help is the only
- * option.  On CLI_EXIT_OK, optind is the first positional argument (which
- * getopt_long has moved after the options). */
+ * argv[1] (optind = 1, opterr = 0: the messages are ours; shortopts begins
+ * with ':' so that a missing value is told apart from an unknown option).
+ * In the order given: -h or --help prints help() and returns CLI_EXIT_HELP
+ * (help NULL: the caller prints it, when its text depends on the options
+ * read so far); an unknown option or a missing value is refused, exit 2,
+ * "--name: unknown option (see 'shellbd <cmd> --help')" or "--name:
+ * missing value"; every other option is handed to apply(c, optarg,
+ * context), whose status other than CLI_EXIT_OK stops the parse and is
+ * returned.  apply may be NULL when --help is the only option.  On
+ * CLI_EXIT_OK, optind is the first positional argument (getopt_long has
+ * moved them all after the options). */
 int cli_parse_options(const char *cmd, int argc, char **argv,
                       const char *shortopts, const struct option *longopts,
                       void (*help)(void),
@@ -166,8 +162,8 @@ int cli_observable_columns(char *buffer, size_t size, const char *head,
 /* ---- provenance ---------------------------------------------------------- */
 
 /* "shellbd <argv[0]> <argv[1]> ...": the command line as typed after the
- * program name.  Must be called before getopt_long permutes argv.  Returns
- * NULL when out of memory; the caller frees. */
+ * program name.  Must be called before cli_parse_options (getopt_long)
+ * permutes argv.  Returns NULL when out of memory; the caller frees. */
 char *cli_command_line(int argc, char **argv);
 
 /* Sets "program" = "shellbd <version>" and "command" in meta. */
