@@ -72,7 +72,9 @@ void cli_print_cell(FILE *f, double value)
     fprintf(f, "%.17g", value);
 }
 
-int cli_getopt_error(const char *cmd, int c, char **argv)
+/* The message for getopt_long's '?' (unknown option) or ':' (missing
+ * value), given the option character c it returned; CLI_EXIT_USAGE. */
+static int getopt_error(const char *cmd, int c, char **argv)
 {
   /* getopt_long leaves the offending element at argv[optind - 1] for long
    * options; for short ones optopt holds the character. */
@@ -91,6 +93,32 @@ int cli_getopt_error(const char *cmd, int c, char **argv)
     return cli_usage_error(cmd, "%s: missing value", name);
   return cli_usage_error(cmd, "%s: unknown option (see 'shellbd %s --help')",
                          name, cmd);
+}
+
+int cli_parse_options(const char *cmd, int argc, char **argv,
+                      const char *shortopts, const struct option *longopts,
+                      void (*help)(void),
+                      int (*apply)(int c, const char *arg, void *context),
+                      void *context)
+{
+  /* getopt_long keeps its place in optind: a second pass over the same
+   * argv (after cli_nucleus_prescan) starts over from argv[1]. */
+  optind = 1;
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, shortopts, longopts, NULL)) != -1) {
+    if (c == 'h') {
+      if (help != NULL)
+        help();
+      return CLI_EXIT_HELP;
+    }
+    if (c == '?' || c == ':' || apply == NULL)
+      return getopt_error(cmd, c, argv);
+    int rc = apply(c, optarg, context);
+    if (rc != CLI_EXIT_OK)
+      return rc;
+  }
+  return CLI_EXIT_OK;
 }
 
 int cli_no_extra_arguments(const char *cmd, int argc, char **argv, int first,
