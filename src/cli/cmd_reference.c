@@ -1,5 +1,5 @@
 /* cli/cmd_reference.c: `shellbd reference`, the reference data sets of
- * verify/reference/ (issue 8; docs/validating.md, docs/formats.md):
+ * verify/reference/ (docs/validating.md, docs/formats.md):
  *
  *  forces NET --state SPEC ...   energy, every bead's force and a Hessian-
  *        vector product at given states, from the all-pairs sums of

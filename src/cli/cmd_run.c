@@ -700,8 +700,8 @@ static int execute(const run_options *o, const run_plan *plan,
   return rc;
 }
 
-/* What the planned run can mean (issue 31), from the steps plan_run chose:
- * a thermal step so large that every step would blow up (run and zero
+/* What the planned run can mean, from the steps plan_run chose: a thermal
+ * step so large that every step would blow up (run and zero
  * stage), and a run shorter than one sampling interval, whose one sample
  * is the initial state and whose averages say nothing about the run. */
 static int check_run_sense(const run_options *o, const run_plan *plan)

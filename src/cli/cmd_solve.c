@@ -1,5 +1,5 @@
 /* cli/cmd_solve.c: `shellbd solve`, the zero-temperature tension-strain
- * curve (issue 3; docs/model.md, "Zero temperature").
+ * curve (docs/model.md, "Zero temperature"; docs/zerot.md).
  *
  * For tensions F_1, F_2, ... (a list of values and start:step:end ranges),
  * the force balance f(r) = 0 of the shell under pole tension F
