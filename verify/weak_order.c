@@ -29,11 +29,16 @@
  *   - the model fits: chi^2 with 1 degree of freedom at most 10.8 (its
  *     p = 0.001 point).
  * The same four dt by the Heun scheme (same seeds), weak order 2 for the
- * additive noise of Eq. 2 (Kloeden & Platen 1992, sec. 15.1): its intercept
- * is the Boltzmann mean within 4 SE, its chi^2 at most 10.8, its linear
- * coefficient zero within 4 SE (a first-order scheme fails this), and
- * Euler's |c1| exceeds Heun's by more than 4 SE of the difference (so that
- * the zero is resolved, not noise: more noise makes this fail). */
+ * additive noise of Eq. 2 (Kloeden & Platen 1992, sec. 15.1): its bias is
+ * c2 dt^2 + c3 dt^3 + ..., so its model is c0 + c2 dt^2 + c3 dt^3 (the
+ * leading term and the next, as Euler's is c0 + c1 dt + c2 dt^2; fitted
+ * with a linear term instead, the full tier gave c1 = 0.023 +- 0.007 a/tau
+ * at 3 SE from 0: the dt^3 term, resolved at 2 k dt / zeta = 0.4, leaks
+ * into c1).  Checks: its intercept is the Boltzmann mean within 4 SE (plus
+ * the quadrature error); its chi^2 (1 dof) at most 10.8; and, so that the
+ * model can fail, Euler's four means under the same second-order model
+ * give chi^2 above 10.8 (a first-order bias does not fit c0 + c2 dt^2 +
+ * c3 dt^3; more noise makes this control harder to pass, not easier). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -160,52 +165,55 @@ static int mean_extension(const shellbd_integrator_type *type, double dt,
   return status;
 }
 
-/* Weighted least squares of y = c0 + c1 x + c2 x^2 through four points. */
-static int fit_quadratic(const double *x, const double *y, const double *se,
-                         double *c0, double *c1, double *c2, double *se0,
-                         double *se1, double *chi2)
+/* Weighted least squares of y = sum_k c_k x^power[k] (k < 3) through four
+ * points: the coefficients, their SEs and chi^2 (1 degree of freedom). */
+static int fit_powers(const double *x, const double *y, const double *se,
+                      const int power[3], double c[3], double c_se[3],
+                      double *chi2)
 {
   gsl_matrix *X = gsl_matrix_alloc(4, 3), *cov = gsl_matrix_alloc(3, 3);
   gsl_vector *Y = gsl_vector_alloc(4), *W = gsl_vector_alloc(4),
-             *c = gsl_vector_alloc(3);
+             *cv = gsl_vector_alloc(3);
   gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(4, 3);
-  int ok = X && cov && Y && W && c && ws;
+  int ok = X && cov && Y && W && cv && ws;
   if (ok) {
     for (size_t i = 0; i < 4; i++) {
-      gsl_matrix_set(X, i, 0, 1.0);
-      gsl_matrix_set(X, i, 1, x[i]);
-      gsl_matrix_set(X, i, 2, x[i] * x[i]);
+      for (size_t k = 0; k < 3; k++)
+        gsl_matrix_set(X, i, k, pow(x[i], power[k]));
       gsl_vector_set(Y, i, y[i]);
       gsl_vector_set(W, i, 1 / (se[i] * se[i]));
     }
-    ok = gsl_multifit_wlinear(X, W, Y, c, cov, chi2, ws) == GSL_SUCCESS;
+    ok = gsl_multifit_wlinear(X, W, Y, cv, cov, chi2, ws) == GSL_SUCCESS;
   }
-  if (ok) {
-    *c0 = gsl_vector_get(c, 0);
-    *c1 = gsl_vector_get(c, 1);
-    *c2 = gsl_vector_get(c, 2);
-    *se0 = sqrt(gsl_matrix_get(cov, 0, 0));
-    *se1 = sqrt(gsl_matrix_get(cov, 1, 1));
-  }
+  if (ok)
+    for (size_t k = 0; k < 3; k++) {
+      c[k] = gsl_vector_get(cv, k);
+      c_se[k] = sqrt(gsl_matrix_get(cov, k, k));
+    }
   gsl_multifit_linear_free(ws);
   gsl_matrix_free(X);
   gsl_matrix_free(cov);
   gsl_vector_free(Y);
   gsl_vector_free(W);
-  gsl_vector_free(c);
+  gsl_vector_free(cv);
   return ok;
 }
 
-/* The four means of scheme `type` and their quadratic fit; 0, or -1
- * after reporting the error. */
+/* The four means of scheme `type`; 0, or -1 after reporting the error. */
 typedef struct {
-  double mean[4], se[4], c0, c1, c2, se0, se1, chi2;
+  double mean[4], se[4];
+} scheme_means;
+
+/* A fit of the means: y = c[0] x^p[0] + c[1] x^p[1] + c[2] x^p[2]. */
+typedef struct {
+  double c[3], se[3], chi2;
 } scheme_fit;
 
 static const double dts[4] = { 2.5e-4, 5e-4, 1e-3, 2e-3 };
+static const int first_order[3] = { 0, 1, 2 }, second_order[3] = { 0, 2, 3 };
 
 static int measure(verify_run *run, const shellbd_integrator_type *type,
-                   size_t blocks, const char *id, scheme_fit *out)
+                   size_t blocks, const char *id, scheme_means *out)
 {
   for (int i = 0; i < 4; i++) {
     shellbd_error err = { 0 };
@@ -225,14 +233,21 @@ static int measure(verify_run *run, const shellbd_integrator_type *type,
                 "+- %.2g a", type->name, dts[i], 2 * k_bond * dts[i] / zeta,
                 out->mean[i], out->se[i]);
   }
-  if (!fit_quadratic(dts, out->mean, out->se, &out->c0, &out->c1, &out->c2,
-                     &out->se0, &out->se1, &out->chi2)) {
+  return 0;
+}
+
+static int fit(verify_run *run, const char *name, const scheme_means *m,
+               const int power[3], const char *id, scheme_fit *out)
+{
+  if (!fit_powers(dts, m->mean, m->se, power, out->c, out->se, &out->chi2)) {
     verify_error(run, id, "3", "the fit failed");
     return -1;
   }
-  verify_info(run, "%s fit: c0 = %.8f +- %.2g a, c1 = %.4g +- %.2g a/tau, "
-              "c2 = %.4g a/tau^2", type->name, out->c0, out->se0, out->c1,
-              out->se1, out->c2);
+  verify_info(run, "%s fit c0 + c%d dt^%d + c%d dt^%d: c0 = %.8f +- %.2g a, "
+              "c%d = %.4g +- %.2g, c%d = %.4g +- %.2g, chi^2 = %.3g", name,
+              power[1], power[1], power[2], power[2], out->c[0], out->se[0],
+              power[1], out->c[1], out->se[1], power[2], out->c[2],
+              out->se[2], out->chi2);
   return 0;
 }
 
@@ -249,18 +264,26 @@ int main(void)
     verify_error(run, "weak-order-limit", "3", "quadrature failed");
     return verify_end(run);
   }
-  scheme_fit em, heun;
+  scheme_means em_means, heun_means;
+  scheme_fit em, heun, em2;
   if (measure(run, shellbd_integrator_euler_maruyama, blocks,
-              "weak-order-limit", &em) != 0
+              "weak-order-limit", &em_means) != 0
       || measure(run, &example_heun, blocks, "heun-weak-order-limit",
-                 &heun) != 0)
+                 &heun_means) != 0
+      || fit(run, "euler-maruyama", &em_means, first_order,
+             "weak-order-limit", &em) != 0
+      || fit(run, "heun", &heun_means, second_order,
+             "heun-weak-order-limit", &heun) != 0
+      || fit(run, "euler-maruyama (control)", &em_means, second_order,
+             "heun-weak-order-control", &em2) != 0)
     return verify_end(run);
   char method[240], heun_method[240];
   snprintf(method, sizeof method, "dimer k = %g, l = %g, kT = %g, zeta = %g;"
            " <|q|> at dt = 2.5e-4 ... 2e-3 over %g tau each; weighted "
            "quadratic in dt", k_bond, rest, kT, zeta, 0.1 * blocks);
   snprintf(heun_method, sizeof heun_method, "the same by the Heun step type "
-           "of docs/examples/heun.c, the same seeds");
+           "of docs/examples/heun.c, the same seeds; weighted c0 + c2 dt^2 + "
+           "c3 dt^3");
   verify_report(run, &(verify_check) {
     .id = "weak-order-limit", .item = "3", .kind = VERIFY_CORRECTNESS,
     .compare = VERIFY_WITHIN,
@@ -269,8 +292,8 @@ int main(void)
     .method = method,
     .source = "quadrature of the Boltzmann law of the dimer",
     .derivation = "4 SE of the intercept + the quadrature error",
-    .unit = "a", .expected = exact, .tolerance = 4 * em.se0 + quad_error,
-    .measured = em.c0, .se = em.se0 });
+    .unit = "a", .expected = exact, .tolerance = 4 * em.se[0] + quad_error,
+    .measured = em.c[0], .se = em.se[0] });
   verify_report(run, &(verify_check) {
     .id = "weak-order-slope", .item = "3", .kind = VERIFY_CORRECTNESS,
     .compare = VERIFY_ABOVE,
@@ -278,8 +301,8 @@ int main(void)
              "resolved",
     .method = method, .source = "first weak order: |slope| > 0",
     .derivation = "4 SE of the slope", .unit = "a/tau",
-    .expected = 0.0, .tolerance = 4 * em.se1, .measured = fabs(em.c1),
-    .se = em.se1 });
+    .expected = 0.0, .tolerance = 4 * em.se[1], .measured = fabs(em.c[1]),
+    .se = em.se[1] });
   verify_report(run, &(verify_check) {
     .id = "weak-order-line", .item = "3", .kind = VERIFY_CORRECTNESS,
     .compare = VERIFY_WITHIN,
@@ -296,33 +319,26 @@ int main(void)
     .method = heun_method,
     .source = "quadrature of the Boltzmann law of the dimer",
     .derivation = "4 SE of the intercept + the quadrature error",
-    .unit = "a", .expected = exact, .tolerance = 4 * heun.se0 + quad_error,
-    .measured = heun.c0, .se = heun.se0 });
+    .unit = "a", .expected = exact, .tolerance = 4 * heun.se[0] + quad_error,
+    .measured = heun.c[0], .se = heun.se[0] });
   verify_report(run, &(verify_check) {
     .id = "heun-weak-order-line", .item = "3", .kind = VERIFY_CORRECTNESS,
     .compare = VERIFY_WITHIN,
-    .claim = "Heun: the four means follow c0 + c1 dt + c2 dt^2",
+    .claim = "Heun: the four means follow c0 + c2 dt^2 + c3 dt^3 (no "
+             "first-order term)",
     .method = heun_method, .source = "chi^2 of the weighted fit, 1 dof",
     .derivation = "chi^2 <= 10.8, the p = 0.001 point of chi^2(1)",
     .unit = "", .expected = 0.0, .tolerance = 10.8, .measured = heun.chi2,
     .se = NAN });
   verify_report(run, &(verify_check) {
-    .id = "heun-weak-order-slope", .item = "3", .kind = VERIFY_CORRECTNESS,
-    .compare = VERIFY_WITHIN,
-    .claim = "Heun: the bias has no first-order term (second weak order)",
-    .method = heun_method,
-    .source = "weak order 2 for additive noise (Kloeden & Platen 15.1)",
-    .derivation = "4 SE of the slope", .unit = "a/tau", .expected = 0.0,
-    .tolerance = 4 * heun.se1, .measured = heun.c1, .se = heun.se1 });
-  double se_diff = sqrt(em.se1 * em.se1 + heun.se1 * heun.se1);
-  verify_report(run, &(verify_check) {
-    .id = "heun-weak-order-resolved", .item = "3",
+    .id = "heun-weak-order-control", .item = "3",
     .kind = VERIFY_CORRECTNESS, .compare = VERIFY_ABOVE,
-    .claim = "Euler-Maruyama's first-order term exceeds Heun's, resolved",
-    .method = "|c1| of Euler-Maruyama minus |c1| of Heun, the fits above",
-    .source = "first against second weak order",
-    .derivation = "4 SE of the difference (the two SEs in quadrature)",
-    .unit = "a/tau", .expected = 0.0, .tolerance = 4 * se_diff,
-    .measured = fabs(em.c1) - fabs(heun.c1), .se = se_diff });
+    .claim = "the second-order model refuses Euler-Maruyama's means (the "
+             "Heun checks can fail)",
+    .method = "Euler-Maruyama's four means fitted by c0 + c2 dt^2 + c3 dt^3",
+    .source = "a first-order bias is not c2 dt^2 + c3 dt^3",
+    .derivation = "chi^2 > 10.8, the p = 0.001 point of chi^2(1)",
+    .unit = "", .expected = 0.0, .tolerance = 10.8, .measured = em2.chi2,
+    .se = NAN });
   return verify_end(run);
 }
