@@ -52,7 +52,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#include <unistd.h>
 
 #include <gsl/gsl_cdf.h>
 
@@ -200,23 +199,15 @@ static int write_curve(const char *path, unsigned long seed, const double *L,
                        long steps, double cpu, char *msg, size_t size)
 {
   char tmp[1200];
-  snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long) getpid());
-  FILE *f = fopen(tmp, "w");
-  if (f == NULL) {
-    snprintf(msg, size, "%s: cannot write: %s", tmp, strerror(errno));
+  FILE *f = verify_workdir_create(path, tmp, sizeof tmp, msg, size);
+  if (f == NULL)
     return -1;
-  }
   double s = (double) steps;
   fprintf(f, "# nucleus_compare curve (verify/nucleus_compare.c)\nformat,1\n"
           "seed,%lu\ncpu,%.17g\n", seed, cpu);
   verify_workdir_put_values(f, "minimiser_steps", &s, 1);
   verify_workdir_put_values(f, "L", L, N_TENSIONS);
-  if (ferror(f) | (fclose(f) != 0) || rename(tmp, path) != 0) {
-    snprintf(msg, size, "%s: cannot write", path);
-    remove(tmp);
-    return -1;
-  }
-  return 0;
+  return verify_workdir_commit(f, tmp, path, msg, size);
 }
 
 /* exp of the mean of log x over n values, and exp of its 95 % t interval;

@@ -398,12 +398,9 @@ static int write_result(const point_dir *p, int part, size_t shell,
 {
   char path[1100], tmp[1200];
   result_path(path, sizeof path, p, part, shell);
-  snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long) getpid());
-  FILE *f = fopen(tmp, "w");
-  if (f == NULL) {
-    snprintf(msg, size, "%s: cannot write: %s", tmp, strerror(errno));
+  FILE *f = verify_workdir_create(path, tmp, sizeof tmp, msg, size);
+  if (f == NULL)
     return -1;
-  }
   fprintf(f, "# paper_t0 task result (verify/paper_t0.c)\nformat,1\n"
           "part,%s\nshell,%zu\nseed,%lu\ncpu,%.17g\n", part_names[part],
           shell, s->seed, s->cpu[part]);
@@ -426,12 +423,7 @@ static int write_result(const point_dir *p, int part, size_t shell,
     verify_workdir_put_flags(f, "snap_down", s->snap_down, NF);
     break;
   }
-  if (ferror(f) | (fclose(f) != 0) || rename(tmp, path) != 0) {
-    snprintf(msg, size, "%s: cannot write", path);
-    remove(tmp);
-    return -1;
-  }
-  return 0;
+  return verify_workdir_commit(f, tmp, path, msg, size);
 }
 
 /* Read a finished task's result into *s: 1 read, 0 absent, -1 bad (msg:

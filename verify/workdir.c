@@ -81,6 +81,27 @@ int verify_workdir_open(const char *dir, const char *plan, char *msg,
   return 0;
 }
 
+FILE *verify_workdir_create(const char *path, char *tmp, size_t tmp_size,
+                            char *msg, size_t size)
+{
+  snprintf(tmp, tmp_size, "%s.tmp.%ld", path, (long) getpid());
+  FILE *f = fopen(tmp, "w");
+  if (f == NULL)
+    snprintf(msg, size, "%s: cannot write: %s", tmp, strerror(errno));
+  return f;
+}
+
+int verify_workdir_commit(FILE *f, const char *tmp, const char *path,
+                          char *msg, size_t size)
+{
+  if (ferror(f) | (fclose(f) != 0) || rename(tmp, path) != 0) {
+    snprintf(msg, size, "%s: cannot write", path);
+    remove(tmp);
+    return -1;
+  }
+  return 0;
+}
+
 void verify_workdir_put_values(FILE *f, const char *key, const double *v,
                                size_t n)
 {

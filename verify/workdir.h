@@ -28,6 +28,16 @@ int verify_workdir_same_plan(const char *a, const char *b);
 int verify_workdir_open(const char *dir, const char *plan, char *msg,
                         size_t size);
 
+/* A result file written whole: verify_workdir_create opens this process's
+ * temporary file beside path (its name in tmp, tmp_size >= strlen(path) +
+ * 32), verify_workdir_commit closes it and renames it to path, so that a
+ * reader sees the whole file or none.  NULL or -1 with a message in msg
+ * (commit removes the temporary file then). */
+FILE *verify_workdir_create(const char *path, char *tmp, size_t tmp_size,
+                            char *msg, size_t size);
+int verify_workdir_commit(FILE *f, const char *tmp, const char *path,
+                          char *msg, size_t size);
+
 /* "key,n,v1,..,vn\n": doubles in %.17g, or 0/1 flags. */
 void verify_workdir_put_values(FILE *f, const char *key, const double *v,
                                size_t n);
