@@ -43,6 +43,15 @@ verify_scratch
 
 if [ "$verify_tier" = full ]; then shells=8; tau_sim=100; window=1000
 else shells=4; tau_sim=50; window=250; fi
+# The sweeps' work directories: in the full tier under SHELLBD_VERIFY_WORK
+# (kept, resumed where a run stopped, archived by verify/partial.sh), else
+# in the scratch directory.
+if [ "$verify_tier" = full ]; then
+  work=${SHELLBD_VERIFY_WORK:-.}/textbook_time
+  mkdir -p "$work" || verify_die "the work directory $work"
+else
+  work=$tmp
+fi
 kT=0.1
 force=10
 common="--preset authors-code --kT $kT --beads 80 --radius 2 --force $force \
@@ -52,13 +61,15 @@ run() {  # name common-options extra-options
   name=$1 opts=$2
   shift 2
   # shellcheck disable=SC2086 # option lists: split on purpose
-  verify_sweep $opts "$@" --workdir "$tmp/$name.work" -o "$tmp/$name.csv" \
+  resume=
+  [ -f "$work/$name.work/plan.txt" ] && resume=--resume
+  verify_sweep $opts "$@" $resume --workdir "$work/$name.work" -o "$tmp/$name.csv" \
     --shells-output "$tmp/$name-shells.csv" > "$tmp/out" 2> "$tmp/err" \
     || verify_die "sweep $name"
 }
 run code "$common"
 for name in textbook half; do
-  mkdir -p "$tmp/$name.work" && cp "$tmp"/code.work/shell-*.net "$tmp/$name.work/" \
+  mkdir -p "$work/$name.work" && cp "$work"/code.work/shell-*.net "$work/$name.work/" \
     || verify_die "sharing the shells"
 done
 run textbook "$common" --textbook-time
@@ -141,15 +152,15 @@ zcommon="--preset authors-code --kT 1e-3 --beads $zbeads --radius $zradius \
   --force $zforces --shells $zshells --tau-build 100 --tau-zero 1000 \
   --tau-sim 7500 --window 2500 --textbook-time --quiet"
 run zero-euler "$zcommon"
-mkdir -p "$tmp/zero-solver.work" \
-  && cp "$tmp"/zero-euler.work/shell-*.net "$tmp/zero-solver.work/" \
+mkdir -p "$work/zero-solver.work" \
+  && cp "$work"/zero-euler.work/shell-*.net "$work/zero-solver.work/" \
   || verify_die "sharing the shells"
 run zero-solver "$zcommon" --zero-t-stage solver
 if [ "$verify_tier" = full ]; then
   # D0: D's Euler zero stage without its noise (--kT-zero 0): whether a
   # difference of E from D is the stage's noise or its finite length
-  mkdir -p "$tmp/zero-quiet.work" \
-    && cp "$tmp"/zero-euler.work/shell-*.net "$tmp/zero-quiet.work/" \
+  mkdir -p "$work/zero-quiet.work" \
+    && cp "$work"/zero-euler.work/shell-*.net "$work/zero-quiet.work/" \
     || verify_die "sharing the shells"
   run zero-quiet "$zcommon" --kT-zero 0
 fi
