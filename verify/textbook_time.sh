@@ -174,7 +174,10 @@ zrows "$tmp/zero-euler-shells.csv" > "$tmp/d"
 zrows "$tmp/zero-solver-shells.csv" > "$tmp/e"
 if [ -f "$tmp/zero-quiet-shells.csv" ]; then
   zrows "$tmp/zero-quiet-shells.csv" > "$tmp/q"
-  paste -d' ' "$tmp/d" "$tmp/q" "$tmp/e" | awk '$1 != f { if (n) print f, n, dq / n, eq / n; f = $1; n = dq = eq = 0 }
+  # f starts as a word: an unset f would equal the first force 0 (awk
+  # compares an unset variable as 0), and F = 0's rows would go unprinted
+  paste -d' ' "$tmp/d" "$tmp/q" "$tmp/e" | awk 'BEGIN { f = "none" }
+    $1 != f { if (n) print f, n, dq / n, eq / n; f = $1; n = dq = eq = 0 }
     { n++; dq += ($6 - $3) ^ 2; eq += ($9 - $6) ^ 2 }
     END { if (n) print f, n, dq / n, eq / n }' | while read -r f n dq eq; do
     verify_info "F = $f: rms over $n shells of D0 - D (the zero stage's kT = 1e-3 noise) $(awk -v x="$dq" 'BEGIN { printf "%.3g", sqrt(x) }') a, of E - D0 (its finite length, 1000 tau) $(awk -v x="$eq" 'BEGIN { printf "%.3g", sqrt(x) }') a"
