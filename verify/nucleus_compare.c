@@ -169,7 +169,7 @@ static int read_curve(const char *path, unsigned long seed, double *L,
       strtod(sp + 1, &end);
       bad = end == sp + 1 || *end != '\n';
     } else if (strcmp(line, "minimiser_steps") == 0) {
-      double v;
+      double v = 0;
       bad = have_steps++ || verify_workdir_get_values(sp + 1, 1, &v, NULL)
             != 0;
       *steps = (long) v;
